@@ -5,7 +5,7 @@ use crate::cmd_model::load_model;
 use crate::output::print;
 use crate::RunFailed;
 use anyhow::{bail, Result};
-use servolab::ik::{solve_ik, IkOptions, IkTarget};
+use servolab::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
 use servolab::spatial::{rot_rpy, Vec3};
 use servolab::Data;
 
@@ -24,7 +24,8 @@ pub struct Args {
     /// Start configuration, one value per joint (default: 0, moved into the limits).
     #[arg(long, allow_hyphen_values = true)]
     pub seed: Option<String>,
-    /// Print {"q", "reached", "position_error", "orientation_error", "iterations"}.
+    /// Print {"q", "reached", "position_error", "orientation_error", "iterations", "frame"},
+    /// and "diagnosis" (why, in one line) when the target is not reached.
     #[arg(long)]
     pub json: bool,
 }
@@ -52,9 +53,15 @@ pub fn run(a: Args) -> Result<()> {
         None => model.joints().iter().map(|j| 0.0f64.clamp(j.limits.lower, j.limits.upper)).collect(),
     };
     let mut data = Data::new(&model);
-    let sol = solve_ik(&model, &mut data, frame, &target, &seed, &IkOptions::default())?;
+    let opts = IkOptions::default();
+    let sol = solve_ik(&model, &mut data, frame, &target, &seed, &opts)?;
+    let diagnosis = if sol.reached {
+        None
+    } else {
+        Some(explain_miss(&model, &mut data, frame, &target, &sol, &opts)?.to_string())
+    };
     if a.json {
-        let v = serde_json::json!({
+        let mut v = serde_json::json!({
             "q": sol.q,
             "reached": sol.reached,
             "position_error": sol.position_error,
@@ -62,6 +69,9 @@ pub fn run(a: Args) -> Result<()> {
             "iterations": sol.iterations,
             "frame": model.frames()[frame].name,
         });
+        if let Some(d) = &diagnosis {
+            v["diagnosis"] = serde_json::Value::from(d.as_str());
+        }
         print(&format!("{v}\n"));
     } else {
         let q: Vec<String> = sol.q.iter().map(|x| format!("{x:.6}")).collect();
@@ -75,12 +85,8 @@ pub fn run(a: Args) -> Result<()> {
             q.join(", ")
         ));
     }
-    if !sol.reached {
-        return Err(RunFailed(format!(
-            "target not reached: best residual {:.3e} m, {:.3e} rad (out of reach, or blocked by the joint limits)",
-            sol.position_error, sol.orientation_error
-        ))
-        .into());
+    match diagnosis {
+        Some(d) => Err(RunFailed(format!("target not reached: {d}")).into()),
+        None => Ok(()),
     }
-    Ok(())
 }

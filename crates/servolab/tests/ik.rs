@@ -9,10 +9,10 @@
 mod common;
 
 use common::Rng;
-use servolab::ik::{solve_ik, IkOptions, IkSolution, IkTarget};
+use servolab::ik::{explain_miss, solve_ik, IkMiss, IkMissKind, IkOptions, IkSolution, IkTarget};
 use servolab::kinematics::forward_kinematics;
 use servolab::model::{FrameKind, JointSpec, Limits, ModelBuilder};
-use servolab::spatial::{rot_x, Mat3, Transform, Vec3};
+use servolab::spatial::{rot_rpy, rot_x, Mat3, Transform, Vec3};
 use servolab::{Data, Model};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -222,23 +222,32 @@ struct Stats {
     solves: usize,
     reached: usize,
     times: Vec<Duration>,
-    iterations: usize,
+    /// Iterations of each solve (over all its starts).
+    iterations: Vec<usize>,
 }
 
 impl Stats {
     fn new() -> Self {
-        Self { solves: 0, reached: 0, times: Vec::new(), iterations: 0 }
+        Self { solves: 0, reached: 0, times: Vec::new(), iterations: Vec::new() }
     }
     fn rate(&self) -> f64 {
         self.reached as f64 / self.solves as f64
     }
+    fn add(&mut self, sol: &IkSolution, time: Duration) {
+        self.solves += 1;
+        self.reached += sol.reached as usize;
+        self.iterations.push(sol.iterations);
+        self.times.push(time);
+    }
     fn report(&mut self, what: &str) {
         self.times.sort();
+        self.iterations.sort();
         let median = self.times[self.times.len() / 2];
         let p99 = self.times[(self.times.len() * 99) / 100];
-        let mean = self.times.iter().sum::<Duration>() / self.times.len() as u32;
+        let total = self.times.iter().sum::<Duration>();
+        let mean = total / self.times.len() as u32;
         eprintln!(
-            "{what}: {}/{} reached ({:.1} %), per solve median {:.1} µs, mean {:.1} µs, p99 {:.1} µs, max {:.1} µs, mean iterations {:.1}",
+            "{what}: {}/{} reached ({:.1} %), per solve median {:.1} µs, mean {:.1} µs, p99 {:.1} µs, max {:.1} µs, total {:.1} ms; iterations median {}, mean {:.1}, max {}",
             self.reached,
             self.solves,
             100.0 * self.rate(),
@@ -246,7 +255,10 @@ impl Stats {
             mean.as_secs_f64() * 1e6,
             p99.as_secs_f64() * 1e6,
             self.times.last().unwrap().as_secs_f64() * 1e6,
-            self.iterations as f64 / self.solves as f64,
+            total.as_secs_f64() * 1e3,
+            self.iterations[self.iterations.len() / 2],
+            self.iterations.iter().sum::<usize>() as f64 / self.solves as f64,
+            self.iterations.last().unwrap(),
         );
     }
 }
@@ -264,14 +276,11 @@ fn reachable_targets(model: &Model, frame: usize, count: usize, seed: u64, pose:
         let opts = IkOptions { seed: seed ^ k as u64, ..IkOptions::default() };
         let t0 = Instant::now();
         let sol = solve_ik(model, &mut data, frame, &target, &seed_q, &opts).unwrap();
-        stats.times.push(t0.elapsed());
+        stats.add(&sol, t0.elapsed());
         check_solution(model, frame, &target, &sol, &opts);
         if !pose {
             assert_eq!(sol.orientation_error, 0.0);
         }
-        stats.solves += 1;
-        stats.reached += sol.reached as usize;
-        stats.iterations += sol.iterations;
         if !sol.reached {
             eprintln!(
                 "  {}: not reached from seed {seed_q:?} (target q {q_true:?}): {:e} m, {:e} rad",
@@ -319,22 +328,38 @@ fn pose_targets_on_puma560_and_ur5() {
     }
 }
 
-/// The same on the library's own models, as the lead runs them: `builtin:puma560` (its
-/// default tool frame) and the shared UR5 URDF (frame `ee_link`).
-#[test]
-fn pose_targets_on_the_library_models() {
+/// The library's own models, as the lead runs them: `builtin:puma560` (its default tool
+/// frame) and the shared UR5 URDF (frame `ee_link`), each with the name to report.
+fn library_models() -> Vec<(&'static str, Model, usize)> {
     let puma = servolab::model::builtin::load("puma560").unwrap();
     let urdf = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf");
     let ur5 = servolab::model::urdf::load_urdf(&urdf, &Default::default()).unwrap();
     let ee = ur5.frame_index("ee_link").unwrap();
-    for (name, model, frame, seed) in
-        [("builtin:puma560", &puma, puma.default_tool_frame(), 15), ("ur5_robot.urdf", &ur5, ee, 16)]
-    {
+    let tool = puma.default_tool_frame();
+    vec![("builtin:puma560", puma, tool), ("ur5_robot.urdf", ur5, ee)]
+}
+
+/// The acceptance runs on the library models: 1,000 seeded random reachable targets each
+/// (forward kinematics of a random q within the limits, from a random seed within the
+/// limits), ≥ 99 % reached to 1e-9 m and 1e-9 rad by the independent check, every answer
+/// within the limits.
+fn library_model_targets(pose: bool, seeds: [u64; 2]) {
+    for ((name, model, frame), seed) in library_models().into_iter().zip(seeds) {
         let mut stats = Stats::new();
-        reachable_targets(model, frame, 200, seed, true, &mut stats);
-        stats.report(&format!("{name}, pose targets"));
+        reachable_targets(&model, frame, 1000, seed, pose, &mut stats);
+        stats.report(&format!("{name}, {} targets", if pose { "pose" } else { "position" }));
         assert!(stats.rate() >= 0.99, "{name}: only {:.1} % reached", 100.0 * stats.rate());
     }
+}
+
+#[test]
+fn pose_targets_on_the_library_models() {
+    library_model_targets(true, [15, 16]);
+}
+
+#[test]
+fn position_targets_on_the_library_models() {
+    library_model_targets(false, [17, 18]);
 }
 
 /// Targets at singular configurations (Puma wrist: q5 = 0; UR5 wrist: q5 = 0; UR5
@@ -358,15 +383,98 @@ fn singular_targets_and_wrist_flips() {
             let opts = IkOptions { seed: k, ..IkOptions::default() };
             let t0 = Instant::now();
             let sol = solve_ik(&model, &mut data, 0, &target, &seed_q, &opts).unwrap();
-            stats.times.push(t0.elapsed());
+            stats.add(&sol, t0.elapsed());
             check_solution(&model, 0, &target, &sol, &opts);
-            stats.solves += 1;
-            stats.reached += sol.reached as usize;
-            stats.iterations += sol.iterations;
         }
         stats.report(&format!("{}, singular targets (q{} = 0)", model.name(), joint + 1));
         assert!(stats.rate() >= 0.98, "{}: only {:.1} % reached", model.name(), 100.0 * stats.rate());
     }
+}
+
+/// The Puma 560's joint 3 alone sets the distance r from the shoulder (joint 2's origin, on
+/// joint 1's axis) to the wrist centre (joint 5's origin, where the last three axes meet):
+/// with standard DH, r² = a2² + a3² + d3² + d4² + 2 a2 (a3 cos q3 − d4 sin q3), whatever the
+/// other joints. Over joint 3's range [−225°, 45°] r has a minimum, so folded wrist centres
+/// closer than that — joint 3 beyond +45° by 5° to 90° — cannot be reached within the limits,
+/// at any position of joints 1, 2, 4–6: a proof of unreachability that needs no search.
+struct PumaElbow {
+    /// r²(q3) = a + b cos q3 + c sin q3 [m²], fitted from three forward passes.
+    a: f64,
+    b: f64,
+    c: f64,
+    /// The smallest r² over joint 3's range [m²].
+    r2_min: f64,
+}
+
+impl PumaElbow {
+    /// Shoulder and wrist centre: the world origins of bodies 1 and 4 (joints 2 and 5).
+    fn r2(model: &Model, data: &mut Data, q: &[f64]) -> f64 {
+        forward_kinematics(model, data, q);
+        (data.body_pose[4].trans - data.body_pose[1].trans).norm_squared()
+    }
+
+    fn new(model: &Model, rng: &mut Rng) -> Self {
+        let mut data = Data::new(model);
+        let mut q = vec![0.0; 6];
+        let r2_at = |q3: f64, q: &mut Vec<f64>, data: &mut Data| {
+            q[2] = q3;
+            Self::r2(model, data, q)
+        };
+        let (f0, f1, f2) =
+            (r2_at(0.0, &mut q, &mut data), r2_at(FRAC_PI_2, &mut q, &mut data), r2_at(PI, &mut q, &mut data));
+        let (a, b) = (0.5 * (f0 + f2), 0.5 * (f0 - f2));
+        let c = f1 - a;
+        let e = Self { a, b, c, r2_min: 0.0 };
+        // the model behaves as the formula says: r² depends on q3 alone, the wrist centre is
+        // the tool frame's origin
+        for _ in 0..200 {
+            let q = random_q(model, rng);
+            let r2 = Self::r2(model, &mut data, &q);
+            assert!((r2 - e.at(q[2])).abs() < 1e-12, "r² {r2} vs {}", e.at(q[2]));
+            assert!((data.frame_pose[model.default_tool_frame()].trans - data.body_pose[4].trans).norm() < 1e-15);
+        }
+        // the minimum over the range: at an end or where d(r²)/dq3 = −b sin + c cos = 0
+        let lim = model.joint(2).limits;
+        let mut r2_min = e.at(lim.lower).min(e.at(lim.upper));
+        let crit = c.atan2(b);
+        for k in -3..=3 {
+            let x = crit + k as f64 * PI;
+            if x > lim.lower && x < lim.upper {
+                r2_min = r2_min.min(e.at(x));
+            }
+        }
+        Self { r2_min, ..e }
+    }
+
+    fn at(&self, q3: f64) -> f64 {
+        self.a + self.b * q3.cos() + self.c * q3.sin()
+    }
+}
+
+/// Out-of-reach targets: random directions at 1.05–3 × the sum of the link lengths from
+/// the world origin (a bound no configuration exceeds), as positions and as poses.
+fn out_of_reach_targets(model: &Model, frame: usize, count: usize, rng: &mut Rng) -> Vec<IkTarget> {
+    let reach = sum_of_link_lengths(model, frame);
+    let mut targets = Vec::new();
+    for _ in 0..count {
+        let p = rng.unit() * rng.range(1.05, 3.0) * reach;
+        targets.push(IkTarget::position(p));
+        targets.push(IkTarget { position: p, orientation: Some(rng.rotation()) });
+    }
+    targets
+}
+
+/// Solves an unreachable `target` and explains the miss; checks the answer and returns the
+/// diagnosis.
+fn refuse(model: &Model, frame: usize, target: &IkTarget, seed: u64, rng: &mut Rng) -> IkMiss {
+    let mut data = Data::new(model);
+    let opts = IkOptions { seed, ..IkOptions::default() };
+    let sol = solve_ik(model, &mut data, frame, target, &random_q(model, rng), &opts).unwrap();
+    check_solution(model, frame, target, &sol, &opts);
+    assert!(!sol.reached, "{}: an unreachable target was reached: {sol:?}", model.name());
+    let miss = explain_miss(model, &mut data, frame, target, &sol, &opts).unwrap();
+    assert_eq!((miss.position_error, miss.orientation_error), (sol.position_error, sol.orientation_error));
+    miss
 }
 
 #[test]
@@ -401,12 +509,209 @@ fn unreachable_targets_are_never_reached() {
             );
 
             // the same point with an orientation: still never reached, same residual order
-            let pose = IkTarget { position: p, orientation: Some(servolab::spatial::rot_rpy(0.3, -0.2, 1.0)) };
+            let pose = IkTarget { position: p, orientation: Some(rot_rpy(0.3, -0.2, 1.0)) };
             let sol = solve_ik(&model, &mut data, 0, &pose, &seed_q, &opts).unwrap();
             check_solution(&model, 0, &pose, &sol, &opts);
             assert!(!sol.reached && sol.position_error >= lower - 1e-9);
         }
     }
+
+    // the library models: out of reach (a), and blocked by the limits alone (b)
+    for (name, model, frame) in library_models() {
+        let t0 = Instant::now();
+        let mut tried = 0;
+        for (t, target) in out_of_reach_targets(&model, frame, 100, &mut rng).iter().enumerate() {
+            let miss = refuse(&model, frame, target, t as u64, &mut rng);
+            let IkMissKind::OutOfReach { distance, .. } = miss.kind else {
+                panic!("{name}: {target:?} is out of reach, not {miss}");
+            };
+            // a lower bound on the distance to the workspace, the residual an upper one
+            assert!(distance > 0.0 && distance <= miss.position_error + 1e-9, "{name}: {miss}");
+            tried += 1;
+        }
+        let out_of_reach = tried;
+        if name == "builtin:puma560" {
+            // (b) joint 3 at 50°–135°: the wrist centre closer to the shoulder than the limits allow
+            let elbow = PumaElbow::new(&model, &mut rng);
+            let lim = model.joint(2).limits;
+            let mut data = Data::new(&model);
+            let mut candidates = 0;
+            while tried < out_of_reach + 200 {
+                candidates += 1;
+                let mut q = random_q(&model, &mut rng);
+                q[2] = rng.range(lim.upper, lim.upper + FRAC_PI_2);
+                let r = elbow.at(q[2]).sqrt();
+                if r > elbow.r2_min.sqrt() - 1e-3 {
+                    continue; // not proven unreachable: skipped
+                }
+                forward_kinematics(&model, &mut data, &q);
+                let pose = data.frame_pose[frame];
+                for target in [IkTarget::pose(&pose), IkTarget::position(pose.trans)] {
+                    let miss = refuse(&model, frame, &target, tried as u64, &mut rng);
+                    let IkMissKind::BlockedByLimits { joints } = &miss.kind else {
+                        panic!("{name}: q3 = {} is blocked by its limit, not {miss}", q[2]);
+                    };
+                    let j3 = joints.iter().find(|b| b.joint == 2).unwrap_or_else(|| panic!("{name}: {miss}"));
+                    // the q3 it needs gives the target's shoulder–wrist distance
+                    assert!((elbow.at(j3.needed).sqrt() - r).abs() < 1e-8, "{name}: {miss}");
+                    assert!(miss.to_string().contains("joint 'joint3' would need"), "{miss}");
+                    tried += 1;
+                }
+            }
+            eprintln!(
+                "{name}: {} of {candidates} limit-blocked candidates proven unreachable",
+                (tried - out_of_reach) / 2
+            );
+        } else {
+            // (b) the UR5's limits span full turns (±2π, the elbow ±π): a joint beyond one is
+            // the same pose one turn back, so no target is blocked by the limits alone
+            let mut data = Data::new(&model);
+            for t in 0..20 {
+                let mut q = random_q(&model, &mut rng);
+                let i = rng.below(6);
+                let lim = model.joint(i).limits;
+                q[i] =
+                    if rng.uniform() < 0.5 { lim.upper + rng.range(0.0, 1.0) } else { lim.lower - rng.range(0.0, 1.0) };
+                forward_kinematics(&model, &mut data, &q);
+                let target = IkTarget::pose(&data.frame_pose[frame]);
+                let opts = IkOptions { seed: t, ..IkOptions::default() };
+                let sol = solve_ik(&model, &mut data, frame, &target, &random_q(&model, &mut rng), &opts).unwrap();
+                check_solution(&model, frame, &target, &sol, &opts);
+                assert!(sol.reached, "{name}: joint {i} at {} is reachable one turn back", q[i]);
+            }
+        }
+        eprintln!(
+            "{name}: {tried} unreachable targets, all refused and explained, in {:.2} s",
+            t0.elapsed().as_secs_f64()
+        );
+        assert!(tried >= 200);
+    }
+}
+
+/// A planar arm of two 1 m links, axes z, with limits that block both ends of the elbow's
+/// travel: joint 1 in [−2, 2], joint 2 in [0.5, 2.5] rad, so the tool reaches radii
+/// √(2 + 2 cos q2) from 0.632 m to 1.937 m.
+fn limited_planar2() -> Model {
+    let mut b = ModelBuilder::new("planar2-limited");
+    let mut spec = JointSpec::revolute("j1", None, Transform::identity(), Vec3::z());
+    spec.limits = Limits { lower: -2.0, upper: 2.0, ..Limits::unlimited() };
+    let l1 = b.add_joint(spec).unwrap();
+    let mut spec = JointSpec::revolute("j2", Some(l1), Transform::new(Mat3::identity(), Vec3::x()), Vec3::z());
+    spec.limits = Limits { lower: 0.5, upper: 2.5, ..Limits::unlimited() };
+    let l2 = b.add_joint(spec).unwrap();
+    b.add_frame("tool", Some(l2), Transform::new(Mat3::identity(), Vec3::x()), FrameKind::Tool, 0.0);
+    b.build().unwrap()
+}
+
+/// Solves `target` from `q_seed` and explains the miss.
+fn diagnose(model: &Model, frame: usize, target: &IkTarget, q_seed: &[f64], opts: &IkOptions) -> IkMiss {
+    let mut data = Data::new(model);
+    let sol = solve_ik(model, &mut data, frame, target, q_seed, opts).unwrap();
+    assert!(!sol.reached, "{target:?} reached");
+    explain_miss(model, &mut data, frame, target, &sol, opts).unwrap()
+}
+
+#[test]
+fn misses_are_explained_on_a_planar_arm() {
+    let model = limited_planar2();
+    let opts = IkOptions::default();
+    let seed = [0.0, 1.0];
+    let flat = |r: f64| IkTarget::position(Vec3::new(r, 0.0, 0.0));
+
+    // out of reach: 0.5 m beyond the 2 m the links stretch to, around the base joint
+    let miss = diagnose(&model, 0, &flat(2.5), &seed, &opts);
+    let IkMissKind::OutOfReach { distance, reach, center, ref joint } = miss.kind else { panic!("{miss}") };
+    assert!((distance - 0.5).abs() < 1e-9 && (reach - 2.0).abs() < 1e-9 && center.norm() < 1e-9, "{miss}");
+    assert_eq!(joint.as_deref(), Some("j1"));
+    let text = miss.to_string();
+    assert!(text.starts_with("the target is 0.500 m beyond the reach of frame 'tool'"), "{text}");
+    assert!(text.contains("stays within 2.000 m") && text.contains("'j1'"), "{text}");
+
+    // blocked by the elbow's lower limit: r = 1.99 m needs |q2| = acos((r² − 2) / 2) < 0.5
+    let miss = diagnose(&model, 0, &flat(1.99), &seed, &opts);
+    let need = ((1.99f64 * 1.99 - 2.0) / 2.0).acos();
+    let IkMissKind::BlockedByLimits { ref joints } = miss.kind else { panic!("{miss}") };
+    assert_eq!(joints.len(), 1, "{miss}");
+    assert!(joints[0].joint == 1 && joints[0].limit == 0.5 && (joints[0].needed - need).abs() < 1e-8, "{miss}");
+    let text = miss.to_string();
+    assert_eq!(text, format!("reachable only outside the joint limits: joint 'j2' would need {need:.3} rad, beyond its lower limit 0.500 rad"));
+
+    // blocked by the elbow's upper limit: r = 0.3 m needs |q2| = 2.84 > 2.5
+    let miss = diagnose(&model, 0, &flat(0.3), &seed, &opts);
+    let need = ((0.09f64 - 2.0) / 2.0).acos();
+    let IkMissKind::BlockedByLimits { ref joints } = miss.kind else { panic!("{miss}") };
+    assert!(joints.iter().any(|b| b.joint == 1 && b.limit == 2.5 && (b.needed - need).abs() < 1e-8), "{miss}");
+    assert!(miss.to_string().contains("joint 'j2' would need 2.840 rad, beyond its upper limit 2.500 rad"), "{miss}");
+
+    // a reachable position with an orientation out of the plane: the orientation blocks it
+    let tilted = IkTarget { position: Vec3::new(1.5, 0.0, 0.0), orientation: Some(rot_x(0.3)) };
+    let miss = diagnose(&model, 0, &tilted, &seed, &opts);
+    assert_eq!(miss.kind, IkMissKind::Orientation, "{miss}");
+    assert!(miss.to_string().contains("reaches the position within the joint limits, but not with this orientation"));
+
+    // a blocked position with that orientation: neither explanation holds alone
+    let both = IkTarget { position: Vec3::new(0.3, 0.0, 0.0), orientation: Some(rot_x(0.3)) };
+    let miss = diagnose(&model, 0, &both, &seed, &opts);
+    assert_eq!(miss.kind, IkMissKind::NotFound, "{miss}");
+    let text = miss.to_string();
+    assert!(text.starts_with("no configuration within the joint limits was found that reaches it: the best misses by"));
+    assert!(text.ends_with(" rad"), "{text}");
+
+    // a solve that gave up at once on a reachable target: the wider search finds it
+    let none = IkOptions { max_iterations: 0, restarts: 0, ..IkOptions::default() };
+    let miss = diagnose(&model, 0, &flat(1.2), &seed, &none);
+    let IkMissKind::Found { ref q } = miss.kind else { panic!("{miss}") };
+    let (dp, _) = true_errors(&model, 0, &flat(1.2), q);
+    let inside = q.iter().zip(model.joints()).all(|(&x, j)| x >= j.limits.lower && x <= j.limits.upper);
+    assert!(dp <= ACCEPT && inside, "{miss}");
+    assert!(miss.to_string().starts_with("the solve missed a reachable target: a wider search reached it"));
+
+    // nothing to explain when the solution is within tolerance
+    let mut data = Data::new(&model);
+    let sol = solve_ik(&model, &mut data, 0, &flat(1.2), &seed, &opts).unwrap();
+    let e = explain_miss(&model, &mut data, 0, &flat(1.2), &sol, &opts).unwrap_err().to_string();
+    assert!(e.contains("nothing to explain"), "{e}");
+}
+
+#[test]
+fn misses_are_explained_on_the_puma560() {
+    let model = servolab::model::builtin::load("puma560").unwrap();
+    let frame = model.default_tool_frame();
+    let mut rng = Rng::new(57);
+    let opts = IkOptions::default();
+    let mut data = Data::new(&model);
+
+    // the reach ball is valid (no sampled configuration leaves it) and tight (the arm
+    // stretched comes within 1 % of its surface)
+    let target = IkTarget::position(Vec3::new(2.0, 0.0, 1.0));
+    let miss = diagnose(&model, frame, &target, &[0.0; 6], &opts);
+    let IkMissKind::OutOfReach { distance, reach, center, .. } = miss.kind else { panic!("{miss}") };
+    let mut farthest = 0.0f64;
+    for _ in 0..20_000 {
+        forward_kinematics(&model, &mut data, &random_q(&model, &mut rng));
+        farthest = farthest.max((data.frame_pose[frame].trans - center).norm());
+    }
+    assert!(farthest <= reach && farthest >= 0.99 * reach, "sampled {farthest} vs reach {reach}");
+    assert!((distance - ((target.position - center).norm() - reach)).abs() < 1e-12);
+    let text = miss.to_string();
+    assert!(text.contains("beyond the reach of frame 'link6'") && text.contains("'joint1'"), "{text}");
+
+    // joint 3 at 1.6 rad (92°), beyond its upper limit 45°: proven unreachable (PumaElbow)
+    let elbow = PumaElbow::new(&model, &mut rng);
+    let mut q = random_q(&model, &mut rng);
+    q[2] = 1.6;
+    assert!(elbow.at(1.6).sqrt() < elbow.r2_min.sqrt() - 1e-3);
+    forward_kinematics(&model, &mut data, &q);
+    let target = IkTarget::pose(&data.frame_pose[frame]);
+    let miss = diagnose(&model, frame, &target, &random_q(&model, &mut rng), &opts);
+    let IkMissKind::BlockedByLimits { ref joints } = miss.kind else { panic!("{miss}") };
+    let j3 = joints.iter().find(|b| b.joint == 2).unwrap_or_else(|| panic!("{miss}"));
+    let lim = model.joint(2).limits;
+    assert!(j3.limit == lim.upper || j3.limit == lim.lower, "{miss}");
+    let text = miss.to_string();
+    assert!(
+        text.starts_with("reachable only outside the joint limits: ") && text.contains("joint 'joint3' would need")
+    );
 }
 
 /// A 3-joint arm cannot reach a general pose: no answer may claim it, and the best
