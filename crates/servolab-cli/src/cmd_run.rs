@@ -127,7 +127,7 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, rows: &[JointSum
     for j in 0..s.model.nv() {
         let name = &out.trace.joint_names[j];
         for (kind, chart) in [
-            ("step", plot::step_response(&out.trace, j)),
+            ("step", response_chart(s, out, j)),
             ("error", plot::error(&out.trace, j)),
             ("voltage", plot::command(&out.trace, j)),
         ] {
@@ -142,6 +142,15 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, rows: &[JointSum
     let html = report(s, out, rows, figures).render();
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
     Ok(())
+}
+
+/// Joint j's position and reference: "Step response" for a step, else named by the motion.
+fn response_chart(s: &Scenario, out: &RunOutput, j: usize) -> plot::Chart {
+    let mut c = plot::step_response(&out.trace, j);
+    if !matches!(s.reference.kind, servolab::scenario::ReferenceKind::Step { .. }) {
+        c.title = c.title.replacen("Step response", &format!("Tracking a {} reference", s.reference.kind.name()), 1);
+    }
+    c
 }
 
 /// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for

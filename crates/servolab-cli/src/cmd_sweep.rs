@@ -97,8 +97,8 @@ fn variant_json(r: &VariantResult, plotted: bool) -> Value {
     obj
 }
 
-/// The joints of interest, 0-based: `--joint N`, or every joint whose reference moves (every
-/// joint when none does).
+/// The joints of interest, 0-based: `--joint N`, or every joint whose reference moves (to its
+/// target, or through a via point; every joint when none does).
 fn joints_of_interest(s: &Scenario, joint: Option<usize>) -> Result<Vec<usize>> {
     let n = s.model.nv();
     if let Some(j) = joint {
@@ -107,7 +107,7 @@ fn joints_of_interest(s: &Scenario, joint: Option<usize>) -> Result<Vec<usize>> 
         }
         return Ok(vec![j - 1]);
     }
-    let moving: Vec<usize> = (0..n).filter(|&k| s.reference.target[k] != s.reference.start[k]).collect();
+    let moving: Vec<usize> = (0..n).filter(|&k| s.reference.step(k) != 0.0).collect();
     Ok(if moving.is_empty() { (0..n).collect() } else { moving })
 }
 

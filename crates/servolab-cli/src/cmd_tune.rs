@@ -10,7 +10,7 @@ use servolab::analysis::{Complex, StepInfo, StepInfoOptions, StepRule};
 use servolab::control::tuning::{design, Derivative, Design, DesignOptions, LoopReport, Plant};
 use servolab::joint::{self, InertiaStats, JointPlant};
 use servolab::model::Model;
-use servolab::trajectory::Quintic;
+use servolab::trajectory::{PointToPoint, Profile};
 use servolab::Data;
 use std::path::PathBuf;
 
@@ -325,7 +325,8 @@ fn joint_context(spec: &str, a: &Args) -> Result<JointContext> {
                     bail!("{flag}: expected {} joint values, found {}", model.nv(), q.len());
                 }
             }
-            let m = Quintic::new(&q0, &q1, a.move_time).map_err(|e| anyhow!("--move-time: {e}"))?;
+            let m =
+                PointToPoint::new(Profile::Quintic, &q0, &q1, a.move_time).map_err(|e| anyhow!("--move-time: {e}"))?;
             let n = model.nv();
             let steps = 400;
             type State = (f64, Vec<f64>, Vec<f64>, Vec<f64>);

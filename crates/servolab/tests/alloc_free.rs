@@ -90,6 +90,16 @@ fn simulator_step_allocates_nothing() {
         let count = step_allocations(&mut sim, 1000);
         assert_eq!(count, 0, "puma-pd-step with {}: Simulator::step allocated {count} times", kind.name());
     }
+    // a via path and a trapezoidal move (the reference sampled from a Trajectory every step)
+    let via = parse_scenario(&std::fs::read_to_string(dir.join("puma-via.toml")).unwrap(), &dir).unwrap();
+    let lspb = text.replace("type = \"step\"\nat = 0.0", "type = \"lspb\"\nmax_velocity = 0.5\nmax_acceleration = 2.0");
+    let lspb = parse_scenario(&lspb, &dir).unwrap();
+    assert_eq!(lspb.reference.kind.name(), "lspb");
+    for (name, s, steps) in [("puma-via", &via, 2500), ("puma-pd-step as lspb", &lspb, 1000)] {
+        let mut sim = Simulator::new(s);
+        let count = step_allocations(&mut sim, steps);
+        assert_eq!(count, 0, "{name}: Simulator::step allocated {count} times");
+    }
     // the bench's experiments, 1.5 s of the square wave (q_b, q_a, q_b): the Puma (PID,
     // motors, friction) and URDF models without drives (PD torques on ideal torque sources),
     // semi-implicit Euler and RK4

@@ -10,6 +10,7 @@ use servolab::scenario::{
     load_scenario, parse_scenario, with_override, ActuatorSpec, AntiWindup, ControllerKind, DisturbanceSettings,
     InertiaAt, IntegratorKind, ReferenceKind, Scenario, DEFAULTS, NUMERIC_KEYS,
 };
+use servolab::trajectory::{PointToPoint, Profile, Trajectory, ViaPath};
 use servolab::{model, Data, Error, InputError, Model};
 use std::path::{Path, PathBuf};
 
@@ -86,7 +87,7 @@ fn reference_design(
 // ---------------------------------------------------------------------------------------
 // The examples
 
-const EXAMPLES: [&str; 4] = ["puma-pd-step", "puma-pid-step", "single-joint", "puma-cartesian"];
+const EXAMPLES: [&str; 5] = ["puma-pd-step", "puma-pid-step", "single-joint", "puma-cartesian", "puma-via"];
 
 #[test]
 fn every_example_loads() {
@@ -174,7 +175,8 @@ fn the_cartesian_example_solves_its_target_and_carries_a_payload() {
     let mut data = Data::new(&s.model);
     let x = servolab::kinematics::frame_pose(&s.model, &mut data, &s.reference.target, s.model.default_tool_frame());
     assert!((x.trans - servolab::spatial::Vec3::new(0.5963, -0.0501, 0.7075)).norm() < 1e-9);
-    assert_eq!(s.reference.kind, ReferenceKind::Quintic { duration: 1.0 });
+    assert_eq!(s.reference.kind, ReferenceKind::Quintic);
+    assert_eq!(s.reference.trajectory.duration(), 1.0);
     let p = s.payload.as_ref().unwrap();
     assert_eq!((p.frame.as_str(), p.mass, p.com), ("link6", 1.5, [0.0, 0.0, 0.08]));
     assert!((s.model.total_mass() - puma().total_mass() - 1.5).abs() < 1e-12);
@@ -354,7 +356,8 @@ inertia = [1e-3, 1e-3, 1e-3, 0, 0, 0]
     // T_t = √(T_i T_d), T_i = K_p/K_i = 0.5 s, T_d = K_d/K_p = 0.02 s, smallest over joints 1–3
     let AntiWindup::BackCalculation { tracking_time } = c.anti_windup else { panic!("{:?}", c.anti_windup) };
     assert!((tracking_time - (0.5f64 * 0.02).sqrt()).abs() < 1e-15);
-    assert_eq!(s.reference.kind, ReferenceKind::Quintic { duration: 0.3 });
+    assert_eq!(s.reference.kind, ReferenceKind::Quintic);
+    assert_eq!(s.reference.trajectory.duration(), 0.3);
     // d(t): nothing before the start, then the constant and the sine from the start
     let d = &s.disturbance;
     assert_eq!(d.at(0.05, 1), 0.0);
@@ -733,8 +736,21 @@ fn an_unreachable_cartesian_target_is_an_error_with_the_residual() {
     );
     let e = load_err(text.as_bytes());
     assert_eq!((e.item.as_str(), e.line), ("reference.cartesian", Some(6)), "{e}");
-    assert!(e.message.contains("out of reach, or blocked by the joint limits"), "{e}");
-    assert!(e.message.contains("|Δp| ="), "{e}");
+    assert!(e.message.contains("cannot be reached") && e.message.contains("beyond the reach of frame"), "{e}");
+    assert!(e.message.contains("misses by"), "{e}");
+    // a point the arm reaches only with the elbow past its limit: the refusal names the joint
+    let model = servolab::model::builtin::load("puma560").unwrap();
+    let mut q = vec![0.0, 0.7, 0.0, 0.0, 0.5, 0.0];
+    q[2] = model.joints()[2].limits.upper + 0.6;
+    let mut data = servolab::Data::new(&model);
+    servolab::kinematics::forward_kinematics(&model, &mut data, &q);
+    let p = data.frame_pose[model.default_tool_frame()].trans;
+    let text = minimal(
+        "target = [0.03, 0.02, -0.04, 0.05, 0.0, -0.05]",
+        &format!("type = \"step\"\n[reference.cartesian]\nposition = [{:?}, {:?}, {:?}]", p.x, p.y, p.z),
+    );
+    let e = load_err(text.as_bytes());
+    assert!(e.message.contains("reachable only outside the joint limits") && e.message.contains("'joint3'"), "{e}");
     // both a joint target and a Cartesian one
     let text = minimal("[controller.tune]", "[reference.cartesian]\nposition = [0.5, 0, 0.5]\n[controller.tune]");
     bad(&text, "reference.target", 5, &["found both", "line 6"]);
@@ -788,5 +804,396 @@ fn garbage_and_empty_files_are_errors_not_panics() {
         let n = 1 + (rng.next_u64() % 10) as usize;
         let text: String = (0..n).map(|_| pieces[(rng.next_u64() % pieces.len() as u64) as usize]).collect();
         let _ = parse_scenario(&text, &examples());
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Reference types: cubic, quintic, LSPB, via
+
+/// MINIMAL's reference table with `keys` before `target = …` (or instead of it when `keys`
+/// starts with `NO_TARGET`), tuned on 100 workspace samples (fast; the lines above stay).
+fn with_reference(keys: &str) -> String {
+    let target = "target = [0.03, 0.02, -0.04, 0.05, 0.0, -0.05]";
+    let text = match keys.strip_prefix("NO_TARGET\n") {
+        Some(k) => minimal(target, k.trim_end()),
+        None => minimal(target, &format!("{}\n{target}", keys.trim_end())),
+    };
+    text.replacen("omega = 40.0", "omega = 40.0\nsamples = 100", 1)
+}
+
+/// MINIMAL's per-joint step (target − initial q = target).
+const DELTA: [f64; 6] = [0.03, 0.02, -0.04, 0.05, 0.0, -0.05];
+
+/// The point-to-point move of a resolved reference.
+fn ptp(s: &Scenario) -> &PointToPoint {
+    match &s.reference.trajectory {
+        Trajectory::PointToPoint(m) => m,
+        other => panic!("expected a point-to-point move, found {other:?}"),
+    }
+}
+
+fn via_path(s: &Scenario) -> &ViaPath {
+    match &s.reference.trajectory {
+        Trajectory::Via(m) => m,
+        other => panic!("expected a via path, found {other:?}"),
+    }
+}
+
+fn near(what: &str, got: f64, want: f64) {
+    assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "{what}: got {got}, expected {want}");
+}
+
+#[test]
+fn a_step_reference_is_a_sequence_holding_the_start_until_at() {
+    let s = parse(&with_reference("at = 0.25"));
+    assert_eq!(s.reference.kind, ReferenceKind::Step { at: 0.25 });
+    assert_eq!(s.reference.kind.name(), "step");
+    assert_eq!(s.reference.motion_start(), 0.25);
+    let Trajectory::Sequence(seq) = &s.reference.trajectory else { panic!("{:?}", s.reference.trajectory) };
+    assert_eq!(seq.starts(), &[0.25]);
+    let Trajectory::PointToPoint(m) = &seq.pieces()[0] else { panic!("{:?}", seq.pieces()) };
+    assert_eq!(m.profile(), Profile::Step);
+    let tr = &s.reference.trajectory;
+    assert_eq!(tr.duration(), 0.25);
+    assert_eq!((tr.start(), tr.end()), (&[0.0; 6][..], &DELTA[..]));
+    let (mut q, mut qd, mut qdd) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+    tr.sample(0.2499, &mut q, &mut qd, &mut qdd);
+    assert_eq!(q, [0.0; 6]);
+    tr.sample(0.25, &mut q, &mut qd, &mut qdd);
+    assert_eq!((q, qd, qdd), (DELTA, [0.0; 6], [0.0; 6]));
+}
+
+#[test]
+fn cubic_and_quintic_moves_take_the_given_or_the_shortest_time_within_the_limits() {
+    // duration given
+    for (name, kind, profile) in
+        [("cubic", ReferenceKind::Cubic, Profile::Cubic), ("quintic", ReferenceKind::Quintic, Profile::Quintic)]
+    {
+        let s = parse(&with_reference(&format!("type = \"{name}\"\nduration = 0.8")));
+        assert_eq!((s.reference.kind, s.reference.kind.name()), (kind, name));
+        assert_eq!((ptp(&s).profile(), ptp(&s).duration()), (profile, 0.8));
+        assert_eq!(s.reference.trajectory.end(), &DELTA[..]);
+        assert_eq!(s.reference.motion_start(), 0.0);
+    }
+    // velocity limits only: peak q̇ of a cubic 3|Δ|/(2T), of a quintic 15|Δ|/(8T) (ptp.rs's table)
+    let v = [1.0, 1.0, 1.0, 2.0, 2.0, 2.0];
+    let vs = "max_velocity = [1.0, 1.0, 1.0, 2.0, 2.0, 2.0]";
+    for (name, c_v) in [("cubic", 1.5), ("quintic", 15.0 / 8.0)] {
+        let s = parse(&with_reference(&format!("type = \"{name}\"\n{vs}")));
+        let want = (0..6).map(|i| c_v * DELTA[i].abs() / v[i]).fold(0.0, f64::max);
+        near(name, s.reference.trajectory.duration(), want);
+    }
+    // and acceleration limits: peak |q̈| of a cubic 6|Δ|/T², of a quintic 10|Δ|/(√3 T²), so
+    // T = max_i max(c_v |Δ_i| / v_i, √(c_a |Δ_i| / a_i))
+    let a = [4.0, 4.0, 4.0, 8.0, 8.0, 8.0];
+    let accel = "max_acceleration = [4, 4, 4, 8, 8, 8]";
+    for (name, c_v, c_a) in [("cubic", 1.5, 6.0), ("quintic", 15.0 / 8.0, 10.0 / 3f64.sqrt())] {
+        let s = parse(&with_reference(&format!("type = \"{name}\"\n{vs}\n{accel}")));
+        let want =
+            (0..6).map(|i| (c_v * DELTA[i].abs() / v[i]).max((c_a * DELTA[i].abs() / a[i]).sqrt())).fold(0.0, f64::max);
+        near(name, s.reference.trajectory.duration(), want);
+        let m = ptp(&s);
+        for i in 0..6 {
+            assert!(m.peak_velocity(i) <= v[i] * (1.0 + 1e-12), "{name} joint {i}");
+            assert!(m.peak_acceleration(i) <= a[i] * (1.0 + 1e-12), "{name} joint {i}");
+        }
+    }
+    // one number for every joint: quintic, T = max(15|Δ|/(8v), √(10|Δ|/(√3 a))) with |Δ| = 0.05
+    let s = parse(&with_reference("type = \"quintic\"\nmax_velocity = 0.5\nmax_acceleration = 2.0"));
+    near("quintic", s.reference.trajectory.duration(), (15.0 * 0.05 / 4.0f64).max((0.5 / (3f64.sqrt() * 2.0)).sqrt()));
+}
+
+#[test]
+fn lspb_moves_take_the_blend_given_or_a_third_or_the_limits() {
+    let s = parse(&with_reference("type = \"lspb\"\nduration = 0.9"));
+    assert_eq!(s.reference.kind, ReferenceKind::Lspb);
+    let m = ptp(&s);
+    assert_eq!((m.profile(), m.duration()), (Profile::Lspb, 0.9));
+    near("default blend", m.blend(), 0.3);
+    assert_eq!(DEFAULTS.blend_fraction, 1.0 / 3.0);
+    // the alias, a blend given (t_b = T/2: the triangle)
+    let s = parse(&with_reference("type = \"trapezoidal\"\nduration = 0.9\nblend = 0.45"));
+    assert_eq!((s.reference.kind, ptp(&s).blend()), (ReferenceKind::Lspb, 0.45));
+    // limits (ptp.rs): D_v = max |Δ|/v, D_a = max |Δ|/a; t_b = D_a/D_v, T = D_v + t_b when
+    // √D_a < D_v, else the triangle t_b = √D_a, T = 2√D_a. |Δ|max = 0.05:
+    // v = 0.1, a = 1: D_v = 0.5, D_a = 0.05 → t_b = 0.1, T = 0.6
+    let s = parse(&with_reference("type = \"lspb\"\nmax_velocity = 0.1\nmax_acceleration = 1.0"));
+    near("trapezoid T", ptp(&s).duration(), 0.6);
+    near("trapezoid t_b", ptp(&s).blend(), 0.1);
+    // v = 1, a = 1: D_v = 0.05 < √0.05 → triangle, T = 2√0.05
+    let s = parse(&with_reference("type = \"lspb\"\nmax_velocity = 1\nmax_acceleration = 1"));
+    near("triangle T", ptp(&s).duration(), 2.0 * 0.05f64.sqrt());
+    near("triangle t_b", ptp(&s).blend(), 0.05f64.sqrt());
+    // per joint: joint 4 (Δ = 0.05, v = 0.05) is the slowest: D_v = 1, D_a = 0.05/2 → T = 1.025
+    let s = parse(&with_reference(
+        "type = \"lspb\"\nmax_velocity = [1, 1, 1, 0.05, 1, 1]\nmax_acceleration = [2, 2, 2, 2, 2, 2]",
+    ));
+    near("per joint T", ptp(&s).duration(), 1.0 + 0.025);
+}
+
+#[test]
+fn a_cartesian_target_works_for_every_point_to_point_type() {
+    let cart = "NO_TARGET\n[reference.cartesian]\nposition = [0.5963, -0.1301, 0.6775]";
+    let step = parse(&with_reference(cart));
+    for keys in
+        ["type = \"cubic\"\nduration = 1", "type = \"quintic\"\nmax_velocity = 0.5", "type = \"lspb\"\nduration = 1"]
+    {
+        let text = with_reference(&format!("NO_TARGET\n{keys}\n{}", &cart["NO_TARGET\n".len()..])).replace(
+            "[simulation]",
+            "[initial]\nq = [0.0, 0.7853981633974483, -3.141592653589793, 0.0, 0.7853981633974483, 0.0]\n[simulation]",
+        );
+        let s = parse(&text);
+        assert!(s.reference.ik.is_some(), "{keys}");
+        assert_eq!(s.reference.trajectory.end(), &s.reference.target[..], "{keys}");
+        assert_eq!(s.reference.trajectory.start(), &s.initial_q[..], "{keys}");
+    }
+    assert!(step.reference.ik.is_some());
+}
+
+/// A via path for the Puma from zeros: three points, segment times from max_velocity.
+const VIA: &str = r#"model = "builtin:puma560"
+[simulation]
+duration = 1.5
+[reference]
+type = "via"
+points = [[0.03, 0.02, -0.04, 0.05, 0.0, -0.05], [0.06, -0.01, 0.0, 0.0, 0.02, 0.0], [0.0, 0.04, 0.02, 0.0, 0.0, 0.01]]
+max_velocity = [0.2, 0.2, 0.2, 0.4, 0.4, 0.4]
+[controller.tune]
+omega = 40.0
+samples = 100
+"#;
+
+const VIA_POINTS: [[f64; 6]; 3] =
+    [[0.03, 0.02, -0.04, 0.05, 0.0, -0.05], [0.06, -0.01, 0.0, 0.0, 0.02, 0.0], [0.0, 0.04, 0.02, 0.0, 0.0, 0.01]];
+
+fn via_text(old: &str, new: &str) -> String {
+    assert!(VIA.contains(old), "{old}");
+    VIA.replacen(old, new, 1)
+}
+
+#[test]
+fn a_via_path_is_timed_by_the_slowest_joint_or_the_segment_times() {
+    let s = parse(VIA);
+    assert_eq!((s.reference.kind, s.reference.kind.name()), (ReferenceKind::Via, "via"));
+    assert_eq!(s.reference.target, VIA_POINTS[2].to_vec());
+    assert_eq!(s.reference.ik, None);
+    let p = via_path(&s);
+    assert_eq!(p.acceleration_time(), 0.2);
+    assert_eq!(DEFAULTS.acceleration_time, 0.2);
+    assert_eq!(p.points().len(), 3);
+    // T_j = max(max_i |P_j,i − P_j−1,i| / v_i, t_a) (via.rs), duration Σ T_j + t_a
+    let v = [0.2, 0.2, 0.2, 0.4, 0.4, 0.4];
+    let mut prev = [0.0; 6];
+    let mut total = 0.2;
+    for (j, point) in VIA_POINTS.iter().enumerate() {
+        let t = (0..6).map(|i| (point[i] - prev[i]).abs() / v[i]).fold(0.2, f64::max);
+        near(&format!("segment {j}"), p.segment_times()[j], t);
+        total += t;
+        prev = *point;
+    }
+    near("duration", s.reference.trajectory.duration(), total);
+    assert_eq!(s.reference.trajectory.end(), &VIA_POINTS[2][..]);
+    // the tuning step: the via point farthest from the start, with its sign
+    let want = [0.06, 0.04, -0.04, 0.05, 0.02, -0.05];
+    for (k, w) in want.iter().enumerate() {
+        assert_eq!(s.reference.step(k), *w, "joint {k}");
+        assert_eq!(s.controller.designs[k].as_ref().unwrap().step, *w, "joint {k}");
+    }
+    // segment times given, and another acceleration time
+    let s = parse(&via_text(
+        "max_velocity = [0.2, 0.2, 0.2, 0.4, 0.4, 0.4]",
+        "segment_times = [0.5, 0.4, 0.3]\nacceleration_time = 0.1",
+    ));
+    let p = via_path(&s);
+    assert_eq!((p.segment_times(), p.acceleration_time()), (&[0.5, 0.4, 0.3][..], 0.1));
+    near("duration", s.reference.trajectory.duration(), 1.3);
+    // one via point, written as one number for every joint
+    let s = parse(&via_text(VIA.lines().nth(5).unwrap(), "points = [0.02]"));
+    assert_eq!(via_path(&s).points(), &[vec![0.02; 6]]);
+}
+
+#[test]
+fn keys_of_another_reference_type_are_errors_naming_the_key_and_its_types() {
+    // MINIMAL's reference: line 4 [reference], keys from line 5
+    let step = "found type \"step\"";
+    for (key, value, types) in [
+        ("duration", "1.0", "\"cubic\", \"quintic\" or \"lspb\" only"),
+        ("max_velocity", "1.0", "\"cubic\", \"quintic\", \"lspb\" or \"via\" only"),
+        ("max_acceleration", "[1, 2, 3, 4, 5, 6]", "\"cubic\", \"quintic\" or \"lspb\" only"),
+        ("blend", "0.1", "\"lspb\" only"),
+        ("points", "[[0, 0, 0, 0, 0, 0]]", "\"via\" only"),
+        ("segment_times", "[1.0]", "\"via\" only"),
+        ("acceleration_time", "0.1", "\"via\" only"),
+    ] {
+        let text = with_reference(&format!("{key} = {value}"));
+        bad(&text, &format!("reference.{key}"), 5, &[types, step]);
+    }
+    // two of them: the first written is named
+    bad(&with_reference("blend = 0.1\nmax_velocity = 1"), "reference.blend", 5, &["\"lspb\" only"]);
+    let q = "type = \"quintic\"\nduration = 1";
+    bad(&with_reference(&format!("{q}\nat = 0.5")), "reference.at", 7, &["\"step\" only", "found type \"quintic\""]);
+    bad(&with_reference(&format!("{q}\nblend = 0.2")), "reference.blend", 7, &["\"lspb\" only", "\"quintic\""]);
+    bad(&with_reference("type = \"cubic\"\nduration = 1\npoints = [0.1]"), "reference.points", 7, &["\"via\" only"]);
+    bad(
+        &with_reference("type = \"lspb\"\nduration = 1\nsegment_times = [1]"),
+        "reference.segment_times",
+        7,
+        &["\"via\" only", "\"lspb\""],
+    );
+    bad(
+        &with_reference("type = \"lspb\"\nduration = 1\nacceleration_time = 0.2"),
+        "reference.acceleration_time",
+        7,
+        &["\"via\" only"],
+    );
+    // a via path (line 5 type, 6 points, 7 max_velocity): the point-to-point keys
+    let via = "found type \"via\"";
+    for (key, value, types) in [
+        ("at", "0.5", "\"step\" only"),
+        ("duration", "1", "\"cubic\", \"quintic\" or \"lspb\" only"),
+        ("max_acceleration", "2", "\"cubic\", \"quintic\" or \"lspb\" only"),
+        ("blend", "0.1", "\"lspb\" only"),
+    ] {
+        let text = via_text("[controller.tune]", &format!("{key} = {value}\n[controller.tune]"));
+        bad(&text, &format!("reference.{key}"), 8, &[types, via]);
+    }
+    let text = via_text("[controller.tune]", "target = 0.1\n[controller.tune]");
+    bad(&text, "reference.target", 8, &["does not apply to type = \"via\"", "last of points"]);
+    let text = via_text("[controller.tune]", "[reference.cartesian]\nposition = [0.5, 0, 0.5]\n[controller.tune]");
+    bad(&text, "reference.cartesian", 8, &["does not apply to type = \"via\"", "joint angles"]);
+}
+
+#[test]
+fn bad_reference_timings_are_named_with_their_line() {
+    bad(
+        &with_reference("type = \"ramp\""),
+        "reference.type",
+        5,
+        &["\"lspb\"", "\"trapezoidal\"", "\"via\"", "\"ramp\""],
+    );
+    // neither or both of duration and max_velocity (line 4 is [reference])
+    bad(&with_reference("type = \"cubic\""), "reference.duration", 4, &["found neither", "max_velocity"]);
+    bad(
+        &with_reference("type = \"quintic\"\nduration = 1\nmax_velocity = 1"),
+        "reference.duration",
+        6,
+        &["found both", "max_velocity at line 7"],
+    );
+    bad(
+        &with_reference("type = \"quintic\"\nduration = 1\nmax_acceleration = 1"),
+        "reference.max_acceleration",
+        7,
+        &["with max_velocity only"],
+    );
+    bad(&with_reference("type = \"lspb\"\nduration = -1"), "reference.duration", 6, &["> 0"]);
+    bad(
+        &with_reference("type = \"lspb\"\nmax_velocity = 1"),
+        "reference.max_acceleration",
+        6,
+        &["\"lspb\"", "needs both limits"],
+    );
+    bad(
+        &with_reference("type = \"lspb\"\nmax_velocity = 1\nmax_acceleration = 1\nblend = 0.1"),
+        "reference.blend",
+        8,
+        &["with duration only"],
+    );
+    for blend in ["0.6", "0", "-0.1", "nan"] {
+        bad(
+            &with_reference(&format!("type = \"lspb\"\nduration = 1\nblend = {blend}")),
+            "reference.blend",
+            7,
+            &["0 < blend ≤ duration/2 = 0.5 s"],
+        );
+    }
+    bad(&with_reference("type = \"cubic\"\nmax_velocity = 0"), "reference.max_velocity", 6, &["> 0", "joint 1"]);
+    bad(
+        &with_reference("type = \"cubic\"\nmax_velocity = [1, 1, 1, -1, 1, 1]"),
+        "reference.max_velocity",
+        6,
+        &["> 0", "found -1 for joint 4"],
+    );
+    bad(
+        &with_reference("type = \"cubic\"\nmax_velocity = [1, 2]"),
+        "reference.max_velocity",
+        6,
+        &["expected 6", "list of 2"],
+    );
+    bad(
+        &with_reference("type = \"quintic\"\nmax_velocity = 1\nmax_acceleration = [1, 1, 1, 1, 1, inf]"),
+        "reference.max_acceleration",
+        7,
+        &["finite", "joint 6"],
+    );
+    // a trajectory constructor's error lands on the key it names: a speed limit so small the
+    // move would take forever
+    bad(&with_reference("type = \"quintic\"\nmax_velocity = 1e-310"), "reference.max_velocity", 6, &["max_velocity"]);
+    bad(
+        &via_text("max_velocity = [0.2, 0.2, 0.2, 0.4, 0.4, 0.4]", "max_velocity = 1e-310"),
+        "reference.max_velocity",
+        7,
+        &["segment"],
+    );
+}
+
+#[test]
+fn bad_via_points_and_segment_times_are_named_with_their_line() {
+    let mv = "max_velocity = [0.2, 0.2, 0.2, 0.4, 0.4, 0.4]";
+    let points_line = VIA.lines().nth(5).unwrap();
+    // no points, none in the list
+    bad(&via_text(&format!("{points_line}\n"), ""), "reference.points", 4, &["expected points"]);
+    bad(&via_text(points_line, "points = []"), "reference.points", 6, &["at least one via point"]);
+    // each point on its own line: the error names the point and its line
+    let multi = "points = [\n  [0.03, 0.02, -0.04, 0.05, 0.0, -0.05],\n  [0.1, 0.2],\n]";
+    bad(&via_text(points_line, multi), "reference.points[1]", 8, &["expected 6", "list of 2"]);
+    let multi = "points = [\n  [0.03, 0.02, -0.04, 0.05, 0.0, -0.05],\n  [0, -1.5, 0, 0, 0, 0],\n]";
+    bad(&via_text(points_line, multi), "reference.points[1]", 8, &["joint 2 'joint2'", "-1.5 rad"]);
+    let multi = "points = [\n  [0.03, 0.02, -0.04, 0.05, 0.0, nan],\n]";
+    bad(&via_text(points_line, multi), "reference.points[0]", 7, &["finite", "joint 6"]);
+    // timing: neither, both, wrong counts and values
+    bad(&via_text(&format!("{mv}\n"), ""), "reference.max_velocity", 4, &["found neither", "segment_times"]);
+    bad(
+        &via_text(mv, &format!("{mv}\nsegment_times = [1, 1, 1]")),
+        "reference.max_velocity",
+        7,
+        &["found both", "segment_times at line 8"],
+    );
+    bad(&via_text(mv, "segment_times = [1.0]"), "reference.segment_times", 7, &["expected 3 values", "list of 1"]);
+    bad(
+        &via_text(mv, "segment_times = [1.0, 0.1, 1.0]"),
+        "reference.segment_times",
+        7,
+        &["≥ acceleration_time = 0.2 s", "segment 2"],
+    );
+    bad(
+        &via_text(mv, "segment_times = [1.0, 0.3, 1.0]\nacceleration_time = 0.4"),
+        "reference.segment_times",
+        7,
+        &["≥ acceleration_time = 0.4 s", "found 0.3 s"],
+    );
+    bad(&via_text(mv, "max_velocity = [0.2, 0.2]"), "reference.max_velocity", 7, &["expected 6", "list of 2"]);
+    bad(&via_text(mv, &format!("{mv}\nacceleration_time = 0")), "reference.acceleration_time", 8, &["> 0"]);
+    bad(&via_text(points_line, "points = [[\"a\"]]"), "reference.points", 6, &["number"]);
+}
+
+#[test]
+fn reference_limits_can_be_overridden_and_via_lists_cannot() {
+    let t = with_override(VIA, "reference.max_velocity", 0.1).unwrap();
+    let s = parse(&t);
+    assert_eq!(
+        via_path(&s).segment_times().iter().sum::<f64>(),
+        (0.05f64 / 0.1).max(0.2) + (0.05f64 / 0.1).max(0.2) + (0.06f64 / 0.1).max(0.2)
+    );
+    let t = with_override(VIA, "reference.acceleration_time", 0.15).unwrap();
+    assert_eq!(via_path(&parse(&t)).acceleration_time(), 0.15);
+    let lspb = with_reference("type = \"lspb\"\nduration = 1");
+    let t = with_override(&lspb, "reference.blend", 0.2).unwrap();
+    assert_eq!(ptp(&parse(&t)).blend(), 0.2);
+    let limits = with_reference("type = \"lspb\"\nmax_velocity = 1\nmax_acceleration = [1, 1, 1, 1, 1, 1]");
+    let t = with_override(&limits, "reference.max_acceleration", 2.0).unwrap();
+    near("triangle T", ptp(&parse(&t)).duration(), 2.0 * (0.05f64 / 2.0).sqrt());
+    for key in ["reference.points", "reference.segment_times"] {
+        let e = with_override(VIA, key, 1.0).unwrap_err();
+        assert!(e.message.contains("not a numeric key") && e.message.contains("via point"), "{key}: {e}");
     }
 }

@@ -315,3 +315,61 @@ fn adaptive_integration_gets_through_coulomb_friction() {
         assert!((qa - qb).abs() < 1e-4, "joint {k}: rk4 {qa}, dopri {qb}");
     }
 }
+
+/// Runs `reference` (a `[reference]` table) on the one-joint arm (no gravity, no Coulomb
+/// friction) with a PD tuned at ω = 30 rad/s, ζ = 1, derivative on the measurement, and checks
+/// the recorded reference is the scenario's trajectory at the recorded times, the arm ends at
+/// the target, and its lag stays below 2 v_peak/ω, `v_peak` the motion's peak speed. The
+/// bound: the loop's error is E = s(s + 2ω)/(s + ω)² R = (s + 2ω)/(s + ω)² · (velocity), whose
+/// impulse response e^{−ωt}(1 + ωt) is positive, so its L1 norm is its DC gain 2/ω and
+/// |e(t)| ≤ 2/ω · max |q̇_ref| for any reference (a long ramp comes close to it), plus the
+/// sampled controller's delay. Returns the largest tracking error [rad].
+fn tracks(tag: &str, reference: &str, duration: f64, v_peak: f64) -> f64 {
+    let (omega, zeta) = (30.0, 1.0);
+    let s = one_joint_scenario(
+        tag,
+        0.0,
+        &format!(
+            "[simulation]\nduration = {duration}\ndt = 1e-4\n[controller]\ntype = \"pd\"\n[controller.tune]\n\
+             omega = {omega}\nzeta = {zeta}\nsamples = 50\n{reference}"
+        ),
+    );
+    let traj = &s.reference.trajectory;
+    assert!(traj.duration() < duration - 0.3, "{tag}: the run should outlast the motion");
+    let out = Simulator::new(&s).run();
+    assert!(out.failure.is_none(), "{tag}: {:?}", out.failure);
+    let tr = &out.trace;
+    let (mut q, mut qd, mut qdd) = ([0.0], [0.0], [0.0]);
+    let (mut worst, mut fastest) = (0.0f64, 0.0f64);
+    for (i, &t) in tr.time.iter().enumerate() {
+        traj.sample(t, &mut q, &mut qd, &mut qdd);
+        assert_eq!(tr.reference[0][i], q[0], "{tag}: reference at t = {t}");
+        worst = worst.max((tr.q[0][i] - q[0]).abs());
+        fastest = fastest.max(qd[0].abs());
+    }
+    assert!(fastest <= v_peak * (1.0 + 1e-12), "{tag}: the reference reaches {fastest} rad/s");
+    // plus one control period of the zero-order hold at the peak speed
+    let period = s.simulation.control_period.unwrap();
+    let bound = 2.0 * v_peak / omega + v_peak * period;
+    assert!(worst < bound, "{tag}: largest tracking error {worst} rad, bound {bound} rad");
+    let end = tr.q[0].last().unwrap();
+    assert!((end - s.reference.target[0]).abs() < 1e-3, "{tag}: ends at {end}, target {:?}", s.reference.target);
+    // the summary measures the response to the final target from t = 0
+    let row = &summarize(&s, &out)[0];
+    assert!(row.ess_simulated.abs() < 1e-3, "{tag}: {row:?}");
+    worst
+}
+
+#[test]
+fn lspb_and_via_references_are_recorded_as_sampled_and_tracked() {
+    // a 0.5 rad trapezoid in 0.6 s with 0.2 s blends: cruise Δ/(T − t_b) = 1.25 rad/s
+    let lspb = tracks("lspb", "[reference]\ntype = \"lspb\"\nduration = 0.6\nblend = 0.2\ntarget = 0.5", 1.0, 1.25);
+    // out and back through three points at 1.5 rad/s (segments of 0.2, 0.33 and 0.4 s)
+    let via = tracks(
+        "via",
+        "[reference]\ntype = \"via\"\npoints = [[0.3], [-0.2], [0.4]]\nmax_velocity = 1.5\nacceleration_time = 0.2",
+        1.6,
+        1.5,
+    );
+    assert!(lspb > 0.0 && via > 0.0, "the reference moves ahead of the arm");
+}

@@ -49,12 +49,24 @@
 //! seed = 1                         # ≥ 0 seed of the workspace sampler
 //!
 //! [reference]
-//! type = "step"                    # "step" | "quintic"
-//! target = [0.05, 0.8, -3.1, 0.0, 0.8, 0.0]  # [rad or m] per joint (number or list), within the joint limits
-//! at = 0.0                         # [s] ≥ 0: when the step happens (type = "step" only)
-//! duration = 1.0                   # [s] > 0: the move time (type = "quintic" only, required there)
+//! type = "step"                    # "step" | "cubic" | "quintic" | "lspb" (alias "trapezoidal") | "via"
+//! target = [0.05, 0.8, -3.1, 0.0, 0.8, 0.0]  # [rad or m] per joint (number or list), within the joint limits;
+//!                                  # not for "via" (the last of points is its target)
+//! at = 0.0                         # [s] ≥ 0: when the step happens ("step" only)
+//! duration = 1.0                   # [s] > 0: the move time ("cubic", "quintic", "lspb"), OR max_velocity
+//! max_velocity = 1.0               # [rad/s or m/s] > 0, number or per joint: "cubic", "quintic", "lspb": the
+//!                                  # shortest move within the limits; "via": each segment's time from its
+//!                                  # slowest joint. Exactly one of duration / max_velocity (via: / segment_times)
+//! max_acceleration = 4.0           # [rad/s² or m/s²] > 0, number or per joint, with max_velocity only:
+//!                                  # required for "lspb", optional for "cubic" and "quintic"
+//! blend = 0.3                      # [s] "lspb" with duration only: the blend time, 0 < blend ≤ duration/2
+//! points = [[0.3, 0.9, -3.0, 0.0, 0.8, 0.0], [0.5, 1.0, -2.8, 0.0, 0.8, 0.0]]
+//!                                  # "via" only, required: the via points after initial.q, one value per joint
+//!                                  # each (number or list), within the joint limits
+//! segment_times = [1.0, 0.8]       # [s] "via" only, one per point, each ≥ acceleration_time: instead of max_velocity
+//! acceleration_time = 0.2          # [s] > 0, "via" only: the blend time around each via point
 //!
-//! [reference.cartesian]            # INSTEAD of target: a tool pose in the base frame, solved by IK from initial.q
+//! [reference.cartesian]            # INSTEAD of target (not for "via"): a tool pose in the base frame, solved by IK from initial.q
 //! position = [0.4, 0.1, 0.3]       # [m], required here
 //! rpy = [0.0, 3.14159, 0.0]        # optional [rad], URDF convention R = Rz(yaw) Ry(pitch) Rx(roll); none: position only
 //! frame = "link6"                  # the frame that should reach it
@@ -108,9 +120,15 @@
 //! | `controller.tune.samples` | 1000 |
 //! | `controller.tune.seed` | 1 |
 //! | `reference.type` | `"step"` |
-//! | `reference.target` | required (or `[reference.cartesian]`) |
+//! | `reference.target` | required (or `[reference.cartesian]`), except for `"via"` |
 //! | `reference.at` | 0 s |
-//! | `reference.duration` | required for `"quintic"` |
+//! | `reference.duration` | none: `"cubic"`, `"quintic"` and `"lspb"` need it or `max_velocity` |
+//! | `reference.max_velocity` | none: `"via"` needs it or `segment_times` |
+//! | `reference.max_acceleration` | none: velocity limits only (`"cubic"`, `"quintic"`); `"lspb"` needs it with `max_velocity` |
+//! | `reference.blend` | duration/3 (`"lspb"` with `duration`) |
+//! | `reference.points` | required for `"via"` |
+//! | `reference.segment_times` | none (`max_velocity` instead) |
+//! | `reference.acceleration_time` | 0.2 s |
 //! | `reference.cartesian.rpy` | none: a position-only target |
 //! | `reference.cartesian.frame` | the model's default tool frame ([`Model::default_tool_frame`]) |
 //! | `disturbance.torque` | 0 |
@@ -138,14 +156,23 @@
 //!   ([`joint::inertia_stats`], with the payload), the plant
 //!   [`Plant::from_joint`]`(`[`JointPlant::new`]`(model, k, actuator, d_kk))`, and
 //!   [`design`] with ζ, ω, `ki_margin`, the derivative placement of `controller.derivative`
-//!   and the design's `step` = the joint's reference step (target − initial q; 1 rad when
-//!   the joint does not move). `"pid"` takes the design's PID gains, `"pd"` its PD gains,
-//!   `"p"` its K_p alone.
+//!   and the design's `step` = the joint's reference step ([`ReferenceSettings::step`]:
+//!   target − initial q; for `"via"`, P_jk − initial q_k of the via point farthest from the
+//!   initial q, so the design sees the largest excursion; 1 rad when the joint does not
+//!   move). `"pid"` takes the design's PID gains, `"pd"` its PD gains, `"p"` its K_p alone.
 //! - **Gains given.** `kp` is required (finite, > 0); `kd` for `"pd"` and `"pid"` (finite);
 //!   `ki` for `"pid"` (finite, ≥ 0). A gain the type does not use is an error.
-//! - **References.** `"step"`: the reference jumps from `initial.q` to the target at `at`;
-//!   `"quintic"`: [`crate::trajectory::Quintic`] from `initial.q` to the target over
-//!   `duration`, starting at t = 0.
+//! - **References.** [`ReferenceSettings::trajectory`] is the motion, a
+//!   [`crate::trajectory::Trajectory`] from `initial.q`. `"step"`: a [`Sequence`] whose one
+//!   [`Profile::Step`] piece jumps to the target at `at`. `"cubic"`, `"quintic"`, `"lspb"`: a
+//!   rest-to-rest [`PointToPoint`] move to the target starting at t = 0, of the given
+//!   `duration` ([`PointToPoint::new`]; LSPB with [`PointToPoint::lspb`] and the blend), or
+//!   the shortest one within `max_velocity` (and `max_acceleration`)
+//!   ([`PointToPoint::with_limits`]). `"via"`: a [`ViaPath`] through `points` with blends of
+//!   `acceleration_time`, its segments timed by `max_velocity` ([`ViaTiming::MaxVelocity`])
+//!   or `segment_times`, ending at rest at the last point (the target). A key that does not
+//!   apply to the type is an error naming the key and the types it applies to; an error of
+//!   the trajectory's constructor is reported on the key it names, at its line.
 //!
 //! ```
 //! use servolab::scenario::{parse_scenario, ControllerKind, ReferenceKind};
@@ -179,13 +206,14 @@ use self::raw::{NumOrStr, PerJoint, RawScenario};
 use crate::actuator::{Actuator, DcMotor, TorqueSource};
 use crate::control::tuning::{design, Derivative, Design, DesignOptions, Gains, Plant};
 use crate::error::{Error, InputError};
-use crate::ik::{solve_ik, IkOptions, IkTarget};
+use crate::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
 use crate::joint::{self, JointPlant};
 use crate::model::drives::{load_drives, DrivesFile};
 use crate::model::payload::add_payload;
 use crate::model::toml_span::{cut_to_unknown_key, toml_error, Source};
 use crate::model::{self, JointKind, LoadOptions, Model};
 use crate::spatial::{rot_rpy, Mat3, Vec3};
+use crate::trajectory::{PointToPoint, Profile, Sequence, Trajectory, TrajectoryError, ViaPath, ViaTiming};
 use crate::Data;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
@@ -325,7 +353,8 @@ pub struct ControllerSettings {
     pub designs: Vec<Option<Design>>,
 }
 
-/// The shape of the reference.
+/// The type of the reference (`reference.type`); the motion itself is
+/// [`ReferenceSettings::trajectory`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ReferenceKind {
     /// q_d jumps from `start` to `target` at `at` [s].
@@ -333,24 +362,69 @@ pub enum ReferenceKind {
         /// Time of the step [s] (≥ 0).
         at: f64,
     },
-    /// Rest-to-rest quintic from `start` to `target` over [0, duration].
-    Quintic {
-        /// Move time [s] (> 0).
-        duration: f64,
-    },
+    /// Rest-to-rest cubic from `start` to `target`, starting at t = 0.
+    Cubic,
+    /// Rest-to-rest quintic from `start` to `target`, starting at t = 0.
+    Quintic,
+    /// Trapezoidal velocity (linear segment with parabolic blends) from `start` to `target`,
+    /// starting at t = 0.
+    Lspb,
+    /// A blended path from `start` through via points, the last of which is `target`,
+    /// starting at t = 0.
+    Via,
+    /// A taught program played back ([`crate::program`]): its schedule's trajectory from the
+    /// first point to the last. Not a `reference.type` of the scenario file.
+    Program,
+}
+
+impl ReferenceKind {
+    /// `"step"`, `"cubic"`, `"quintic"`, `"lspb"`, `"via"` or `"program"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Step { .. } => "step",
+            Self::Cubic => "cubic",
+            Self::Quintic => "quintic",
+            Self::Lspb => "lspb",
+            Self::Via => "via",
+            Self::Program => "program",
+        }
+    }
 }
 
 /// The joint-space reference.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReferenceSettings {
-    /// Step or quintic.
+    /// Step, cubic, quintic, LSPB, via path (or a played-back program).
     pub kind: ReferenceKind,
-    /// Where it starts (= the initial q) [rad or m].
+    /// Where it starts (= the initial q) [rad or m], len `model.nv()`.
     pub start: Vec<f64>,
-    /// Where it ends [rad or m], within the joint limits.
+    /// Where it ends [rad or m], within the joint limits, len `model.nv()`.
     pub target: Vec<f64>,
+    /// The motion q_d(t), q̇_d(t), q̈_d(t) from `start` to `target`, which the simulator samples:
+    /// for a step at `at`, a [`Sequence`] whose one [`Profile::Step`] piece starts at `at`.
+    pub trajectory: Trajectory,
     /// The IK solve, when the target was Cartesian.
     pub ik: Option<IkReport>,
+}
+
+impl ReferenceSettings {
+    /// Joint k's reference step [rad or m], the `step` of its tuned design: target − start; for
+    /// a via path, P_jk − start_k of the via point farthest from the start (the largest
+    /// magnitude, with its sign). 0 when the joint does not move.
+    pub fn step(&self, k: usize) -> f64 {
+        let s = self.start[k];
+        match &self.trajectory {
+            Trajectory::Via(v) => {
+                v.points().iter().map(|p| p[k] - s).fold(0.0, |a, d| if d.abs() > a.abs() { d } else { a })
+            }
+            _ => self.target[k] - s,
+        }
+    }
+
+    /// When the motion starts [s]: `at` for a step, 0 for the others.
+    pub fn motion_start(&self) -> f64 {
+        kind_at(self.kind)
+    }
 }
 
 /// How a Cartesian target was solved.
@@ -453,6 +527,10 @@ pub struct Defaults {
     pub seed: u64,
     /// `reference.type` and `reference.at`.
     pub reference: ReferenceKind,
+    /// `reference.blend` as a fraction of `reference.duration` (LSPB).
+    pub blend_fraction: f64,
+    /// `reference.acceleration_time` [s] (via paths).
+    pub acceleration_time: f64,
     /// `disturbance.torque` and `disturbance.sine_amplitude` (every joint).
     pub disturbance: f64,
     /// `disturbance.start` [s].
@@ -479,6 +557,8 @@ pub const DEFAULTS: Defaults = Defaults {
     samples: 1000,
     seed: 1,
     reference: ReferenceKind::Step { at: 0.0 },
+    blend_fraction: 1.0 / 3.0,
+    acceleration_time: 0.2,
     disturbance: 0.0,
     disturbance_start: 0.0,
     payload_com: [0.0; 3],
@@ -985,6 +1065,49 @@ fn actuators(
     Ok(out)
 }
 
+/// The `[reference]` keys that apply to some types only: the key, the types it applies to
+/// (as written in the error) and what it is for.
+const TYPE_KEYS: &[(&str, &[ReferenceKind], &str)] = &[
+    ("at", &[ReferenceKind::Step { at: 0.0 }], "the time of the step; the other types start moving at t = 0"),
+    (
+        "duration",
+        &[ReferenceKind::Cubic, ReferenceKind::Quintic, ReferenceKind::Lspb],
+        "the move time; a step's time is `at`, a via path is timed by max_velocity or segment_times",
+    ),
+    (
+        "max_velocity",
+        &[ReferenceKind::Cubic, ReferenceKind::Quintic, ReferenceKind::Lspb, ReferenceKind::Via],
+        "the joint speed limits that set the move time; a step is a jump",
+    ),
+    (
+        "max_acceleration",
+        &[ReferenceKind::Cubic, ReferenceKind::Quintic, ReferenceKind::Lspb],
+        "with max_velocity, the acceleration limits of the shortest move; a via path's blends take \
+         acceleration_time",
+    ),
+    ("blend", &[ReferenceKind::Lspb], "the blend time of a trapezoidal move of a given duration"),
+    ("points", &[ReferenceKind::Via], "the via points of a path; the other types go straight to target"),
+    ("segment_times", &[ReferenceKind::Via], "the time of each segment of a via path"),
+    ("acceleration_time", &[ReferenceKind::Via], "the blend time around each via point"),
+];
+
+/// `"a"`, `"a" or "b"`, `"a", "b" or "c"`.
+fn type_list(kinds: &[ReferenceKind]) -> String {
+    let names: Vec<String> = kinds.iter().map(|k| format!("\"{}\"", k.name())).collect();
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => names.concat(),
+    }
+}
+
+/// How a point-to-point move is timed.
+enum MoveTiming {
+    /// The duration T [s] and, for LSPB, the blend time [s].
+    Duration(f64, Option<f64>),
+    /// Per-joint limits: velocity, and acceleration when given.
+    Limits(Vec<f64>, Option<Vec<f64>>),
+}
+
 fn reference(
     cx: &Ctx,
     model: &Model,
@@ -1001,38 +1124,72 @@ fn reference(
         .at_line(1));
     };
     let kind = match &r.kind {
-        Some(v) => choice(cx, "reference.type", v, &[("step", 0), ("quintic", 1)])?,
-        None => 0,
+        Some(v) => choice(
+            cx,
+            "reference.type",
+            v,
+            &[
+                ("step", ReferenceKind::Step { at: 0.0 }),
+                ("cubic", ReferenceKind::Cubic),
+                ("quintic", ReferenceKind::Quintic),
+                ("lspb", ReferenceKind::Lspb),
+                ("trapezoidal", ReferenceKind::Lspb),
+                ("via", ReferenceKind::Via),
+            ],
+        )?,
+        None => DEFAULTS.reference,
     };
-    let kind = if kind == 0 {
-        if let Some(d) = &r.duration {
-            return Err(cx.at(
-                "reference.duration",
-                "duration applies to type = \"quintic\" only (a step takes no time; its time is `at`)",
-                d,
-            ));
-        }
-        let at = match &r.at {
-            Some(v) => non_negative(cx, "reference.at", " [s]", v)?,
-            None => match DEFAULTS.reference {
-                ReferenceKind::Step { at } => at,
-                ReferenceKind::Quintic { .. } => 0.0,
+    let type_of = |k: ReferenceKind| std::mem::discriminant(&k);
+
+    // keys of another type: the first one written is the error (spans in TYPE_KEYS's order)
+    let spans = [
+        r.at.as_ref().map(Spanned::span),
+        r.duration.as_ref().map(Spanned::span),
+        r.max_velocity.as_ref().map(Spanned::span),
+        r.max_acceleration.as_ref().map(Spanned::span),
+        r.blend.as_ref().map(Spanned::span),
+        r.points.as_ref().map(Spanned::span),
+        r.segment_times.as_ref().map(Spanned::span),
+        r.acceleration_time.as_ref().map(Spanned::span),
+    ];
+    let misplaced = TYPE_KEYS
+        .iter()
+        .zip(spans)
+        .filter_map(|(entry, span)| span.map(|span| (entry, span)))
+        .filter(|((_, kinds, _), _)| !kinds.iter().any(|k| type_of(*k) == type_of(kind)))
+        .min_by_key(|(_, span)| span.start);
+    if let Some(((key, kinds, what), span)) = misplaced {
+        return Err(cx.src.err_at(
+            &format!("reference.{key}"),
+            format!("{key} applies to type = {} only ({what}), found type \"{}\"", type_list(kinds), kind.name()),
+            span,
+        ));
+    }
+
+    let profile = match kind {
+        ReferenceKind::Step { .. } => Profile::Step,
+        ReferenceKind::Cubic => Profile::Cubic,
+        ReferenceKind::Quintic => Profile::Quintic,
+        ReferenceKind::Lspb => Profile::Lspb,
+        // (no file names a program)
+        ReferenceKind::Via | ReferenceKind::Program => return via(cx, model, r, start),
+    };
+
+    // the move's timing (before the target: an IK solve takes longer than these checks)
+    let timing = match profile {
+        Profile::Step => None,
+        _ => Some(move_timing(cx, r, kind, n)?),
+    };
+    let kind = match kind {
+        ReferenceKind::Step { .. } => ReferenceKind::Step {
+            at: match &r.at {
+                Some(v) => non_negative(cx, "reference.at", " [s]", v)?,
+                None => kind_at(DEFAULTS.reference),
             },
-        };
-        ReferenceKind::Step { at }
-    } else {
-        if let Some(a) = &r.at {
-            return Err(cx.at("reference.at", "at applies to type = \"step\" only (a quintic starts at t = 0)", a));
-        }
-        let Some(d) = &r.duration else {
-            return Err(cx.at_table(
-                "reference.duration",
-                "expected duration = … [s] > 0 for type = \"quintic\", found none",
-                "reference",
-            ));
-        };
-        ReferenceKind::Quintic { duration: positive(cx, "reference.duration", " [s]", d)? }
+        },
+        other => other,
     };
+
     let (target, ik) = match (&r.target, &r.cartesian) {
         (Some(t), Some(_)) => {
             return Err(cx.at(
@@ -1061,7 +1218,236 @@ fn reference(
             (q, Some(report))
         }
     };
-    Ok(ReferenceSettings { kind, start: start.to_vec(), target, ik })
+
+    let built = match timing {
+        // a step: the jump (duration 0) as the one piece of a sequence starting at `at`
+        None => PointToPoint::new(Profile::Step, start, &target, 0.0)
+            .and_then(|m| Sequence::new(kind_at(kind), m.into()))
+            .map(Trajectory::from),
+        Some(MoveTiming::Duration(t, Some(blend))) => {
+            PointToPoint::lspb(start, &target, t, blend).map(Trajectory::from)
+        }
+        Some(MoveTiming::Duration(t, None)) => PointToPoint::new(profile, start, &target, t).map(Trajectory::from),
+        Some(MoveTiming::Limits(v, a)) => {
+            PointToPoint::with_limits(profile, start, &target, &v, a.as_deref()).map(Trajectory::from)
+        }
+    };
+    let trajectory = built.map_err(|e| trajectory_error(cx, r, e))?;
+    Ok(ReferenceSettings { kind, start: start.to_vec(), target, trajectory, ik })
+}
+
+/// The step time of a step reference (0 for the others).
+fn kind_at(kind: ReferenceKind) -> f64 {
+    match kind {
+        ReferenceKind::Step { at } => at,
+        _ => 0.0,
+    }
+}
+
+/// A per-joint limit (`reference.max_velocity`, `reference.max_acceleration`): `n` values > 0.
+fn per_joint_limit(cx: &Ctx, key: &str, unit: &str, v: &Spanned<PerJoint>, n: usize) -> Result<Vec<f64>, InputError> {
+    let xs = per_joint(cx, key, v, n)?;
+    match xs.iter().enumerate().find(|(_, x)| **x <= 0.0) {
+        Some((k, x)) => Err(cx.at(key, format!("expected values > 0 {unit}, found {x} for joint {}", k + 1), v)),
+        None => Ok(xs),
+    }
+}
+
+/// The timing of a cubic, quintic or LSPB move: duration (and blend), or the limits.
+fn move_timing(cx: &Ctx, r: &raw::RawReference, kind: ReferenceKind, n: usize) -> Result<MoveTiming, InputError> {
+    let name = kind.name();
+    match (&r.duration, &r.max_velocity) {
+        (Some(d), Some(v)) => Err(cx.at(
+            "reference.duration",
+            format!(
+                "expected either duration (the move time) or max_velocity (the shortest move within the limits), \
+                 found both (max_velocity at line {})",
+                cx.src.line_of(v.span().start)
+            ),
+            d,
+        )),
+        (None, None) => Err(cx.at_table(
+            "reference.duration",
+            format!(
+                "expected duration = … [s] > 0 or max_velocity = … [rad/s or m/s] > 0 for type = \"{name}\", \
+                 found neither"
+            ),
+            "reference",
+        )),
+        (Some(d), None) => {
+            if let Some(a) = &r.max_acceleration {
+                return Err(cx.at(
+                    "reference.max_acceleration",
+                    "max_acceleration applies with max_velocity only (the shortest move within the limits); \
+                     with duration the move time is given",
+                    a,
+                ));
+            }
+            let t = positive(cx, "reference.duration", " [s]", d)?;
+            let blend = match &r.blend {
+                Some(b) => {
+                    let x = *b.get_ref();
+                    if !(x.is_finite() && x > 0.0 && x <= t / 2.0) {
+                        return Err(cx.at(
+                            "reference.blend",
+                            format!("expected 0 < blend ≤ duration/2 = {} s, found {x} s", t / 2.0),
+                            b,
+                        ));
+                    }
+                    Some(x)
+                }
+                None if kind == ReferenceKind::Lspb => Some(t * DEFAULTS.blend_fraction),
+                None => None,
+            };
+            Ok(MoveTiming::Duration(t, blend))
+        }
+        (None, Some(v)) => {
+            if let Some(b) = &r.blend {
+                return Err(cx.at(
+                    "reference.blend",
+                    "blend applies with duration only; with max_velocity and max_acceleration the limits set the \
+                     blend time",
+                    b,
+                ));
+            }
+            let vmax = per_joint_limit(cx, "reference.max_velocity", "[rad/s or m/s]", v, n)?;
+            let amax = match &r.max_acceleration {
+                Some(a) => Some(per_joint_limit(cx, "reference.max_acceleration", "[rad/s² or m/s²]", a, n)?),
+                None if kind == ReferenceKind::Lspb => {
+                    return Err(cx.at(
+                        "reference.max_acceleration",
+                        "expected max_acceleration = … [rad/s² or m/s²] > 0 with max_velocity for type = \"lspb\" \
+                         (a trapezoid needs both limits), found none",
+                        v,
+                    ))
+                }
+                None => None,
+            };
+            Ok(MoveTiming::Limits(vmax, amax))
+        }
+    }
+}
+
+/// A via path: `points` from `start`, timed by `max_velocity` or `segment_times`.
+fn via(cx: &Ctx, model: &Model, r: &raw::RawReference, start: &[f64]) -> Result<ReferenceSettings, InputError> {
+    let n = model.nv();
+    if let Some(t) = &r.target {
+        return Err(cx.at(
+            "reference.target",
+            "target does not apply to type = \"via\": the last of points is the target",
+            t,
+        ));
+    }
+    if r.cartesian.is_some() {
+        let table = "reference.cartesian";
+        return Err(cx.at_table(
+            table,
+            "[reference.cartesian] does not apply to type = \"via\": the via points are joint angles \
+             (points = [[...], ...], one value per joint)",
+            table,
+        ));
+    }
+    let Some(points_v) = &r.points else {
+        return Err(cx.at_table(
+            "reference.points",
+            "expected points = [[...], ...] for type = \"via\" (the via points after initial.q, one value per \
+             joint each), found none",
+            "reference",
+        ));
+    };
+    if points_v.get_ref().is_empty() {
+        return Err(cx.at("reference.points", "expected at least one via point, found an empty list", points_v));
+    }
+    let mut points = Vec::with_capacity(points_v.get_ref().len());
+    for (j, p) in points_v.get_ref().iter().enumerate() {
+        let key = format!("reference.points[{j}]");
+        let q = per_joint(cx, &key, p, n)?;
+        within_limits(cx, &key, model, &q, Some(p))?;
+        points.push(q);
+    }
+    let acceleration_time = match &r.acceleration_time {
+        Some(v) => positive(cx, "reference.acceleration_time", " [s]", v)?,
+        None => DEFAULTS.acceleration_time,
+    };
+    let timing = match (&r.max_velocity, &r.segment_times) {
+        (Some(v), Some(t)) => {
+            return Err(cx.at(
+                "reference.max_velocity",
+                format!(
+                    "expected either max_velocity (segment times from the slowest joint) or segment_times, found \
+                     both (segment_times at line {})",
+                    cx.src.line_of(t.span().start)
+                ),
+                v,
+            ))
+        }
+        (None, None) => {
+            return Err(cx.at_table(
+                "reference.max_velocity",
+                "expected max_velocity = … [rad/s or m/s] > 0 or segment_times = [...] [s] for type = \"via\", \
+                 found neither",
+                "reference",
+            ))
+        }
+        (Some(v), None) => {
+            ViaTiming::MaxVelocity(per_joint_limit(cx, "reference.max_velocity", "[rad/s or m/s]", v, n)?)
+        }
+        (None, Some(t)) => {
+            let times = t.get_ref();
+            if times.len() != points.len() {
+                return Err(cx.at(
+                    "reference.segment_times",
+                    format!("expected {} values (one per via point), found a list of {}", points.len(), times.len()),
+                    t,
+                ));
+            }
+            if let Some((j, x)) = times.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= acceleration_time)) {
+                return Err(cx.at(
+                    "reference.segment_times",
+                    format!(
+                        "expected times ≥ acceleration_time = {acceleration_time} s (finite), found {x} s for \
+                         segment {} (to points[{j}])",
+                        j + 1
+                    ),
+                    t,
+                ));
+            }
+            ViaTiming::SegmentTimes(times.clone())
+        }
+    };
+    let path = ViaPath::new(start, &points, &timing, acceleration_time).map_err(|e| trajectory_error(cx, r, e))?;
+    let target = points.last().cloned().unwrap_or_else(|| start.to_vec());
+    Ok(ReferenceSettings { kind: ReferenceKind::Via, start: start.to_vec(), target, trajectory: path.into(), ik: None })
+}
+
+/// A trajectory constructor's error, about the `[reference]` key its message names
+/// (`max_velocity[2]: …` → `reference.max_velocity`, `points[1]…` → `reference.points[1]`), at
+/// that key's line (the table's when the key is not written).
+fn trajectory_error(cx: &Ctx, r: &raw::RawReference, e: TrajectoryError) -> InputError {
+    let msg = e.0;
+    let name: String = msg.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+    let index: Option<usize> =
+        msg[name.len()..].strip_prefix('[').and_then(|rest| rest.split(']').next()).and_then(|i| i.parse().ok());
+    let (key, span) = match name.as_str() {
+        "duration" => (name, r.duration.as_ref().map(Spanned::span)),
+        "blend" => (name, r.blend.as_ref().map(Spanned::span)),
+        "max_velocity" => (name, r.max_velocity.as_ref().map(Spanned::span)),
+        "max_acceleration" => (name, r.max_acceleration.as_ref().map(Spanned::span)),
+        "segment_times" => (name, r.segment_times.as_ref().map(Spanned::span)),
+        "acceleration_time" => (name, r.acceleration_time.as_ref().map(Spanned::span)),
+        "q1" => ("target".to_string(), r.target.as_ref().map(Spanned::span)),
+        "points" => match (index, &r.points) {
+            (Some(j), Some(p)) if j < p.get_ref().len() => (format!("points[{j}]"), Some(p.get_ref()[j].span())),
+            (_, p) => (name, p.as_ref().map(Spanned::span)),
+        },
+        // q0 is initial.q, checked before: anything else is about the table
+        _ => return cx.at_table("reference", msg, "reference"),
+    };
+    let key = format!("reference.{key}");
+    match span {
+        Some(s) => cx.src.err_at(&key, msg, s),
+        None => cx.at_table(&key, msg, "reference"),
+    }
 }
 
 fn cartesian(
@@ -1093,17 +1479,9 @@ fn cartesian(
         .map_err(|e| cx.at_table(table, format!("{}: {}", e.item, e.message), table))?;
     let frame_name = model.frames()[frame].name.clone();
     if !sol.reached {
-        let what = if orientation.is_some() { "pose" } else { "position" };
-        return Err(cx.at_table(
-            table,
-            format!(
-                "expected a {what} that frame '{frame_name}' can reach, found none within tolerance: the best \
-                 configuration misses it by |Δp| = {:.4e} m{} — out of reach, or blocked by the joint limits",
-                sol.position_error,
-                if orientation.is_some() { format!(" and {:.4e} rad", sol.orientation_error) } else { String::new() }
-            ),
-            table,
-        ));
+        let why = explain_miss(model, &mut data, frame, &target, &sol, &IkOptions::default())
+            .map_or_else(|e| format!("{}: {}", e.item, e.message), |m| m.to_string());
+        return Err(cx.at_table(table, format!("the target cannot be reached: {why}"), table));
     }
     let report = IkReport {
         frame: frame_name,
@@ -1344,7 +1722,7 @@ fn tuned_gains(
             InertiaAt::Max => s.link_max,
         };
         let plant = Plant::from_joint(&JointPlant::new(model, k, actuators[k].actuator(), d_kk));
-        let step = reference.target[k] - reference.start[k];
+        let step = reference.step(k);
         let mut opts = DesignOptions::new(omega[k]);
         opts.zeta = zeta[k];
         opts.ki_margin = ki_margin;

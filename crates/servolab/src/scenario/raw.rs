@@ -78,6 +78,13 @@ pub(super) struct RawReference {
     pub target: S<PerJoint>,
     pub at: S<f64>,
     pub duration: S<f64>,
+    pub max_velocity: S<PerJoint>,
+    pub max_acceleration: S<PerJoint>,
+    pub blend: S<f64>,
+    /// Via points, each with its place (for `reference.points[j]` errors).
+    pub points: S<Vec<Spanned<PerJoint>>>,
+    pub segment_times: S<Vec<f64>>,
+    pub acceleration_time: S<f64>,
     pub cartesian: Option<RawCartesian>,
 }
 

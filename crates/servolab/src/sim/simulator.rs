@@ -11,7 +11,6 @@ use crate::dynamics;
 use crate::joint;
 use crate::model::Model;
 use crate::scenario::{ReferenceKind, Scenario};
-use crate::trajectory::Quintic;
 use crate::Data;
 
 /// Why a run stopped early.
@@ -63,7 +62,6 @@ pub struct Simulator<'m> {
     controller: Box<dyn Controller>,
     integrator: Box<dyn Integrator>,
     scenario: &'m Scenario,
-    quintic: Option<Quintic>,
     x: Vec<f64>,
     t: f64,
     prev_t: Option<f64>,
@@ -108,19 +106,12 @@ impl<'m> Simulator<'m> {
         let integrator = new_integrator(sim.integrator, plant.dim(), &opts);
         let mut x = vec![0.0; plant.dim()];
         plant.initial_state(&s.initial_q, &s.initial_qd, &mut x);
-        let quintic = match s.reference.kind {
-            ReferenceKind::Quintic { duration } => {
-                Some(Quintic::new(&s.reference.start, &s.reference.target, duration).expect("validated scenario"))
-            }
-            ReferenceKind::Step { .. } => None,
-        };
         let dim = plant.dim();
         Self {
             plant,
             controller,
             integrator,
             scenario: s,
-            quintic,
             x,
             t: 0.0,
             prev_t: None,
@@ -147,19 +138,10 @@ impl<'m> Simulator<'m> {
         &self.x
     }
 
-    /// The reference at time `t` into the reference buffers.
+    /// The reference trajectory at time `t` into the reference buffers (allocation-free).
     fn sample_reference(&mut self, t: f64) {
-        let r = &self.scenario.reference;
-        match (&r.kind, &self.quintic) {
-            (_, Some(m)) => m.sample(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref),
-            (ReferenceKind::Step { at }, None) => {
-                let src = if t >= *at { &r.target } else { &r.start };
-                self.q_ref.copy_from_slice(src);
-                self.qd_ref.fill(0.0);
-                self.qdd_ref.fill(0.0);
-            }
-            (ReferenceKind::Quintic { .. }, None) => unreachable!("quintic built in new()"),
-        }
+        let s: &'m Scenario = self.scenario;
+        s.reference.trajectory.sample(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref);
     }
 
     /// The controller's sample at the current time: reference, commands (held in the plant).
@@ -351,7 +333,9 @@ pub struct JointSummary {
     pub ess_friction_bound: f64,
     /// The simulated final error q_d − q [rad].
     pub ess_simulated: f64,
-    /// Overshoot of the simulated step [%] (python-control's data rules).
+    /// Overshoot of the simulated step [%] (python-control's data rules), measured from the
+    /// start of the motion towards the target. This and the times below are `None` when the
+    /// joint does not move, and for a via path (which passes beyond its target on purpose).
     pub overshoot: Option<f64>,
     /// 10–90 % rise time [s].
     pub rise_time: Option<f64>,
@@ -372,10 +356,8 @@ pub fn summarize(s: &Scenario, out: &RunOutput) -> Vec<JointSummary> {
     let g_target = dynamics::gravity(&s.model, &mut data, &s.reference.target).to_vec();
     let tr = &out.trace;
     let t_end = tr.time.last().copied().unwrap_or(0.0);
-    let step_at = match s.reference.kind {
-        ReferenceKind::Step { at } => at,
-        ReferenceKind::Quintic { .. } => 0.0,
-    };
+    // the response to the final target, from when the motion starts
+    let step_at = s.reference.motion_start();
     (0..n)
         .map(|k| {
             let g = s.controller.gains[k];
@@ -389,7 +371,7 @@ pub fn summarize(s: &Scenario, out: &RunOutput) -> Vec<JointSummary> {
             let ess_simulated = tr.error[k].last().copied().unwrap_or(f64::NAN);
             let start = s.reference.start[k];
             let target = s.reference.target[k];
-            let m = if (target - start).abs() > 0.0 {
+            let m = if (target - start).abs() > 0.0 && s.reference.kind != ReferenceKind::Via {
                 step_metrics(&SampledStep { time: &tr.time, y: &tr.q[k], start, t0: step_at }, 0.02, (0.1, 0.9))
             } else {
                 None

@@ -1,92 +1,152 @@
-//! Joint-space reference motions.
+//! Joint-space reference motions: q, q̇, q̈ at any time t, allocation-free.
 //!
-//! [`Quintic`]: the rest-to-rest quintic polynomial move, every joint starting and ending
-//! together with zero velocity and acceleration.
+//! - [`PointToPoint`]: rest-to-rest from q0 to q1 along the straight joint-space line
+//!   q(t) = q0 + s(t) (q1 − q0), one time scaling s(t) ∈ [0, 1] shared by every joint, so all
+//!   joints start and finish together. The scaling is a [`Profile`]: a step, a cubic, a
+//!   quintic, or a trapezoidal velocity (LSPB: linear segment with parabolic blends). The
+//!   duration is given, or the shortest one that keeps every joint within its velocity and
+//!   acceleration limits ([`PointToPoint::with_limits`]).
+//! - [`ViaPath`]: a multi-segment path through via points with blends, like the Robotics
+//!   Toolbox's `mstraj`: constant joint velocity along each segment, the segment time given or
+//!   set by the slowest joint at its speed limit, and a C² blend of `acceleration_time` centred
+//!   on each via point (so the path passes near, not through, the interior via points).
+//! - [`Sequence`]: pieces one after another with holds between them (a program with dwells).
+//! - [`Trajectory`]: any of these, as the simulator's reference.
+//!
+//! Every trajectory holds its start before t = 0 and its end after its duration (zero
+//! velocity and acceleration there).
 
-/// Rest-to-rest quintic from `q0` to `q1` in `duration` seconds:
-/// q(t) = q0 + Δ (10 τ³ − 15 τ⁴ + 6 τ⁵), τ = t / T, Δ = q1 − q0; held at q1 after T.
+mod ptp;
+mod sequence;
+mod via;
+
+pub use ptp::{PointToPoint, Profile};
+pub use sequence::Sequence;
+pub use via::{ViaPath, ViaTiming};
+
+/// A trajectory that cannot be built: the message names the parameter (`duration`,
+/// `max_velocity[2]`, `points[1]`, …) and what was expected. Callers add the file and key.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct TrajectoryError(pub String);
+
+/// Any reference motion.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Quintic {
-    q0: Vec<f64>,
-    delta: Vec<f64>,
-    duration: f64,
+pub enum Trajectory {
+    /// A rest-to-rest point-to-point move.
+    PointToPoint(PointToPoint),
+    /// A blended path through via points.
+    Via(ViaPath),
+    /// Pieces in sequence, with holds between them.
+    Sequence(Sequence),
 }
 
-impl Quintic {
-    /// The move; `Err` names what is wrong (lengths differ, duration not > 0, non-finite).
-    pub fn new(q0: &[f64], q1: &[f64], duration: f64) -> Result<Self, String> {
-        if q0.len() != q1.len() {
-            return Err(format!("start has {} joints, end has {}", q0.len(), q1.len()));
-        }
-        if !(duration.is_finite() && duration > 0.0) {
-            return Err(format!("duration: expected a finite number > 0, found {duration}"));
-        }
-        if q0.iter().chain(q1).any(|x| !x.is_finite()) {
-            return Err("joint positions must be finite".into());
-        }
-        Ok(Self { q0: q0.to_vec(), delta: q1.iter().zip(q0).map(|(b, a)| b - a).collect(), duration })
-    }
-
-    /// Duration T [s].
-    pub fn duration(&self) -> f64 {
-        self.duration
-    }
-
+impl Trajectory {
     /// Number of joints.
-    pub fn len(&self) -> usize {
-        self.q0.len()
+    pub fn dof(&self) -> usize {
+        match self {
+            Self::PointToPoint(m) => m.dof(),
+            Self::Via(m) => m.dof(),
+            Self::Sequence(m) => m.dof(),
+        }
     }
 
-    /// Whether the move has no joints.
-    pub fn is_empty(&self) -> bool {
-        self.q0.is_empty()
+    /// The time [s] after which the trajectory holds its end (≥ 0).
+    pub fn duration(&self) -> f64 {
+        match self {
+            Self::PointToPoint(m) => m.duration(),
+            Self::Via(m) => m.duration(),
+            Self::Sequence(m) => m.duration(),
+        }
     }
 
-    /// q, q̇, q̈ at time `t` into the three slices (allocation-free).
+    /// q(0): where it starts.
+    pub fn start(&self) -> &[f64] {
+        match self {
+            Self::PointToPoint(m) => m.start(),
+            Self::Via(m) => m.start(),
+            Self::Sequence(m) => m.start(),
+        }
+    }
+
+    /// q(duration): where it ends.
+    pub fn end(&self) -> &[f64] {
+        match self {
+            Self::PointToPoint(m) => m.end(),
+            Self::Via(m) => m.end(),
+            Self::Sequence(m) => m.end(),
+        }
+    }
+
+    /// q, q̇, q̈ at time `t` into the three slices (each `dof()` long; allocation-free).
+    #[inline]
     pub fn sample(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
-        let tt = self.duration;
-        let s = (t / tt).clamp(0.0, 1.0);
-        let (s2, s3) = (s * s, s * s * s);
-        let p = s3 * (10.0 - 15.0 * s + 6.0 * s2);
-        let (v, a) = if t <= 0.0 || t >= tt {
-            (0.0, 0.0)
-        } else {
-            (30.0 * s2 * (1.0 - s) * (1.0 - s) / tt, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (tt * tt))
-        };
-        for i in 0..self.q0.len() {
-            q[i] = self.q0[i] + self.delta[i] * p;
-            qd[i] = self.delta[i] * v;
-            qdd[i] = self.delta[i] * a;
+        match self {
+            Self::PointToPoint(m) => m.sample(t, q, qd, qdd),
+            Self::Via(m) => m.sample(t, q, qd, qdd),
+            Self::Sequence(m) => m.sample(t, q, qd, qdd),
         }
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+impl From<PointToPoint> for Trajectory {
+    fn from(m: PointToPoint) -> Self {
+        Self::PointToPoint(m)
+    }
+}
 
-    #[test]
-    fn boundary_conditions_and_derivatives() {
-        let m = Quintic::new(&[0.5, -1.0], &[1.5, 2.0], 2.0).unwrap();
-        let (mut q, mut qd, mut qdd) = ([0.0; 2], [0.0; 2], [0.0; 2]);
-        m.sample(0.0, &mut q, &mut qd, &mut qdd);
-        assert_eq!((q, qd, qdd), ([0.5, -1.0], [0.0; 2], [0.0; 2]));
-        m.sample(2.0, &mut q, &mut qd, &mut qdd);
-        assert_eq!((q, qd, qdd), ([1.5, 2.0], [0.0; 2], [0.0; 2]));
-        // central differences of q and q̇ agree with q̇ and q̈
-        let h = 1e-5;
-        for &t in &[0.3, 1.0, 1.7] {
-            let (mut a, mut b) = (([0.0; 2], [0.0; 2], [0.0; 2]), ([0.0; 2], [0.0; 2], [0.0; 2]));
-            m.sample(t - h, &mut a.0, &mut a.1, &mut a.2);
-            m.sample(t + h, &mut b.0, &mut b.1, &mut b.2);
-            m.sample(t, &mut q, &mut qd, &mut qdd);
-            for i in 0..2 {
-                assert!(((b.0[i] - a.0[i]) / (2.0 * h) - qd[i]).abs() < 1e-8);
-                assert!(((b.1[i] - a.1[i]) / (2.0 * h) - qdd[i]).abs() < 1e-7);
-            }
-        }
-        // peak velocity of the quintic: 15 Δ / (8 T) at the midpoint
-        m.sample(1.0, &mut q, &mut qd, &mut qdd);
-        assert!((qd[0] - 15.0 * 1.0 / 16.0).abs() < 1e-14);
+impl From<ViaPath> for Trajectory {
+    fn from(m: ViaPath) -> Self {
+        Self::Via(m)
+    }
+}
+
+impl From<Sequence> for Trajectory {
+    fn from(m: Sequence) -> Self {
+        Self::Sequence(m)
+    }
+}
+
+/// Checks a joint-position vector: finite entries; `what` names it in the error.
+pub(crate) fn check_finite(what: &str, q: &[f64]) -> Result<(), TrajectoryError> {
+    match q.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(TrajectoryError(format!("{what}[{i}]: expected a finite number, found {}", q[i]))),
+        None => Ok(()),
+    }
+}
+
+/// Checks per-joint limits: `n` entries, each finite and > 0.
+pub(crate) fn check_limits(what: &str, v: &[f64], n: usize) -> Result<(), TrajectoryError> {
+    if v.len() != n {
+        return Err(TrajectoryError(format!("{what}: expected {n} values (one per joint), found {}", v.len())));
+    }
+    match v.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
+        Some(i) => Err(TrajectoryError(format!("{what}[{i}]: expected a finite number > 0, found {}", v[i]))),
+        None => Ok(()),
+    }
+}
+
+/// Checks a scalar parameter: finite and > 0; `what` names it in the error.
+pub(crate) fn check_positive(what: &str, x: f64) -> Result<(), TrajectoryError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(TrajectoryError(format!("{what}: expected a finite number > 0, found {x}")))
+    }
+}
+
+/// Checks a joint-position vector's length (`n` entries) and entries (finite).
+pub(crate) fn check_positions(what: &str, q: &[f64], n: usize) -> Result<(), TrajectoryError> {
+    if q.len() != n {
+        return Err(TrajectoryError(format!("{what}: expected {n} joint positions, found {}", q.len())));
+    }
+    check_finite(what, q)
+}
+
+/// Writes the hold at `at` (zero velocity and acceleration) into the three slices.
+#[inline]
+pub(crate) fn hold(at: &[f64], q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
+    for (((q, qd), qdd), &a) in q.iter_mut().zip(qd.iter_mut()).zip(qdd.iter_mut()).zip(at) {
+        (*q, *qd, *qdd) = (a, 0.0, 0.0);
     }
 }
