@@ -5,8 +5,10 @@ mod cmd_demo;
 mod cmd_dynamics;
 mod cmd_ik;
 mod cmd_model;
+mod cmd_playback;
 mod cmd_run;
 mod cmd_sweep;
+mod cmd_teach;
 mod cmd_tune;
 mod output;
 
@@ -43,6 +45,12 @@ enum Command {
     /// Sweep gains or any numeric key of a scenario: every variant of the grid in parallel,
     /// a table, family plots, summary.json, report.html.
     Sweep(cmd_sweep::Args),
+    /// Play a taught program back on the simulated robot: per point arrival, joint and tool
+    /// error, peak voltage, reached; trace, plots, report.html.
+    Playback(cmd_playback::Args),
+    /// The teach pendant: jog the robot joint by joint or the tool in x/y/z, record points,
+    /// save a program for `playback` (commands on a terminal or piped on stdin).
+    Teach(cmd_teach::Args),
     /// The main job with no input files: the lecture's study on the Puma 560, predicted and
     /// simulated, with a report.
     Demo(cmd_demo::Args),
@@ -78,6 +86,8 @@ fn main() -> ExitCode {
         Command::Joints(a) => cmd_tune::joints(a),
         Command::Run(a) => cmd_run::run(a),
         Command::Sweep(a) => cmd_sweep::run(a),
+        Command::Playback(a) => cmd_playback::run(a),
+        Command::Teach(a) => cmd_teach::run(a),
         Command::Demo(a) => cmd_demo::run(a),
     };
     match result {

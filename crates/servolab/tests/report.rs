@@ -345,6 +345,7 @@ fn dense_noise_stays_inside_the_plot_in_png() {
             y_label: "value".into(),
             series: vec![Series { label: "noise".into(), x: x.clone(), y: y.clone(), dashed }],
             hlines: vec![],
+            ..Chart::default()
         };
         let (w, h) = (900, 520);
         let png = chart.png(w, h).unwrap();
@@ -373,6 +374,7 @@ fn million_point_chart_is_fast_and_small() {
             Series { label: "reference".into(), x, y: y.iter().map(|v| 0.5 * v).collect(), dashed: true },
         ],
         hlines: vec![HLine { y: 45.0, label: "limit".into() }],
+        ..Chart::default()
     };
     let start = Instant::now();
     let svg = chart.svg().unwrap();
@@ -386,4 +388,24 @@ fn million_point_chart_is_fast_and_small() {
     svg_text(&svg);
     // Generous bounds: well under a second in release, this also holds in a debug build.
     assert!(svg_time.as_secs_f64() < 5.0 && png_time.as_secs_f64() < 5.0);
+}
+
+/// Markers and vertical lines: drawn, labelled, and they widen the axes to include them.
+#[test]
+fn markers_and_vertical_lines_are_drawn_with_their_labels() {
+    use servolab::report::plot::{Marker, VLine};
+    let chart = Chart {
+        title: "marked".into(),
+        x_label: "x".into(),
+        y_label: "y".into(),
+        series: vec![Series { label: "line".into(), x: vec![0.0, 1.0], y: vec![0.0, 1.0], dashed: false }],
+        vlines: vec![VLine { x: 2.0, label: "due-here".into() }, VLine { x: f64::NAN, label: "skipped".into() }],
+        markers: vec![Marker { x: 3.0, y: -1.0, label: "pick-point".into() }],
+        ..Chart::default()
+    };
+    let svg = chart.svg().unwrap();
+    assert!(svg.contains("due-here") && svg.contains("pick-point") && !svg.contains("skipped"));
+    // the x axis reaches the marker at 3 (tick labels up to 3 at least)
+    assert!(svg.lines().any(|l| l.trim() == "3" || l.trim() == "3.0"), "axis does not reach x = 3");
+    assert!(chart.png(400, 300).is_ok());
 }

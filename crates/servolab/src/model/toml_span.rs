@@ -69,7 +69,8 @@ pub(crate) fn toml_error(text: &str, e: &toml::de::Error, arrays: &[&str]) -> In
     let top_level_missing =
         |s: &Range<usize>| msg.starts_with("missing field") && s.start == 0 && !text.trim_start().starts_with('[');
     match e.span() {
-        Some(span) if span.end > span.start && !top_level_missing(&span) => {
+        // an empty span past the start (a truncated file: toml points at the end) still has a line
+        Some(span) if (span.end > span.start || span.start > 0) && !top_level_missing(&span) => {
             let src = Source { text };
             InputError::new(key_path_at(text, span.start, arrays), msg).at_line(src.line_of(span.start))
         }

@@ -23,7 +23,7 @@
 //!         y: t.iter().map(|t| 1.0 - (-5.0 * t).exp()).collect(),
 //!         dashed: false,
 //!     }],
-//!     hlines: vec![],
+//!     ..plot::Chart::default() // no horizontal or vertical lines, no markers
 //! };
 //! let svg = chart.svg().unwrap();
 //! let report = html::Report {

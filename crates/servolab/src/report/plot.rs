@@ -50,6 +50,26 @@ pub struct HLine {
     pub label: String,
 }
 
+/// A vertical line across the whole chart, e.g. the time a point of a program is due.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VLine {
+    /// Abscissa of the line (same unit as the chart's x axis).
+    pub x: f64,
+    /// Text drawn at its top (e.g. the point's name); may be empty.
+    pub label: String,
+}
+
+/// A marked point: a filled circle with a label beside it, e.g. a taught point on a tool path.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Marker {
+    /// Abscissa.
+    pub x: f64,
+    /// Ordinate.
+    pub y: f64,
+    /// Text beside it; may be empty.
+    pub label: String,
+}
+
 /// A line chart: several series and horizontal lines on shared linear axes.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Chart {
@@ -63,6 +83,10 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Horizontal lines, drawn dash-dotted after the series.
     pub hlines: Vec<HLine>,
+    /// Vertical lines, drawn dotted in grey behind the series, labelled at the top.
+    pub vlines: Vec<VLine>,
+    /// Marked points, drawn last, labelled.
+    pub markers: Vec<Marker>,
 }
 
 /// A range chart: per category (e.g. per joint) a bar from `min` to `max` and a marker at `mean`.
@@ -186,6 +210,7 @@ pub fn step_response(trace: &Trace, j: usize) -> Chart {
             ],
         ),
         hlines: Vec::new(),
+        ..Chart::default()
     }
 }
 
@@ -198,6 +223,7 @@ pub fn error(trace: &Trace, j: usize) -> Chart {
         y_label: "error e = q_d \u{2212} q [rad]".to_string(),
         series: present(trace, j, vec![signal_series(trace, &trace.error, j, format!("e ({name})"), false)]),
         hlines: Vec::new(),
+        ..Chart::default()
     }
 }
 
@@ -211,6 +237,7 @@ pub fn command(trace: &Trace, j: usize) -> Chart {
         y_label: command_axis(trace, j),
         series: present(trace, j, vec![signal_series(trace, &trace.command, j, format!("u ({name})"), false)]),
         hlines: limit_lines(trace, j),
+        ..Chart::default()
     }
 }
 
@@ -239,6 +266,7 @@ pub fn family(title: &str, runs: &[(String, &Trace)], j: usize, signal: &str) ->
                 y_label: String::new(),
                 series: Vec::new(),
                 hlines: Vec::new(),
+                ..Chart::default()
             }
         }
     };
@@ -252,7 +280,7 @@ pub fn family(title: &str, runs: &[(String, &Trace)], j: usize, signal: &str) ->
             _ => {}
         }
     }
-    Chart { title: title.to_string(), x_label: "time t [s]".to_string(), y_label, series, hlines }
+    Chart { title: title.to_string(), x_label: "time t [s]".to_string(), y_label, series, hlines, ..Chart::default() }
 }
 
 /// `title`, with a note if joint `j` is not in `trace`.
@@ -634,10 +662,13 @@ fn draw_chart<DB: DrawingBackend>(chart: &Chart, root: &DrawingArea<DB, Shift>, 
         color: LIMIT,
         swatch: Swatch::Dotted,
     }));
-    let points = || segments.iter().flatten().flatten();
-    let (x_lo, x_hi) = finite_range(points().map(|p| p.0));
+    let vlines: Vec<&VLine> = chart.vlines.iter().filter(|l| l.x.is_finite()).collect();
+    let markers: Vec<&Marker> = chart.markers.iter().filter(|p| p.x.is_finite() && p.y.is_finite()).collect();
+    let points = || segments.iter().flatten().flatten().copied().chain(markers.iter().map(|p| (p.x, p.y)));
+    let (x_lo, x_hi) = finite_range(points().map(|p| p.0).chain(vlines.iter().map(|l| l.x)));
     let (y_lo, y_hi) = finite_range(points().map(|p| p.1).chain(hlines.iter().map(|l| l.y)));
-    let (x_lo, x_hi) = if points().next().is_some() { padded(x_lo, x_hi, 0.0) } else { (0.0, 1.0) };
+    let pad_x = if markers.is_empty() { 0.0 } else { 0.05 };
+    let (x_lo, x_hi) = if points().next().is_some() { padded(x_lo, x_hi, pad_x) } else { (0.0, 1.0) };
     let (y_lo, y_hi) = padded(y_lo, y_hi, 0.05);
 
     // (area) => (title, plot area, legend panel)
@@ -660,8 +691,19 @@ fn draw_chart<DB: DrawingBackend>(chart: &Chart, root: &DrawingArea<DB, Shift>, 
         .draw()
         .map_err(e)?;
 
-    // (segments) => (lines; isolated samples as dots)
+    // (vertical lines) => dotted grey, behind the series, labelled at the top
     let width = m.px(2.0) as u32;
+    for l in &vlines {
+        let pieces = dash_pieces(&ctx, &[(l.x, y_lo), (l.x, y_hi)], f64::from(m.px(2.0)), f64::from(m.px(4.0)));
+        let style = RGBColor(150, 150, 150).stroke_width(m.px(1.0) as u32);
+        ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
+        if !l.label.is_empty() {
+            let style = m.font(11.0).color(&RGBColor(90, 90, 90));
+            ctx.draw_series(std::iter::once(Text::new(l.label.clone(), (l.x, y_hi), style))).map_err(e)?;
+        }
+    }
+
+    // (segments) => (lines; isolated samples as dots)
     let (dash, gap) = (f64::from(m.px(8.0)), f64::from(m.px(5.0)));
     for ((s, segs), &color) in chart.series.iter().zip(&segments).zip(&colors) {
         for seg in segs {
@@ -682,6 +724,14 @@ fn draw_chart<DB: DrawingBackend>(chart: &Chart, root: &DrawingArea<DB, Shift>, 
         let pieces = dash_pieces(&ctx, &[(x_lo, l.y), (x_hi, l.y)], f64::from(m.px(3.0)), f64::from(m.px(4.0)));
         let style = LIMIT.stroke_width(width);
         ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
+    }
+    for p in &markers {
+        let dot = Circle::new((p.x, p.y), m.px(4.0), BLACK.filled());
+        ctx.draw_series(std::iter::once(dot)).map_err(e)?;
+        if !p.label.is_empty() {
+            let text = Text::new(format!("  {}", p.label), (p.x, p.y), m.font(12.0).color(&BLACK));
+            ctx.draw_series(std::iter::once(text)).map_err(e)?;
+        }
     }
     if let Some(panel) = legend {
         draw_legend(&panel, &entries, m)?;

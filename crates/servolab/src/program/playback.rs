@@ -1,0 +1,173 @@
+//! Playing a program back on the simulated robot: the scenario's drives and controller, the
+//! program's reference, and a per-point account of what happened.
+
+use super::{MotionKind, Program, Schedule};
+use crate::error::InputError;
+use crate::kinematics::forward_kinematics;
+use crate::scenario::{ReferenceKind, ReferenceSettings, Scenario};
+use crate::sim::{RunOutput, Simulator};
+use crate::spatial::Vec3;
+use crate::Data;
+
+/// What happened at one point of the program.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PointResult {
+    /// The point's name.
+    pub name: String,
+    /// When the reference arrives there [s].
+    pub planned_arrival: f64,
+    /// When the robot first came within the tolerance on every joint, on its way there
+    /// (`None`: it did not) [s].
+    pub arrival: Option<f64>,
+    /// When the point was judged [s]: the end of its dwell (ptp, and the ends of a via path),
+    /// or the closest approach (interior via points).
+    pub check_time: f64,
+    /// max_i |q_i − q_point,i| at the check [rad or m].
+    pub joint_error: f64,
+    /// |q_i − q_point,i| per joint at the check.
+    pub joint_errors: Vec<f64>,
+    /// |p_tool(q) − p_tool(q_point)| at the check [m].
+    pub tool_error: f64,
+    /// Largest |command| over the joints from the move's start to the check [V, or N·m for
+    /// torque sources].
+    pub peak_voltage: f64,
+    /// Whether the joint error at the check is within the program's tolerance.
+    pub reached: bool,
+}
+
+/// A playback: the run, the timing and the per-point results.
+#[derive(Clone, Debug)]
+pub struct PlaybackOutput {
+    /// The scenario actually run (the program's reference and duration in it).
+    pub scenario: Scenario,
+    /// The program's timing.
+    pub schedule: Schedule,
+    /// The simulation.
+    pub run: RunOutput,
+    /// Per point.
+    pub points: Vec<PointResult>,
+    /// The tool frame's position at every trace sample [m].
+    pub tool_path: Vec<Vec3>,
+    /// The tool frame's position at every point [m].
+    pub tool_points: Vec<Vec3>,
+    /// The tool frame (index into the model's frames).
+    pub frame: usize,
+}
+
+/// The scenario `base` with the program's reference: it starts at rest at the first point
+/// and runs until the last point's check. `base`'s model must be the one `program` was
+/// resolved against (same joints).
+pub fn program_scenario(base: &Scenario, program: &Program, schedule: &Schedule) -> Result<Scenario, InputError> {
+    let n = base.model.nv();
+    if program.joints.len() != n || program.joints.iter().zip(base.model.joints()).any(|(a, j)| a != &j.name) {
+        return Err(InputError::new(
+            "joints",
+            format!("the program's joints ({}) are not the scenario model's", program.joints.join(", ")),
+        ));
+    }
+    let mut s = base.clone();
+    let first = &program.points[0].q;
+    let last = &program.points[program.points.len() - 1].q;
+    s.initial_q = first.clone();
+    s.initial_qd = vec![0.0; n];
+    s.reference = ReferenceSettings {
+        kind: ReferenceKind::Program,
+        start: first.clone(),
+        target: last.clone(),
+        ik: None,
+        trajectory: schedule.trajectory.clone(),
+    };
+    s.simulation.duration = schedule.end.max(s.simulation.dt).max(s.simulation.record_period);
+    Ok(s)
+}
+
+/// Runs `program` on `base` (its drives, controller, integrator and disturbance) and judges
+/// every point.
+pub fn play(base: &Scenario, program: &Program) -> Result<PlaybackOutput, InputError> {
+    let schedule = program.schedule()?;
+    let scenario = program_scenario(base, program, &schedule)?;
+    let model = &scenario.model;
+    let frame = model
+        .frame_index(&program.frame)
+        .ok_or_else(|| InputError::new("frame", format!("no frame '{}' in the scenario's model", program.frame)))?;
+    let run = Simulator::new(&scenario).run();
+    let n = model.nv();
+    let tr = &run.trace;
+    let mut data = Data::new(model);
+    let mut q = vec![0.0; n];
+    let tool_path: Vec<Vec3> = (0..tr.len())
+        .map(|s| {
+            for i in 0..n {
+                q[i] = tr.q[i][s];
+            }
+            forward_kinematics(model, &mut data, &q);
+            data.frame_pose[frame].trans
+        })
+        .collect();
+    let tool_points: Vec<Vec3> = program
+        .points
+        .iter()
+        .map(|p| {
+            forward_kinematics(model, &mut data, &p.q);
+            data.frame_pose[frame].trans
+        })
+        .collect();
+    let tol = program.motion.tolerance;
+    let count = program.points.len();
+    // joint error of sample s against point k
+    let error_at =
+        |s: usize, k: usize| -> f64 { (0..n).map(|i| (tr.q[i][s] - program.points[k].q[i]).abs()).fold(0.0, f64::max) };
+    // the last sample at or before t
+    let sample_at = |t: f64| tr.time.partition_point(|&x| x <= t + 1e-9).saturating_sub(1);
+    let mut points = Vec::with_capacity(count);
+    for (k, p) in program.points.iter().enumerate() {
+        let from = schedule.departures[k];
+        let interior_via = program.motion.kind == MotionKind::Via && k > 0 && k + 1 < count;
+        let (lo, hi) = (sample_at(from), sample_at(schedule.checks[k]));
+        let check = if tr.is_empty() {
+            None
+        } else if interior_via {
+            // closest approach between the neighbouring points' knots
+            let (a, b) = (sample_at(schedule.arrivals[k - 1]), sample_at(schedule.arrivals[k + 1]));
+            (a..=b).min_by(|&x, &y| error_at(x, k).total_cmp(&error_at(y, k)))
+        } else {
+            Some(hi)
+        };
+        let stopped_early = run.failure.as_ref().is_some_and(|f| f.time < schedule.checks[k]);
+        let arrival = if tr.is_empty() {
+            None
+        } else {
+            let end = if interior_via { check.unwrap_or(hi) } else { hi };
+            (lo..=end.max(lo)).find(|&s| error_at(s, k) <= tol).map(|s| tr.time[s])
+        };
+        let (joint_errors, tool_error, check_time) = match check {
+            Some(s) => {
+                let errs: Vec<f64> = (0..n).map(|i| (tr.q[i][s] - p.q[i]).abs()).collect();
+                ((errs), (tool_path[s] - tool_points[k]).norm(), tr.time[s])
+            }
+            None => (vec![f64::NAN; n], f64::NAN, schedule.checks[k]),
+        };
+        let joint_error = joint_errors.iter().copied().fold(0.0, f64::max);
+        let peak_voltage = if tr.is_empty() {
+            0.0
+        } else {
+            (lo..=hi.max(lo))
+                .flat_map(|s| (0..n).map(move |i| (i, s)))
+                .map(|(i, s)| tr.command[i][s].abs())
+                .fold(0.0, f64::max)
+        };
+        let reached = !stopped_early && joint_error.is_finite() && joint_error <= tol;
+        points.push(PointResult {
+            name: p.name.clone(),
+            planned_arrival: schedule.arrivals[k],
+            arrival,
+            check_time,
+            joint_error,
+            joint_errors,
+            tool_error,
+            peak_voltage,
+            reached,
+        });
+    }
+    Ok(PlaybackOutput { scenario, schedule, run, points, tool_path, tool_points, frame })
+}
