@@ -5,7 +5,10 @@
 //! 3. PD regulation under gravity: e_ss predicted vs simulated;
 //! 4. PID removing it;
 //! 5. a large move: the voltage saturates, the linear prediction no longer holds;
-//! 6. a slow vs a fast move: the disturbance d_k grows with speed and the error with it.
+//! 6. a slow vs a fast move: the disturbance d_k grows with speed and the error with it;
+//! 7. the lecture's sweeps of K_d and K_i on the shoulder;
+//! 8. tracking a fast move: PID vs PD + gravity, feedforward and computed torque
+//!    (examples/tracking.toml), at its speed and 2× and 4× as fast.
 
 use crate::cmd_run::{run_json, summary_text};
 use crate::output::{print, write_atomic};
@@ -45,6 +48,12 @@ q = {START}
     )
 }
 
+/// The tracking comparison's scenario (section 8), the example file itself.
+const TRACKING: &str = include_str!("../../../examples/tracking.toml");
+
+/// The speed factors the demo's tracking comparison adds to speed 1.
+const TRACKING_SPEEDS: [f64; 2] = [2.0, 4.0];
+
 const PD: &str = "[controller]\ntype = \"pd\"\n[controller.tune]\nomega = 40.0\n";
 const PID: &str = "[controller]\ntype = \"pid\"\n[controller.tune]\nomega = 40.0\n";
 const SMALL_STEP: &str =
@@ -81,6 +90,28 @@ fn j2_index() -> usize {
 
 fn max_abs_error(out: &RunOutput, k: usize) -> f64 {
     out.trace.error[k].iter().fold(0.0f64, |m, e| m.max(e.abs()))
+}
+
+/// The finding of section 8: each controller's largest error at speed 1, how many times
+/// PID's is computed torque's, and what the faster runs do.
+fn tracking_lesson(c: &crate::cmd_compare::Comparison) -> String {
+    use servolab::scenario::ControllerKind;
+    let max_error = |kind, speed| {
+        c.get(kind, speed).and_then(|r| r.outcome.as_ref().ok()).map_or(f64::NAN, |t| t.metrics.max_error)
+    };
+    let (pid, pdg, ff, ct) = (
+        max_error(ControllerKind::Pid, 1.0),
+        max_error(ControllerKind::PdGravity, 1.0),
+        max_error(ControllerKind::Feedforward, 1.0),
+        max_error(ControllerKind::ComputedTorque, 1.0),
+    );
+    let faster: Vec<String> = TRACKING_SPEEDS.iter().map(|&v| crate::cmd_compare::speed_finding(c, v)).collect();
+    format!(
+        "Model-based control tracks the fast move: PID's largest error {pid:.2e} rad, PD + gravity {pdg:.2e}, \
+         feedforward {ff:.2e}, computed torque {ct:.2e} — {:.0}× smaller than PID's; {}.",
+        pid / ct,
+        faster.join("; ")
+    )
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -289,6 +320,37 @@ pub fn run(a: Args) -> Result<()> {
         });
     }
 
+    // 8: tracking a fast move, PID against the model-based laws
+    let tracking_title = "8. Tracking a fast move: PID vs model-based control";
+    let kinds = crate::cmd_compare::parse_controllers(crate::cmd_compare::DEFAULT_CONTROLLERS)?;
+    let tracking = crate::cmd_compare::compare_text(TRACKING, std::path::Path::new("."), &kinds, &TRACKING_SPEEDS)
+        .context("demo tracking comparison")?;
+    let tracking_table = crate::cmd_compare::metrics_table(&tracking);
+    text += &format!("\n{tracking_title} (examples/tracking.toml, at speed 1)\n");
+    text += &crate::cmd_compare::table_text(&tracking_table);
+    let tracking_chart = crate::cmd_compare::error_overlay(&tracking, j2_index());
+    let svg = tracking_chart.svg().map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    write_atomic(&dir.join("tracking_error_joint2.svg"), svg.as_bytes())?;
+    write_atomic(
+        &dir.join("tracking_error_joint2.png"),
+        &tracking_chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot: {e}"))?,
+    )?;
+    let tracking_speeds: Vec<String> =
+        TRACKING_SPEEDS.iter().map(|&v| crate::cmd_compare::speed_finding(&tracking, v)).collect();
+    sections.push(Section {
+        heading: unnumbered(tracking_title).to_string(),
+        paragraphs: vec![
+            "The Puma's first three joints on a 1 s quintic (examples/tracking.toml), under independent-joint PID \
+             and the three model-based laws, every one tuned from the same ζ and ω; then the same path 2× and 4× \
+             as fast (servolab compare runs the full sweep)."
+                .into(),
+            crate::cmd_compare::error_finding(&tracking),
+            format!("{}.", tracking_speeds.join("; ")),
+        ],
+        tables: vec![tracking_table, crate::cmd_compare::sweep_table(&tracking)],
+        figures: vec![Figure { caption: format!("{tracking_title} — joint 2 tracking error"), svg }],
+    });
+
     // the lessons, in numbers
     let (pd, pid, large, slow, fast) = (&studies[0], &studies[1], &studies[2], &studies[3], &studies[4]);
     let j2 = 1;
@@ -309,12 +371,13 @@ pub fn run(a: Args) -> Result<()> {
                 .unwrap_or(f64::NAN)
         ),
         format!(
-            "Speed makes d_k grow: the slow move's largest |d_2| is {:.1} N·m and its largest tracking error {:.2e} rad; the fast move's {:.1} N·m and {:.2e} rad — the independent-joint loop does not see the coupling and velocity terms, which is where model-based control (the next issue) comes in.",
+            "Speed makes d_k grow: the slow move's largest |d_2| is {:.1} N·m and its largest tracking error {:.2e} rad; the fast move's {:.1} N·m and {:.2e} rad — the independent-joint loop does not see the coupling and velocity terms, which is where model-based control (section 8) comes in.",
             slow.rows[j2].max_disturbance,
             max_abs_error(&slow.out, j2),
             fast.rows[j2].max_disturbance,
             max_abs_error(&fast.out, j2)
         ),
+        tracking_lesson(&tracking),
     ];
     text += "\nWhat the numbers say\n";
     for l in &lessons {
@@ -335,7 +398,8 @@ pub fn run(a: Args) -> Result<()> {
         sections,
     };
     write_atomic(&dir.join("report.html"), report.render().as_bytes())?;
-    let summary = json!({"scenario": "demo", "runs": runs});
+    let tracking_runs: Vec<serde_json::Value> = tracking.runs.iter().map(crate::cmd_compare::run_object).collect();
+    let summary = json!({"scenario": "demo", "runs": runs, "tracking": tracking_runs});
     write_atomic(&dir.join("summary.json"), format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes())?;
     text += &format!("\nreport: {}\n", dir.join("report.html").display());
     print(&text);

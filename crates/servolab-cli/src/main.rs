@@ -1,6 +1,7 @@
 //! `servolab`: parses, validates, dispatches. No numerics here (STYLE.md §10).
 
 mod cmd_bench;
+mod cmd_compare;
 mod cmd_demo;
 mod cmd_dynamics;
 mod cmd_ik;
@@ -45,6 +46,10 @@ enum Command {
     /// Sweep gains or any numeric key of a scenario: every variant of the grid in parallel,
     /// a table, family plots, summary.json, report.html.
     Sweep(cmd_sweep::Args),
+    /// Compare controllers on one scenario: PID and the model-based laws on the same path,
+    /// in parallel, and the same path at growing speed; tracking metrics, overlaid errors
+    /// and voltages, compare.json, report.html.
+    Compare(cmd_compare::Args),
     /// Play a taught program back on the simulated robot: per point arrival, joint and tool
     /// error, peak voltage, reached; trace, plots, report.html.
     Playback(cmd_playback::Args),
@@ -86,6 +91,7 @@ fn main() -> ExitCode {
         Command::Joints(a) => cmd_tune::joints(a),
         Command::Run(a) => cmd_run::run(a),
         Command::Sweep(a) => cmd_sweep::run(a),
+        Command::Compare(a) => cmd_compare::run(a),
         Command::Playback(a) => cmd_playback::run(a),
         Command::Teach(a) => cmd_teach::run(a),
         Command::Demo(a) => cmd_demo::run(a),

@@ -6,11 +6,14 @@
 //!   and the Puma 560 (DC motors, Coulomb friction);
 //! - `puma-pd-step-5s/INTEGRATOR-DT`: [`Simulator::run`] of `examples/scenarios/puma-pd-step.toml`
 //!   with `duration = 5` (1 kHz control and trace) for RK4 at 1e-4 and 1e-3 s and semi-implicit
-//!   Euler at 1e-3 s.
+//!   Euler at 1e-3 s;
+//! - `tracking-1.5s/CONTROLLER`: [`Simulator::run`] of `examples/tracking.toml` (the Puma's
+//!   fast quintic, RK4 at 1e-4 s, 1 kHz control) under each controller — what a model-based
+//!   law costs over the PID (one gravity pass or one RNEA per control step).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use servolab::bench::{SimBench, SIM_DT, SIM_WARMUP};
-use servolab::scenario::{parse_scenario, with_override, IntegratorKind};
+use servolab::scenario::{parse_scenario, parse_scenario_as, with_override, ControllerKind, IntegratorKind};
 use servolab::sim::Simulator;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -60,5 +63,25 @@ fn puma_run(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sim_step, puma_run);
+fn tracking(c: &mut Criterion) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let text = std::fs::read_to_string(dir.join("tracking.toml")).unwrap();
+    let mut g = c.benchmark_group("tracking-1.5s");
+    g.sample_size(10).measurement_time(Duration::from_secs(4));
+    for kind in
+        [ControllerKind::Pid, ControllerKind::PdGravity, ControllerKind::Feedforward, ControllerKind::ComputedTorque]
+    {
+        let s = parse_scenario_as(&text, &dir, kind).unwrap();
+        g.bench_function(kind.name(), |b| {
+            b.iter(|| {
+                let out = Simulator::new(&s).run();
+                assert!(out.failure.is_none());
+                black_box(out.trace.time.len())
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, sim_step, puma_run, tracking);
 criterion_main!(benches);

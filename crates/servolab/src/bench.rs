@@ -5,7 +5,7 @@
 
 use crate::actuator::Actuator;
 use crate::control::tuning::{ki_bound, pd_gains, Gains, Plant};
-use crate::control::{ControlInput, Controller, IndependentPid};
+use crate::control::{ControlInput, Controller};
 use crate::dynamics::{aba, coriolis, crba, gravity, rnea};
 use crate::error::{Error, InputError};
 use crate::joint::JointPlant;
@@ -176,7 +176,7 @@ pub struct SimBench {
 
 /// The scenario's controller fed with the square-wave reference of [`SimBench`].
 struct SquareWave {
-    inner: IndependentPid,
+    inner: Box<dyn Controller>,
     low: Vec<f64>,
     high: Vec<f64>,
     samples: usize,

@@ -118,3 +118,41 @@ fn simulator_step_allocates_nothing() {
         }
     }
 }
+
+#[test]
+fn simulator_step_allocates_nothing_with_the_model_based_laws() {
+    use servolab::scenario::{parse_scenario, parse_scenario_as, ControllerKind};
+    use servolab::sim::Simulator;
+
+    // the Puma step example (motors, Coulomb friction) under each law, as given and as a
+    // trapezoidal move (q̇_d, q̈_d non-zero: the feedforward's RNEA), exact and with a 20 % mass
+    // error and a believed payload (the controller's own model)
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenarios");
+    let text = std::fs::read_to_string(dir.join("puma-pd-step.toml")).unwrap();
+    let lspb = text.replace("type = \"step\"\nat = 0.0", "type = \"lspb\"\nmax_velocity = 0.5\nmax_acceleration = 2.0");
+    let wrong = format!("{lspb}\n[controller.model]\nmass_scale = 1.2\npayload_mass = 1.5\n");
+    for kind in [ControllerKind::PdGravity, ControllerKind::Feedforward, ControllerKind::ComputedTorque] {
+        for (what, t) in [("step", &text), ("lspb", &lspb), ("lspb, wrong model", &wrong)] {
+            let s = parse_scenario_as(t, &dir, kind).unwrap();
+            assert_eq!(s.controller.kind, kind);
+            let mut sim = Simulator::new(&s);
+            let count = step_allocations(&mut sim, 1000);
+            assert_eq!(count, 0, "puma-pd-step ({what}) as {}: Simulator::step allocated {count} times", kind.name());
+        }
+    }
+    // the UR5 without drives (torque sources) on a quintic
+    let ur5 = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf");
+    for kind in [ControllerKind::PdGravity, ControllerKind::Feedforward, ControllerKind::ComputedTorque] {
+        let t = format!(
+            "model = {:?}\n[simulation]\nduration = 1.0\n[initial]\nq = [0.0, -1.2, 1.0, -1.0, -1.57, 0.0]\n\
+             [controller]\ntype = \"{}\"\n[controller.tune]\nomega = 40.0\n[reference]\ntype = \"quintic\"\n\
+             target = [0.5, -0.8, 1.5, -0.5, -1.0, 0.5]\nduration = 1.0\n",
+            ur5.to_string_lossy(),
+            kind.name()
+        );
+        let s = parse_scenario(&t, std::path::Path::new(".")).unwrap();
+        let mut sim = Simulator::new(&s);
+        let count = step_allocations(&mut sim, 1000);
+        assert_eq!(count, 0, "ur5 quintic with {}: Simulator::step allocated {count} times", kind.name());
+    }
+}

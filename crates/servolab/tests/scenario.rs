@@ -1197,3 +1197,245 @@ fn reference_limits_can_be_overridden_and_via_lists_cannot() {
         assert!(e.message.contains("not a numeric key") && e.message.contains("via point"), "{key}: {e}");
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Model-based controllers: types, gains, the controller's own model, a type replaced, speed
+
+use servolab::control::Law;
+use servolab::scenario::{load_scenario_as, parse_scenario_as, ModelError};
+
+/// MINIMAL with `[controller]` keys (before its `[controller.tune]`).
+fn minimal_controller(keys: &str) -> String {
+    minimal("[controller.tune]", &format!("[controller]\n{keys}\n[controller.tune]"))
+}
+
+#[test]
+fn the_model_based_types_take_the_designs_pd_gains_or_omega_squared() {
+    assert_eq!(ControllerKind::ALL.len(), 6);
+    for kind in ControllerKind::ALL {
+        assert_eq!(ControllerKind::parse(kind.name()), Some(kind));
+        assert_eq!(kind.law().map(Law::name), kind.law().map(|_| kind.name()), "the law's name is the type's");
+    }
+    assert_eq!(ControllerKind::Pid.law(), None);
+    let m = puma();
+    for (name, kind) in [("pd-gravity", ControllerKind::PdGravity), ("feedforward", ControllerKind::Feedforward)] {
+        let s = parse(&minimal_controller(&format!("type = \"{name}\"")));
+        assert_eq!(s.controller.kind, kind);
+        for k in 0..6 {
+            let step = if s.reference.target[k] == 0.0 { 1.0 } else { s.reference.target[k] };
+            let want = reference_design(&m, k, 40.0, 1.0, step, Derivative::Measurement);
+            assert_eq!(s.controller.gains[k], want.pd.gains, "{name} joint {k}: the design's PD, K_i = 0");
+            assert_eq!(s.controller.designs[k].as_ref().unwrap().pd.gains, want.pd.gains);
+        }
+        // joint 3's back-EMF damping exceeds 2ζωJ at ω = 40: its K_d < 0, as for "pd" (the
+        // damping B_eff + K K_d is what must be positive), and the law takes it
+        assert!(s.controller.gains[2].kd < 0.0, "{:?}", s.controller.gains[2]);
+        // the exact model: the robot itself (no payload), masses × 1
+        let cm = s.controller.model.as_ref().unwrap();
+        assert_eq!(s.controller.model_error, ModelError { mass_scale: 1.0, payload_mass: 0.0 });
+        assert_eq!(cm.total_mass(), s.model.total_mass());
+        let q = [0.3, 0.5, -2.0, 0.1, 0.2, 0.3];
+        assert_eq!(
+            servolab::dynamics::rnea_with_drives(cm, &mut Data::new(cm), &q, &q, &q).to_vec(),
+            servolab::dynamics::rnea_with_drives(&s.model, &mut Data::new(&s.model), &q, &q, &q).to_vec()
+        );
+    }
+    // computed torque: K_p = ω², K_d = 2ζω per joint, the design kept
+    let text = minimal("omega = 40.0", "omega = [40, 35, 30, 50, 45, 40]\nzeta = [1, 0.9, 0.8, 1, 1, 0.7]");
+    let text = text.replace("[controller.tune]", "[controller]\ntype = \"computed-torque\"\n[controller.tune]");
+    let s = parse(&text);
+    for (k, (w, z)) in [40.0, 35.0, 30.0, 50.0, 45.0, 40.0].into_iter().zip([1.0, 0.9, 0.8, 1.0, 1.0, 0.7]).enumerate()
+    {
+        let g = s.controller.gains[k];
+        assert_eq!((g.kp, g.kd, g.ki), (w * w, 2.0 * z * w, 0.0), "joint {k}");
+        let d = s.controller.designs[k].as_ref().unwrap();
+        assert_eq!((d.omega, d.zeta), (w, z));
+    }
+    // given: kp, kd as written (joint side for computed torque), no ki
+    let s = parse(&minimal(
+        "[controller.tune]\nomega = 40.0",
+        "[controller]\ntype = \"computed-torque\"\nkp = 900\nkd = [60, 60, 60, 30, 30, 30]",
+    ));
+    assert_eq!(s.controller.gains[3], Gains { kp: 900.0, kd: 30.0, ki: 0.0 });
+    assert!(s.controller.designs.iter().all(Option::is_none));
+    // P, PD, PID carry no model
+    let s = parse(MINIMAL);
+    assert!(s.controller.model.is_none());
+    assert_eq!(s.controller.model_error, ModelError { mass_scale: 1.0, payload_mass: 0.0 });
+}
+
+use servolab::control::tuning::Gains;
+
+#[test]
+fn the_controller_model_scales_masses_and_believes_its_payload() {
+    let m = puma();
+    let bare_mass = m.total_mass();
+    let ct = |extra: &str| parse(&(minimal_controller("type = \"computed-torque\"") + extra));
+    // mass_scale: every link × 1.2, the drives exact
+    let s = ct("[controller.model]\nmass_scale = 1.2\n");
+    assert_eq!(s.controller.model_error, ModelError { mass_scale: 1.2, payload_mass: 0.0 });
+    let cm = s.controller.model.as_ref().unwrap();
+    assert!((cm.total_mass() - 1.2 * bare_mass).abs() < 1e-12);
+    assert_eq!(cm.armature(), s.model.armature());
+    assert_eq!(s.model.total_mass(), bare_mass, "the simulated robot is the true one");
+    // payload_mass without [payload]: a point mass at the default tool frame's origin
+    let s = ct("[controller.model]\npayload_mass = 2.5\n");
+    let cm = s.controller.model.as_ref().unwrap();
+    let mut want = m.clone();
+    let tool = want.default_tool_frame();
+    servolab::model::payload::add_payload(&mut want, tool, 2.5, Vec3::zeros(), Mat3::zeros()).unwrap();
+    let q = [0.3, 0.5, -2.0, 0.1, 0.2, 0.3];
+    let g = |model: &Model| servolab::dynamics::gravity(model, &mut Data::new(model), &q).to_vec();
+    assert_eq!(g(cm), g(&want));
+    assert_eq!(s.model.total_mass(), bare_mass);
+    // with a [payload]: exact by default; a believed mass keeps its frame and com, inertia × ratio
+    let payload = "[payload]\nmass = 2.0\ncom = [0.0, 0.0, 0.05]\ninertia = [0.02, 0.02, 0.01]\n";
+    let s = ct(payload);
+    assert_eq!(s.controller.model_error, ModelError { mass_scale: 1.0, payload_mass: 2.0 });
+    let cm = s.controller.model.as_ref().unwrap();
+    assert_eq!(g(cm), g(&s.model));
+    assert!(parse(&(MINIMAL.to_string() + payload)).controller.model_error.payload_mass == 2.0);
+    let s = ct(&format!("{payload}[controller.model]\npayload_mass = 1.0\nmass_scale = 0.9\n"));
+    let cm = s.controller.model.as_ref().unwrap();
+    let mut want = m.clone();
+    servolab::model::payload::scale_masses(&mut want, 0.9).unwrap();
+    let inertia = Mat3::from_diagonal(&Vec3::new(0.01, 0.01, 0.005));
+    servolab::model::payload::add_payload(&mut want, tool, 1.0, Vec3::new(0.0, 0.0, 0.05), inertia).unwrap();
+    let rnea = |model: &Model| servolab::dynamics::rnea_with_drives(model, &mut Data::new(model), &q, &q, &q).to_vec();
+    assert_eq!(rnea(cm), rnea(&want));
+    assert!((cm.total_mass() - (0.9 * bare_mass + 1.0)).abs() < 1e-12);
+    assert!((s.model.total_mass() - (bare_mass + 2.0)).abs() < 1e-12);
+    // the keys are sweepable
+    assert!(NUMERIC_KEYS.contains(&("controller.model.mass_scale", servolab::scenario::NumericKind::Number)));
+    let text = with_override(&minimal_controller("type = \"pd-gravity\""), "controller.model.mass_scale", 0.8).unwrap();
+    assert_eq!(parse(&text).controller.model_error.mass_scale, 0.8);
+    let text = with_override(&text, "controller.model.payload_mass", 0.5).unwrap();
+    assert_eq!(parse(&text).controller.model_error, ModelError { mass_scale: 0.8, payload_mass: 0.5 });
+}
+
+use servolab::spatial::{Mat3, Vec3};
+
+#[test]
+fn bad_model_based_keys_are_named_with_their_line() {
+    bad(
+        &minimal_controller("type = \"pid-gravity\""),
+        "controller.type",
+        7,
+        &["expected one of \"p\", \"pd\", \"pid\", \"pd-gravity\", \"feedforward\", \"computed-torque\""],
+    );
+    bad(
+        &minimal_controller("type = \"feedforward\"\ntracking_time = 0.1"),
+        "controller.tracking_time",
+        8,
+        &["\"pid\" only"],
+    );
+    bad(
+        &minimal_controller("type = \"pd\"\n[controller.model]\nmass_scale = 1.2"),
+        "controller.model",
+        8,
+        &["found type \"pd\""],
+    );
+    bad(
+        &minimal_controller("type = \"pd-gravity\"\n[controller.model]\nmass_scale = -1"),
+        "controller.model.mass_scale",
+        9,
+        &["> 0"],
+    );
+    bad(
+        &minimal_controller("type = \"pd-gravity\"\n[controller.model]\nmass_scale = nan"),
+        "controller.model.mass_scale",
+        9,
+        &["> 0"],
+    );
+    let given = "[controller]\ntype = \"feedforward\"\nkp = 5.0\nkd = 0.1\nki = 1.0\n";
+    bad(&minimal("[controller.tune]\nomega = 40.0", given), "controller.ki", 10, &["no ki", "integral"]);
+    bad(
+        &minimal("[controller.tune]\nomega = 40.0", "[controller]\ntype = \"pd-gravity\"\nkp = 5.0\n"),
+        "controller.kd",
+        6,
+        &["expected kd"],
+    );
+}
+
+#[test]
+fn a_scenario_parses_as_another_controller_type_ignoring_the_keys_that_do_not_apply() {
+    // the PID example (derivative, anti-windup) as every type
+    let path = examples().join("puma-pid-step.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let pid = parse(&text);
+    for kind in ControllerKind::ALL {
+        let s = parse_scenario_as(&text, &examples(), kind).unwrap_or_else(|e| panic!("{}: {e}", kind.name()));
+        assert_eq!(s.controller.kind, kind);
+        assert_eq!(s.controller.model.is_some(), kind.law().is_some());
+        assert_eq!(s.reference, pid.reference, "the same motion");
+        let l = load_scenario_as(&path, kind).unwrap();
+        assert_eq!((l.name.as_str(), l.controller.kind), ("puma-pid-step", kind));
+        if kind == ControllerKind::Pid {
+            assert_eq!(s.controller.gains, pid.controller.gains);
+            assert_eq!(s.controller.anti_windup, pid.controller.anti_windup);
+        }
+    }
+    // a computed-torque scenario with a wrong model, as PID: [controller.model] ignored
+    let ct = minimal_controller("type = \"computed-torque\"") + "[controller.model]\nmass_scale = 1.2\n";
+    let s = parse_scenario_as(&ct, &examples(), ControllerKind::Pid).unwrap();
+    assert!(s.controller.model.is_none());
+    assert_eq!(s.controller.model_error.mass_scale, 1.0);
+    // still errors: an unknown type written, bad values of keys that do apply
+    let e =
+        input(parse_scenario_as(&minimal_controller("type = \"magic\""), &examples(), ControllerKind::Pd).unwrap_err());
+    assert_eq!(e.item, "controller.type");
+    let e = input(
+        parse_scenario_as(&(ct.clone() + "payload_mass = -2\n"), &examples(), ControllerKind::Feedforward).unwrap_err(),
+    );
+    assert_eq!((e.item.as_str(), e.line), ("controller.model.payload_mass", Some(12)));
+    // given motor-side gains cannot become computed torque's joint-side ones, and back
+    let given = minimal("[controller.tune]\nomega = 40.0", "[controller]\ntype = \"pd\"\nkp = 5.0\nkd = 0.1\n");
+    let e = input(parse_scenario_as(&given, &examples(), ControllerKind::ComputedTorque).unwrap_err());
+    assert_eq!((e.item.as_str(), e.line), ("controller.kp", Some(8)), "{e}");
+    assert!(e.message.contains("[controller.tune]"), "{e}");
+    assert_eq!(parse_scenario_as(&given, &examples(), ControllerKind::PdGravity).unwrap().controller.gains[0].kp, 5.0);
+    let p = parse_scenario_as(&given, &examples(), ControllerKind::P).unwrap();
+    assert_eq!(p.controller.gains[0], Gains { kp: 5.0, kd: 0.0, ki: 0.0 }, "kd ignored for \"p\"");
+    let given_ct = given.replace("type = \"pd\"", "type = \"computed-torque\"");
+    assert!(parse_scenario_as(&given_ct, &examples(), ControllerKind::Pd).is_err());
+}
+
+#[test]
+fn at_speed_runs_the_same_path_faster_and_keeps_the_hold() {
+    let s = parse(&with_reference("type = \"quintic\"\nduration = 1.0"));
+    let motion_end = s.reference.trajectory.duration();
+    assert_eq!(motion_end, 1.0);
+    let fast = s.at_speed(2.0).unwrap();
+    assert_eq!(fast.name, format!("{} ×2", s.name));
+    assert_eq!(fast.simulation.duration, motion_end / 2.0 + (s.simulation.duration - motion_end));
+    assert_eq!(fast.reference.trajectory.duration(), 0.5);
+    let n = s.model.nv();
+    let sample = |s: &Scenario, t: f64| {
+        let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        s.reference.trajectory.sample(t, &mut q, &mut qd, &mut qdd);
+        (q, qd, qdd)
+    };
+    for t in [0.0, 0.1, 0.23, 0.4, 0.5, 0.7] {
+        let (q2, qd2, qdd2) = sample(&fast, t);
+        let (q1, qd1, qdd1) = sample(&s, 2.0 * t);
+        for k in 0..n {
+            assert!((q2[k] - q1[k]).abs() <= 1e-15, "q at {t}");
+            assert!((qd2[k] - 2.0 * qd1[k]).abs() <= 1e-12, "q̇ doubles at {t}");
+            assert!((qdd2[k] - 4.0 * qdd1[k]).abs() <= 1e-11, "q̈ × 4 at {t}");
+        }
+    }
+    // slower, a step (its time scales), the run shorter than the motion, bad factors
+    let slow = s.at_speed(0.5).unwrap();
+    assert_eq!(slow.simulation.duration, 2.0 + (s.simulation.duration - 1.0));
+    let step = parse(&with_reference("type = \"step\"\nat = 0.4"));
+    let step2 = step.at_speed(2.0).unwrap();
+    assert_eq!(step2.reference.kind, ReferenceKind::Step { at: 0.2 });
+    assert_eq!(step2.simulation.duration, 0.2 + (step.simulation.duration - 0.4));
+    let short = parse(&with_reference("type = \"quintic\"\nduration = 3.0"));
+    assert!(short.simulation.duration < 3.0);
+    assert_eq!(short.at_speed(2.0).unwrap().simulation.duration, short.simulation.duration / 2.0);
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = s.at_speed(bad).unwrap_err();
+        assert_eq!(e.item, "speed", "{bad}");
+    }
+}

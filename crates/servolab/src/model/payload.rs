@@ -82,3 +82,60 @@ pub fn add_payload(model: &mut Model, frame: usize, mass: f64, com: Vec3, inerti
     }
     Ok(())
 }
+
+/// Multiplies every body's mass and inertia by `factor` (finite, > 0), centres of mass
+/// unchanged — a model whose masses are all `factor` times the true ones, for a controller
+/// that has them wrong. The link masses of the summaries scale too; drives (rotor inertia,
+/// friction) do not. On `Err` the model is untouched.
+pub fn scale_masses(model: &mut Model, factor: f64) -> Result<(), InputError> {
+    if !(factor.is_finite() && factor > 0.0) {
+        return Err(InputError::new("mass_scale", format!("expected a finite number > 0, found {factor}")));
+    }
+    for (y, b) in model.inertias.iter_mut().zip(model.body_inertias.iter_mut()) {
+        *y = Inertia { mass: y.mass * factor, h: y.h * factor, rot: y.rot * factor };
+        *b = BodyInertia::from_inertia(y);
+    }
+    for f in &mut model.frames {
+        f.mass *= factor;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{dynamics, Data};
+
+    /// Every rigid-body term is linear in the inertias: with the drives removed, τ scales by
+    /// exactly the factor.
+    #[test]
+    fn scaled_masses_scale_the_rigid_body_torques() {
+        let mut m = crate::model::builtin::load("puma560").unwrap();
+        for i in 0..m.nv() {
+            m.set_drive(i, None);
+        }
+        let (q, qd, qdd) =
+            ([0.3, -0.7, 0.4, 1.0, -0.5, 0.2], [0.5, -0.2, 0.8, -1.0, 0.3, 0.6], [1.0, 2.0, -1.0, 0.5, 0.0, -2.0]);
+        let mut d = Data::new(&m);
+        let tau = dynamics::rnea(&m, &mut d, &q, &qd, &qdd).to_vec();
+        let total = m.total_mass();
+        let mut s = m.clone();
+        scale_masses(&mut s, 1.2).unwrap();
+        let mut d = Data::new(&s);
+        let scaled = dynamics::rnea(&s, &mut d, &q, &qd, &qdd).to_vec();
+        for k in 0..6 {
+            assert!(
+                (scaled[k] - 1.2 * tau[k]).abs() <= 1e-12 * tau[k].abs().max(1.0),
+                "{k}: {} vs {}",
+                scaled[k],
+                tau[k]
+            );
+        }
+        assert!((s.total_mass() - 1.2 * total).abs() < 1e-12);
+        let aba = dynamics::aba(&s, &mut d, &q, &qd, &scaled).to_vec();
+        for k in 0..6 {
+            assert!((aba[k] - qdd[k]).abs() < 1e-9, "ABA uses the scaled inertias too");
+        }
+        assert!(scale_masses(&mut s, 0.0).is_err() && scale_masses(&mut s, f64::NAN).is_err());
+    }
+}

@@ -31,14 +31,17 @@
 //! qd = 0.0                         # [rad/s or m/s] per joint
 //!
 //! [controller]
-//! type = "pid"                     # "p" | "pd" | "pid"
-//! derivative = "measurement"       # "measurement" (−K_d θ̇) | "error" (K_d ė, the lecture's PID)
-//! derivative_filter = 0.0          # [s] ≥ 0: time constant of a first-order filter on the derivative (0: none)
+//! type = "pid"                     # "p" | "pd" | "pid" (independent joint) |
+//!                                  # "pd-gravity" | "feedforward" | "computed-torque" (model based)
+//! derivative = "measurement"       # "measurement" (−K_d θ̇) | "error" (K_d ė, the lecture's PID); p/pd/pid only
+//! derivative_filter = 0.0          # [s] ≥ 0: time constant of a first-order filter on the derivative (0: none); p/pd/pid only
 //! anti_windup = "clamp"            # "none" | "clamp" | "back-calculation" (type = "pid" only)
 //! tracking_time = 0.1              # [s] > 0: back-calculation's T_t (anti_windup = "back-calculation" only)
 //! kp = 5.9                         # gains GIVEN, motor side: a number (every joint) or a list per joint;
 //! kd = [0.1, 0.1, 0.1, 0.01, 0.01, 0.01]   # V/rad, V·s/rad, V/(rad·s) for DC motors,
-//! ki = 2.0                         # N·m/rad, N·m·s/rad, N·m/(rad·s) for torque sources
+//! ki = 2.0                         # N·m/rad, N·m·s/rad, N·m/(rad·s) for torque sources;
+//!                                  # "computed-torque": joint-side accelerations K_p [1/s²], K_d [1/s] ≥ 0;
+//!                                  # no ki for the model-based types (no integral action)
 //!
 //! [controller.tune]                # OR gains TUNED (exactly one of: kp/kd/ki given, or this table)
 //! omega = 40.0                     # [rad/s] > 0, number or per-joint list, required here
@@ -47,6 +50,10 @@
 //! ki_margin = 10.0                 # > 0: K_i = Routh–Hurwitz bound / ki_margin
 //! samples = 1000                   # ≥ 1 workspace samples for J_eff
 //! seed = 1                         # ≥ 0 seed of the workspace sampler
+//!
+//! [controller.model]               # model-based types only: the controller's own model of the robot
+//! mass_scale = 1.2                 # > 0: every link's mass and inertia × this (the drives stay exact)
+//! payload_mass = 0.0               # [kg] ≥ 0: the payload mass the controller believes it carries
 //!
 //! [reference]
 //! type = "step"                    # "step" | "cubic" | "quintic" | "lspb" (alias "trapezoidal") | "via"
@@ -119,6 +126,8 @@
 //! | `controller.tune.ki_margin` | 10 |
 //! | `controller.tune.samples` | 1000 |
 //! | `controller.tune.seed` | 1 |
+//! | `controller.model.mass_scale` | 1 (exact masses) |
+//! | `controller.model.payload_mass` | the `[payload]` mass (exact); 0 without a `[payload]` |
 //! | `reference.type` | `"step"` |
 //! | `reference.target` | required (or `[reference.cartesian]`), except for `"via"` |
 //! | `reference.at` | 0 s |
@@ -160,8 +169,31 @@
 //!   target − initial q; for `"via"`, P_jk − initial q_k of the via point farthest from the
 //!   initial q, so the design sees the largest excursion; 1 rad when the joint does not
 //!   move). `"pid"` takes the design's PID gains, `"pd"` its PD gains, `"p"` its K_p alone.
-//! - **Gains given.** `kp` is required (finite, > 0); `kd` for `"pd"` and `"pid"` (finite);
-//!   `ki` for `"pid"` (finite, ≥ 0). A gain the type does not use is an error.
+//! - **Gains given.** `kp` is required (finite, > 0); `kd` for every type but `"p"` (finite;
+//!   ≥ 0 for `"computed-torque"`); `ki` for `"pid"` (finite, ≥ 0). A gain the type does not
+//!   use is an error.
+//! - **Model-based types** ([`crate::control::model_based`]: the laws and their units). Tuned,
+//!   `"pd-gravity"` and `"feedforward"` take the design's PD gains (motor side, K_i = 0) and
+//!   `"computed-torque"` takes K_p = ω², K_d = 2ζω per joint (joint side, the error dynamics
+//!   ë + 2ζω ė + ω² e = 0), keeping the design of the same ζ, ω for reporting. `derivative`,
+//!   `derivative_filter`, `anti_windup` and `tracking_time` do not apply to them (an error
+//!   naming the key, its line and the types it applies to), nor `[controller.model]` to
+//!   P/PD/PID. The controller's own model ([`ControllerSettings::model`]) is the robot
+//!   before its payload, every body's mass and inertia × `mass_scale`
+//!   ([`scale_masses`]; rotors, friction and motor constants stay exact), plus the payload
+//!   it believes in: with a `[payload]`, `payload_mass` on the same frame and centre of mass,
+//!   its inertia × payload_mass / mass; without one, a point mass of `payload_mass` at the
+//!   origin of the default tool frame. The drives' inverses come from the actuators
+//!   ([`ActuatorSpec::inverse`]). The controller is built once
+//!   ([`ModelBased::new`] at `initial.q`) and its error reported on `controller.type` —
+//!   e.g. a joint whose mass-matrix entry is 0 (no link mass nor rotor inertia beyond it)
+//!   under feedforward or computed torque.
+//! - **Controller type replaced.** [`parse_scenario_as`] / [`load_scenario_as`] resolve the
+//!   file with `controller.type` set to another type, as a comparison runs one scenario
+//!   under several controllers: the `[controller]` keys that do not apply to that type are
+//!   dropped after the TOML is read (ignored, not errors); the rest is checked as usual.
+//!   Given gains do not change units: motor-side gains cannot become computed torque's
+//!   joint-side ones or back (an error on `controller.kp`: tune them to compare).
 //! - **References.** [`ReferenceSettings::trajectory`] is the motion, a
 //!   [`crate::trajectory::Trajectory`] from `initial.q`. `"step"`: a [`Sequence`] whose one
 //!   [`Profile::Step`] piece jumps to the target at `at`. `"cubic"`, `"quintic"`, `"lspb"`: a
@@ -204,12 +236,13 @@ pub use overrides::{with_override, NumericKind, NUMERIC_KEYS};
 
 use self::raw::{NumOrStr, PerJoint, RawScenario};
 use crate::actuator::{Actuator, DcMotor, TorqueSource};
+use crate::control::model_based::{DriveInverse, Law, ModelBased};
 use crate::control::tuning::{design, Derivative, Design, DesignOptions, Gains, Plant};
 use crate::error::{Error, InputError};
 use crate::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
 use crate::joint::{self, JointPlant};
 use crate::model::drives::{load_drives, DrivesFile};
-use crate::model::payload::add_payload;
+use crate::model::payload::{add_payload, scale_masses};
 use crate::model::toml_span::{cut_to_unknown_key, toml_error, Source};
 use crate::model::{self, JointKind, LoadOptions, Model};
 use crate::spatial::{rot_rpy, Mat3, Vec3};
@@ -259,6 +292,39 @@ pub struct Scenario {
     pub payload: Option<PayloadSettings>,
 }
 
+impl Scenario {
+    /// The same scenario with its reference path run `factor` times as fast
+    /// ([`Trajectory::at_speed`]: q_d(t) = q_d,1(factor · t), q̇_d × factor, q̈_d × factor²),
+    /// for a speed sweep. The motion ends at m / factor instead of m, m = when the reference
+    /// stops moving (the trajectory's duration, which counts a step's `at`; at most the run's
+    /// duration), and the hold after it is kept: `simulation.duration` = m / factor +
+    /// (duration − m), at least one step dt (and dt is cut to it if longer). A step's `at`
+    /// becomes at / factor.
+    /// The name gains " ×factor" (`"tracking ×2"`); the controller, its gains and designs and
+    /// everything else stay as they are.
+    ///
+    /// Errors: `factor` not finite and > 0 (the error names `speed`).
+    pub fn at_speed(&self, factor: f64) -> Result<Scenario, InputError> {
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(InputError::new("speed", format!("expected a finite factor > 0, found {factor}")));
+        }
+        let trajectory = self.reference.trajectory.at_speed(factor).map_err(|e| InputError::new("speed", e.0))?;
+        let sim = &self.simulation;
+        let motion_end = self.reference.trajectory.duration().min(sim.duration);
+        // at least one step, however large the factor
+        let duration = (motion_end / factor + (sim.duration - motion_end)).max(sim.dt.min(sim.duration));
+        let mut out = self.clone();
+        out.name = format!("{} ×{factor}", self.name);
+        out.simulation.duration = duration;
+        out.simulation.dt = sim.dt.min(duration);
+        out.reference.trajectory = trajectory;
+        if let ReferenceKind::Step { at } = self.reference.kind {
+            out.reference.kind = ReferenceKind::Step { at: at / factor };
+        }
+        Ok(out)
+    }
+}
+
 /// Integration and sampling settings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimulationSettings {
@@ -272,7 +338,8 @@ pub struct SimulationSettings {
     pub rtol: f64,
     /// Absolute tolerance of an adaptive integrator (> 0; unused by fixed-step ones).
     pub atol: f64,
-    /// Controller sample period [s]; `None`: continuous (evaluated at every derivative call).
+    /// Controller sample period [s]; `None`: "continuous" — sampled every `dt` (the fixed
+    /// step, or an adaptive integrator's largest) and held over it, not at every derivative call.
     pub control_period: Option<f64>,
     /// Trace sample period [s] (> 0).
     pub record_period: f64,
@@ -295,9 +362,19 @@ impl ActuatorSpec {
             Self::Torque(t) => t,
         }
     }
+
+    /// The actuator seen backwards, for a model-based controller: the command that makes a
+    /// joint torque ([`DriveInverse::motor`], or the torque itself within the limit).
+    pub fn inverse(&self) -> DriveInverse {
+        match self {
+            Self::Motor(m) => DriveInverse::motor(m),
+            Self::Torque(t) => DriveInverse::Torque { limit: t.limit },
+        }
+    }
 }
 
-/// P, PD or PID.
+/// The controller type (`controller.type`): the independent-joint P, PD, PID, or one of the
+/// model-based laws of [`crate::control::model_based`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ControllerKind {
     /// Proportional only (K_d = K_i = 0).
@@ -306,16 +383,49 @@ pub enum ControllerKind {
     Pd,
     /// Proportional–integral–derivative.
     Pid,
+    /// PD with gravity compensation ([`Law::PdGravity`]).
+    PdGravity,
+    /// Feedforward of the reference's inverse dynamics plus PD ([`Law::Feedforward`]).
+    Feedforward,
+    /// Computed torque ([`Law::ComputedTorque`]).
+    ComputedTorque,
 }
 
 impl ControllerKind {
-    /// `"p"`, `"pd"` or `"pid"`.
+    /// Every type, in the order the schema lists them.
+    pub const ALL: [ControllerKind; 6] =
+        [Self::P, Self::Pd, Self::Pid, Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
+
+    /// `"p"`, `"pd"`, `"pid"`, `"pd-gravity"`, `"feedforward"` or `"computed-torque"`.
     pub fn name(self) -> &'static str {
         match self {
             Self::P => "p",
             Self::Pd => "pd",
             Self::Pid => "pid",
+            Self::PdGravity => "pd-gravity",
+            Self::Feedforward => "feedforward",
+            Self::ComputedTorque => "computed-torque",
         }
+    }
+
+    /// The type named `s` (its [`ControllerKind::name`]).
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The model-based law of this type; `None` for P, PD and PID.
+    pub fn law(self) -> Option<Law> {
+        match self {
+            Self::P | Self::Pd | Self::Pid => None,
+            Self::PdGravity => Some(Law::PdGravity),
+            Self::Feedforward => Some(Law::Feedforward),
+            Self::ComputedTorque => Some(Law::ComputedTorque),
+        }
+    }
+
+    /// Whether this is a model-based type (it has a [`ControllerKind::law`]).
+    pub fn is_model_based(self) -> bool {
+        self.law().is_some()
     }
 }
 
@@ -337,20 +447,45 @@ pub enum InertiaAt {
 /// The joint controllers, one per joint, all of one kind.
 #[derive(Clone, Debug)]
 pub struct ControllerSettings {
-    /// P, PD or PID.
+    /// P, PD, PID, or a model-based law.
     pub kind: ControllerKind,
-    /// Where the derivative acts.
+    /// Where the derivative acts (P/PD/PID; the model-based laws fix theirs, see
+    /// [`crate::control::model_based`]: the default is kept here).
     pub derivative: Derivative,
-    /// Time constant [s] of the first-order derivative filter (0: none).
+    /// Time constant [s] of the first-order derivative filter (0: none; always 0 for the
+    /// model-based types).
     pub derivative_filter: f64,
-    /// Anti-windup of the integral.
+    /// Anti-windup of the integral (the default, without effect, for the types without one).
     pub anti_windup: AntiWindup,
-    /// Per joint, motor side (V/rad, V·s/rad, V/(rad·s); N·m/… for torque sources); P: K_d =
-    /// K_i = 0, PD: K_i = 0.
+    /// Per joint. P, PD, PID, PD + gravity, feedforward: motor side (V/rad, V·s/rad,
+    /// V/(rad·s); N·m/… for torque sources); P: K_d = K_i = 0, PD and the model-based types:
+    /// K_i = 0. Computed torque: joint-side accelerations K_p [1/s²], K_d [1/s] (tuned:
+    /// ω², 2ζω), K_i = 0.
     pub gains: Vec<Gains>,
     /// Per joint: the design the gains come from when tuned (its `step` is the joint's
-    /// reference step), `None` when the gains were given.
+    /// reference step), `None` when the gains were given. For computed torque, whose gains
+    /// are ω² and 2ζω, the motor-side design of the same ζ, ω is kept for reporting (`None`
+    /// for a joint whose plant it cannot be made for).
     pub designs: Vec<Option<Design>>,
+    /// The model-based controller's own model of the robot (with its drives): the scenario's
+    /// model before its payload, every body's mass and inertia × `model_error.mass_scale`,
+    /// plus the payload the controller believes it carries. `None` for P, PD and PID.
+    pub model: Option<Model>,
+    /// How `model` differs from the simulated robot (`[controller.model]`). For P, PD and
+    /// PID, which use no model: mass scale 1 and the scenario's payload mass.
+    pub model_error: ModelError,
+}
+
+/// The error a model-based controller's model is built with (`[controller.model]`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelError {
+    /// Every link's mass and inertia in the controller's model are this × the true ones
+    /// (finite, > 0; 1: exact). The drives (rotor inertia, friction, motor constants) stay
+    /// exact.
+    pub mass_scale: f64,
+    /// The payload mass [kg] the controller believes the robot carries (≥ 0; the scenario's
+    /// `[payload]` mass, or 0 without one, is exact).
+    pub payload_mass: f64,
 }
 
 /// The type of the reference (`reference.type`); the motion itself is
@@ -525,6 +660,8 @@ pub struct Defaults {
     pub samples: usize,
     /// `controller.tune.seed`.
     pub seed: u64,
+    /// `controller.model.mass_scale` (exact masses).
+    pub mass_scale: f64,
     /// `reference.type` and `reference.at`.
     pub reference: ReferenceKind,
     /// `reference.blend` as a fraction of `reference.duration` (LSPB).
@@ -556,6 +693,7 @@ pub const DEFAULTS: Defaults = Defaults {
     ki_margin: 10.0,
     samples: 1000,
     seed: 1,
+    mass_scale: 1.0,
     reference: ReferenceKind::Step { at: 0.0 },
     blend_fraction: 1.0 / 3.0,
     acceleration_time: 0.2,
@@ -581,17 +719,39 @@ impl Default for Defaults {
 /// name that file and its line; [`Error::Io`] when the model or drives file exists but
 /// cannot be read.
 pub fn parse_scenario(text: &str, base_dir: &Path) -> Result<Scenario, Error> {
-    resolve(text, base_dir, None)
+    resolve(text, base_dir, None, None)
 }
 
 /// Reads the scenario file at `path` (see [`parse_scenario`]); relative paths in it are
 /// taken relative to the file's directory and the name defaults to the file stem. Every
 /// error about the scenario names the file.
 pub fn load_scenario(path: &Path) -> Result<Scenario, Error> {
+    load(path, None)
+}
+
+/// [`parse_scenario`] with `controller.type` replaced by `kind` — the same scenario under
+/// another controller, as a comparison runs it (see the module docs' *Controller type
+/// replaced*). The `[controller]` keys that do not apply to `kind` are ignored here, not
+/// errors: `derivative`, `derivative_filter`, `anti_windup`, `tracking_time` and `ki` for a
+/// model-based type, `[controller.model]` for P, PD and PID, `kd` for P, `ki`,
+/// `anti_windup` and `tracking_time` for PD. Everything else is checked as usual, and gains
+/// given for a motor-side type (every type but computed torque) cannot be taken by
+/// computed torque, nor the other way round: that is an error naming `controller.kp`
+/// (tune them, `[controller.tune]`, to compare).
+pub fn parse_scenario_as(text: &str, base_dir: &Path, kind: ControllerKind) -> Result<Scenario, Error> {
+    resolve(text, base_dir, None, Some(kind))
+}
+
+/// [`load_scenario`] with `controller.type` replaced by `kind` (see [`parse_scenario_as`]).
+pub fn load_scenario_as(path: &Path, kind: ControllerKind) -> Result<Scenario, Error> {
+    load(path, Some(kind))
+}
+
+fn load(path: &Path, kind: Option<ControllerKind>) -> Result<Scenario, Error> {
     let text = crate::error::read_text(path)?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
-    resolve(&text, &dir, Some(path)).map_err(|e| match e {
+    resolve(&text, &dir, Some(path), kind).map_err(|e| match e {
         Error::Input(e) => Error::Input(e.in_file(path)),
         other => other,
     })
@@ -619,8 +779,13 @@ impl Ctx<'_> {
     }
 }
 
-fn resolve(text: &str, base_dir: &Path, file: Option<&Path>) -> Result<Scenario, Error> {
-    let raw: RawScenario = toml::from_str(text).map_err(|e| plain(unknown_key_path(toml_error(text, &e, &[]))))?;
+fn resolve(
+    text: &str,
+    base_dir: &Path,
+    file: Option<&Path>,
+    as_kind: Option<ControllerKind>,
+) -> Result<Scenario, Error> {
+    let mut raw: RawScenario = toml::from_str(text).map_err(|e| plain(unknown_key_path(toml_error(text, &e, &[]))))?;
     let cx = Ctx { text, src: Source::new(text) };
 
     // name
@@ -671,10 +836,15 @@ fn resolve(text: &str, base_dir: &Path, file: Option<&Path>) -> Result<Scenario,
             .into());
     }
 
-    // payload (before anything reads the inertias)
-    let payload = match &raw.payload {
-        Some(p) => Some(payload(&cx, &mut model, p)?),
-        None => None,
+    // payload (before anything reads the inertias); the robot without it for the
+    // controller's own model
+    let bare = model.clone();
+    let (payload, welded) = match &raw.payload {
+        Some(p) => {
+            let (settings, welded) = payload(&cx, &mut model, p)?;
+            (Some(settings), Some(welded))
+        }
+        None => (None, None),
     };
 
     let simulation = simulation(&cx, raw.simulation.as_ref())?;
@@ -700,7 +870,14 @@ fn resolve(text: &str, base_dir: &Path, file: Option<&Path>) -> Result<Scenario,
     let drives_key = raw.drives.as_ref().zip(drives_file.as_ref());
     let actuators = actuators(&cx, &model, model_spec, drives_key)?;
     let reference = reference(&cx, &model, raw.reference.as_ref(), &initial_q)?;
-    let controller = controller(&cx, &model, raw.controller.as_ref(), &actuators, &reference)?;
+    // the controller type replaced: the keys that do not apply to it dropped
+    let forced = match (as_kind, raw.controller.as_mut()) {
+        (Some(kind), Some(c)) => Some(replace_type(&cx, c, kind)?),
+        _ => None,
+    };
+    let robot =
+        Robot { model: &model, bare: &bare, payload: welded.as_ref(), actuators: &actuators, initial_q: &initial_q };
+    let controller = controller(&cx, &robot, raw.controller.as_ref(), forced, &reference)?;
     let disturbance = disturbance(&cx, raw.disturbance.as_ref(), n)?;
 
     Ok(Scenario {
@@ -956,7 +1133,19 @@ fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>) -> Result<SimulationSe
     Ok(SimulationSettings { duration, dt, integrator, rtol, atol, control_period, record_period })
 }
 
-fn payload(cx: &Ctx, model: &mut Model, p: &raw::RawPayload) -> Result<PayloadSettings, InputError> {
+/// The payload as welded: what a controller's believed payload is scaled from.
+struct Welded {
+    /// Index of the frame it is welded to.
+    frame: usize,
+    /// Mass [kg].
+    mass: f64,
+    /// Centre of mass in the frame [m].
+    com: Vec3,
+    /// Inertia about the centre of mass, in the frame [kg·m²].
+    inertia: Mat3,
+}
+
+fn payload(cx: &Ctx, model: &mut Model, p: &raw::RawPayload) -> Result<(PayloadSettings, Welded), InputError> {
     let Some(mass_v) = &p.mass else {
         return Err(cx.at_table("payload.mass", "expected mass = … [kg] ≥ 0 in [payload], found none", "payload"));
     };
@@ -998,7 +1187,8 @@ fn payload(cx: &Ctx, model: &mut Model, p: &raw::RawPayload) -> Result<PayloadSe
             None => e.at_line(table_line(cx.text, "payload")),
         }
     })?;
-    Ok(PayloadSettings { frame: model.frames()[frame].name.clone(), mass, com })
+    let welded = Welded { frame, mass, com: Vec3::from(com), inertia };
+    Ok((PayloadSettings { frame: model.frames()[frame].name.clone(), mass, com }, welded))
 }
 
 /// The frame named by `v`, or the model's default tool frame.
@@ -1093,7 +1283,12 @@ const TYPE_KEYS: &[(&str, &[ReferenceKind], &str)] = &[
 
 /// `"a"`, `"a" or "b"`, `"a", "b" or "c"`.
 fn type_list(kinds: &[ReferenceKind]) -> String {
-    let names: Vec<String> = kinds.iter().map(|k| format!("\"{}\"", k.name())).collect();
+    or_list(kinds.iter().map(|k| k.name()))
+}
+
+/// The names quoted: `"a"`, `"a" or "b"`, `"a", "b" or "c"`.
+fn or_list<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let names: Vec<String> = names.map(|n| format!("\"{n}\"")).collect();
     match names.split_last() {
         Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
         _ => names.concat(),
@@ -1492,13 +1687,115 @@ fn cartesian(
     Ok((sol.q, report))
 }
 
+/// What the controller is made for: the robot as simulated, the same robot before its
+/// payload (the start of a model-based controller's own model), the payload as welded, the
+/// actuators and the initial state.
+struct Robot<'a> {
+    model: &'a Model,
+    bare: &'a Model,
+    payload: Option<&'a Welded>,
+    actuators: &'a [ActuatorSpec],
+    initial_q: &'a [f64],
+}
+
+/// The `controller.type` names and their kinds.
+const CONTROLLER_TYPES: [(&str, ControllerKind); 6] = [
+    ("p", ControllerKind::P),
+    ("pd", ControllerKind::Pd),
+    ("pid", ControllerKind::Pid),
+    ("pd-gravity", ControllerKind::PdGravity),
+    ("feedforward", ControllerKind::Feedforward),
+    ("computed-torque", ControllerKind::ComputedTorque),
+];
+
+/// The `[controller]` keys of the independent-joint types only: the key, the types it
+/// applies to and what it is for.
+const PID_KEYS: &[(&str, &[ControllerKind], &str)] = &[
+    (
+        "derivative",
+        &[ControllerKind::P, ControllerKind::Pd, ControllerKind::Pid],
+        "where the PID's derivative acts; the model-based laws fix theirs: −K_d q̇ for pd-gravity, K_d ė for \
+         feedforward and computed-torque",
+    ),
+    (
+        "derivative_filter",
+        &[ControllerKind::P, ControllerKind::Pd, ControllerKind::Pid],
+        "a filter on the PID's derivative; the model-based laws use q̇ and the reference's q̇_d as they are",
+    ),
+    ("anti_windup", &[ControllerKind::Pid], "no integral to wind up"),
+    ("tracking_time", &[ControllerKind::Pid], "back-calculation's anti-windup time; no integral to wind up"),
+];
+
+/// The model-based types, for errors.
+const MODEL_BASED: &[ControllerKind] =
+    &[ControllerKind::PdGravity, ControllerKind::Feedforward, ControllerKind::ComputedTorque];
+
+/// `"a"`, `"a" or "b"`, `"a", "b" or "c"` of controller types.
+fn controller_list(kinds: &[ControllerKind]) -> String {
+    or_list(kinds.iter().map(|k| k.name()))
+}
+
+fn controller_kind(cx: &Ctx, v: &Spanned<String>) -> Result<ControllerKind, InputError> {
+    choice(cx, "controller.type", v, &CONTROLLER_TYPES)
+}
+
+/// `controller.type` replaced by `kind` ([`parse_scenario_as`]): the keys that do not apply
+/// to `kind` are dropped from `c`. Gains given for a motor-side type cannot be taken by
+/// computed torque (joint-side accelerations), nor the other way round.
+fn replace_type(cx: &Ctx, c: &mut raw::RawController, kind: ControllerKind) -> Result<ControllerKind, InputError> {
+    let written = match &c.kind {
+        Some(v) => controller_kind(cx, v)?,
+        None => DEFAULTS.controller,
+    };
+    let ct = ControllerKind::ComputedTorque;
+    if let (Some(kp), None) = (&c.kp, &c.tune) {
+        if (written == ct) != (kind == ct) {
+            let (from, to) = if written == ct {
+                (
+                    "joint-side accelerations K_p [1/s²], K_d [1/s]",
+                    "motor-side gains (V/rad, V·s/rad; N·m/rad for torque sources)",
+                )
+            } else {
+                (
+                    "motor-side (V/rad, V·s/rad; N·m/rad for torque sources)",
+                    "joint-side accelerations K_p = ω² [1/s²], K_d = 2ζω [1/s]",
+                )
+            };
+            return Err(cx.at(
+                "controller.kp",
+                format!(
+                    "the gains are given for type = \"{}\", {from}; type = \"{}\" takes {to}: tune the gains \
+                     ([controller.tune] with omega = …) to run this scenario under both",
+                    written.name(),
+                    kind.name()
+                ),
+                kp,
+            ));
+        }
+    }
+    match kind {
+        ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid => {
+            c.model = None;
+            if kind == ControllerKind::P {
+                c.kd = None;
+            }
+            if kind != ControllerKind::Pid {
+                (c.ki, c.anti_windup, c.tracking_time) = (None, None, None);
+            }
+        }
+        _ => (c.derivative, c.derivative_filter, c.anti_windup, c.tracking_time, c.ki) = (None, None, None, None, None),
+    }
+    Ok(kind)
+}
+
 fn controller(
     cx: &Ctx,
-    model: &Model,
+    robot: &Robot,
     raw: Option<&raw::RawController>,
-    actuators: &[ActuatorSpec],
+    forced: Option<ControllerKind>,
     reference: &ReferenceSettings,
 ) -> Result<ControllerSettings, InputError> {
+    let model = robot.model;
     let n = model.nv();
     let neither = || {
         cx.at_table(
@@ -1508,15 +1805,50 @@ fn controller(
         )
     };
     let Some(c) = raw else { return Err(neither()) };
-    let kind = match &c.kind {
-        Some(v) => choice(
-            cx,
-            "controller.type",
-            v,
-            &[("p", ControllerKind::P), ("pd", ControllerKind::Pd), ("pid", ControllerKind::Pid)],
-        )?,
-        None => DEFAULTS.controller,
+    let kind = match (forced, &c.kind) {
+        (Some(k), _) => k,
+        (None, Some(v)) => controller_kind(cx, v)?,
+        (None, None) => DEFAULTS.controller,
     };
+
+    // keys of the other family: the first one written is the error
+    if kind.is_model_based() {
+        let spans = [
+            c.derivative.as_ref().map(Spanned::span),
+            c.derivative_filter.as_ref().map(Spanned::span),
+            c.anti_windup.as_ref().map(Spanned::span),
+            c.tracking_time.as_ref().map(Spanned::span),
+        ];
+        let misplaced = PID_KEYS
+            .iter()
+            .zip(spans)
+            .filter_map(|(entry, span)| span.map(|s| (entry, s)))
+            .min_by_key(|(_, s)| s.start);
+        if let Some(((key, kinds, what), span)) = misplaced {
+            return Err(cx.src.err_at(
+                &format!("controller.{key}"),
+                format!(
+                    "{key} applies to type = {} only ({what}), found type \"{}\"",
+                    controller_list(kinds),
+                    kind.name()
+                ),
+                span,
+            ));
+        }
+    } else if c.model.is_some() {
+        let table = "controller.model";
+        return Err(cx.at_table(
+            table,
+            format!(
+                "[controller.model] applies to type = {} only (the model a model-based law computes with; P, PD \
+                 and PID use none), found type \"{}\"",
+                controller_list(MODEL_BASED),
+                kind.name()
+            ),
+            table,
+        ));
+    }
+
     let derivative = match &c.derivative {
         Some(v) => choice(
             cx,
@@ -1547,7 +1879,7 @@ fn controller(
         }
         (None, None) => return Err(neither()),
         (Some(_), None) => (given_gains(cx, c, kind, n)?, vec![None; n]),
-        (None, Some(t)) => tuned_gains(cx, model, t, kind, derivative, actuators, reference)?,
+        (None, Some(t)) => tuned_gains(cx, model, t, kind, derivative, robot.actuators, reference)?,
     };
 
     // anti-windup
@@ -1593,7 +1925,79 @@ fn controller(
             t,
         ));
     }
-    Ok(ControllerSettings { kind, derivative, derivative_filter, anti_windup, gains, designs })
+
+    // a model-based law: its own model, and the controller built once to check it
+    let (controller_model, model_error) = match kind.law() {
+        None => (None, ModelError { mass_scale: 1.0, payload_mass: robot.payload.map_or(0.0, |p| p.mass) }),
+        Some(law) => {
+            let (m, error) = controller_model(cx, robot, c.model.as_ref())?;
+            let drives = robot.actuators.iter().map(ActuatorSpec::inverse).collect();
+            ModelBased::new(law, m.clone(), drives, gains.clone(), robot.initial_q).map_err(|e| {
+                let msg = format!("{}: {}", e.item, e.message);
+                match &c.kind {
+                    Some(v) => cx.at("controller.type", msg, v),
+                    None => cx.at_table("controller.type", msg, "controller"),
+                }
+            })?;
+            (Some(m), error)
+        }
+    };
+    Ok(ControllerSettings {
+        kind,
+        derivative,
+        derivative_filter,
+        anti_windup,
+        gains,
+        designs,
+        model: controller_model,
+        model_error,
+    })
+}
+
+/// A model-based controller's model (`[controller.model]`): the robot before its payload,
+/// every body's mass and inertia × `mass_scale` ([`scale_masses`]), plus the payload it
+/// believes it carries — `payload_mass` on the scenario's payload frame and centre of mass,
+/// its inertia × payload_mass / mass (a point mass when the scenario's payload has no mass),
+/// or, without a `[payload]`, a point mass at the origin of the default tool frame.
+fn controller_model(
+    cx: &Ctx,
+    robot: &Robot,
+    raw: Option<&raw::RawControllerModel>,
+) -> Result<(Model, ModelError), InputError> {
+    let table = "controller.model";
+    let scale_v = raw.and_then(|m| m.mass_scale.as_ref());
+    let mass_scale = match scale_v {
+        Some(v) => positive(cx, "controller.model.mass_scale", "", v)?,
+        None => DEFAULTS.mass_scale,
+    };
+    let payload_v = raw.and_then(|m| m.payload_mass.as_ref());
+    let payload_mass = match payload_v {
+        Some(v) => non_negative(cx, "controller.model.payload_mass", " [kg]", v)?,
+        None => robot.payload.map_or(0.0, |p| p.mass),
+    };
+    let mut m = robot.bare.clone();
+    scale_masses(&mut m, mass_scale).map_err(|e| match scale_v {
+        Some(v) => cx.at("controller.model.mass_scale", e.message, v),
+        None => cx.at_table("controller.model.mass_scale", e.message, table),
+    })?;
+    let believed = match robot.payload {
+        Some(p) => {
+            let ratio = if p.mass > 0.0 { payload_mass / p.mass } else { 0.0 };
+            Some((p.frame, p.com, p.inertia * ratio))
+        }
+        None if payload_mass > 0.0 => Some((m.default_tool_frame(), Vec3::zeros(), Mat3::zeros())),
+        None => None,
+    };
+    if let Some((frame, com, inertia)) = believed {
+        add_payload(&mut m, frame, payload_mass, com, inertia).map_err(|e| {
+            let msg = format!("the believed payload: {}: {}", e.item, e.message);
+            match payload_v {
+                Some(v) => cx.at("controller.model.payload_mass", msg, v),
+                None => cx.at_table("controller.model.payload_mass", msg, table),
+            }
+        })?;
+    }
+    Ok((m, ModelError { mass_scale, payload_mass }))
 }
 
 /// Åström & Hägglund's T_t = √(T_i T_d) (T_i when there is no derivative), smallest over
@@ -1632,7 +2036,14 @@ fn given_gains(cx: &Ctx, c: &raw::RawController, kind: ControllerKind, n: usize)
         match (v, used) {
             (Some(v), false) => Err(cx.at(
                 &full,
-                format!("type = \"{}\" has no {key}; use a type that has it, or remove {key}", kind.name()),
+                match kind.law() {
+                    Some(_) => format!(
+                        "type = \"{}\" has no {key} (no integral action: a model-based law holds the error with \
+                         kp and kd); use type = \"pid\", or remove {key}",
+                        kind.name()
+                    ),
+                    None => format!("type = \"{}\" has no {key}; use a type that has it, or remove {key}", kind.name()),
+                },
                 v,
             )),
             (Some(v), true) => per_joint(cx, &full, v, n),
@@ -1646,6 +2057,14 @@ fn given_gains(cx: &Ctx, c: &raw::RawController, kind: ControllerKind, n: usize)
     };
     let kd = opt("kd", &c.kd, kind != ControllerKind::P)?;
     let ki = opt("ki", &c.ki, kind == ControllerKind::Pid)?;
+    let ct = kind == ControllerKind::ComputedTorque;
+    if let (true, Some(v), Some((k, x))) = (ct, &c.kd, kd.iter().enumerate().find(|(_, x)| **x < 0.0)) {
+        return Err(cx.at(
+            "controller.kd",
+            format!("expected K_d ≥ 0 for every joint (type = \"{}\"), found {x} for joint {}", kind.name(), k + 1),
+            v,
+        ));
+    }
     if let (Some(v), Some((k, x))) = (&c.ki, ki.iter().enumerate().find(|(_, x)| **x < 0.0)) {
         return Err(cx.at(
             "controller.ki",
@@ -1728,7 +2147,14 @@ fn tuned_gains(
         opts.ki_margin = ki_margin;
         opts.step = if step != 0.0 { step } else { 1.0 };
         opts.pid_derivative = derivative;
-        let d = design(&plant, &opts).map_err(|e| {
+        let designed = design(&plant, &opts);
+        if kind == ControllerKind::ComputedTorque {
+            // the error dynamics ë + 2ζω ė + ω² e = 0; the design is kept for reporting only
+            gains.push(Gains { kp: omega[k] * omega[k], kd: 2.0 * zeta[k] * omega[k], ki: 0.0 });
+            designs.push(designed.ok());
+            continue;
+        }
+        let d = designed.map_err(|e| {
             let j = model.joint(k);
             cx.at_table(
                 table,
@@ -1747,8 +2173,9 @@ fn tuned_gains(
         })?;
         gains.push(match kind {
             ControllerKind::P => Gains { kp: d.pd.gains.kp, kd: 0.0, ki: 0.0 },
-            ControllerKind::Pd => d.pd.gains,
             ControllerKind::Pid => d.pid.gains,
+            // PD, and the PD part of PD + gravity and feedforward
+            _ => d.pd.gains,
         });
         designs.push(Some(d));
     }

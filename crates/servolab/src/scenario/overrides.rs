@@ -40,6 +40,8 @@ pub const NUMERIC_KEYS: &[(&str, NumericKind)] = &[
     ("controller.tune.ki_margin", NumericKind::Number),
     ("controller.tune.samples", NumericKind::Integer),
     ("controller.tune.seed", NumericKind::Integer),
+    ("controller.model.mass_scale", NumericKind::Number),
+    ("controller.model.payload_mass", NumericKind::Number),
     ("reference.target", NumericKind::PerJoint),
     ("reference.at", NumericKind::Number),
     ("reference.duration", NumericKind::Number),

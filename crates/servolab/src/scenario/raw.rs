@@ -57,6 +57,15 @@ pub(super) struct RawController {
     pub kd: S<PerJoint>,
     pub ki: S<PerJoint>,
     pub tune: Option<RawTune>,
+    /// `[controller.model]`: the model-based controller's own model.
+    pub model: Option<RawControllerModel>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawControllerModel {
+    pub mass_scale: S<f64>,
+    pub payload_mass: S<f64>,
 }
 
 #[derive(Deserialize)]

@@ -14,8 +14,10 @@ pub mod plant;
 pub mod simulator;
 pub mod sweep;
 pub mod trace;
+pub mod tracking;
 
 pub use integrator::{Integrator, IntegratorKind, StepStats};
 pub use ode::OdeSystem;
 pub use simulator::{summarize, Failure, JointSummary, RunOutput, Simulator};
 pub use trace::Trace;
+pub use tracking::{tracking_metrics, TrackingMetrics};

@@ -6,12 +6,14 @@ use super::metrics::{step_metrics, SampledStep};
 use super::plant::RobotPlant;
 use super::trace::Trace;
 use super::OdeSystem;
-use crate::control::{ControlInput, Controller, IndependentPid, JointPid};
+use crate::control::Law;
+use crate::control::{ControlInput, Controller, IndependentPid, JointPid, ModelBased};
 use crate::dynamics;
 use crate::joint;
 use crate::model::Model;
-use crate::scenario::{ReferenceKind, Scenario};
+use crate::scenario::{ControllerKind, ReferenceKind, Scenario};
 use crate::Data;
+use nalgebra::DMatrix;
 
 /// Why a run stopped early.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -72,8 +74,37 @@ pub struct Simulator<'m> {
     d_buf: Vec<f64>,
 }
 
-/// The independent-joint controller of a scenario.
-pub fn controller_of(s: &Scenario) -> IndependentPid {
+/// The controller of a scenario: its independent-joint P/PD/PID ([`pid_of`]) or its
+/// model-based law ([`ModelBased`]) with the controller's own model
+/// ([`ControllerSettings::model`](crate::scenario::ControllerSettings::model)), the drives'
+/// inverses ([`ActuatorSpec::inverse`](crate::scenario::ActuatorSpec::inverse)) and the
+/// gains, at the initial q.
+///
+/// Panics when a model-based controller's settings were changed after parsing into ones
+/// [`ModelBased::new`] rejects (the scenario parser builds the controller once to check
+/// them).
+pub fn controller_of(s: &Scenario) -> Box<dyn Controller> {
+    let c = &s.controller;
+    match (c.kind.law(), &c.model) {
+        (Some(law), Some(model)) => {
+            let drives = s.actuators.iter().map(|a| a.inverse()).collect();
+            match ModelBased::new(law, model.clone(), drives, c.gains.clone(), &s.initial_q) {
+                Ok(m) => Box::new(m),
+                Err(e) => {
+                    panic!("scenario '{}': {}: {} (checked when parsed; changed since?)", s.name, e.item, e.message)
+                }
+            }
+        }
+        (Some(law), None) => {
+            panic!("scenario '{}': controller '{}' without its model (ControllerSettings::model)", s.name, law.name())
+        }
+        (None, _) => Box::new(pid_of(s)),
+    }
+}
+
+/// The independent-joint P/PD/PID of a scenario (for a model-based type, the same PD
+/// structure with its gains: K_i = 0, the default derivative and anti-windup).
+pub fn pid_of(s: &Scenario) -> IndependentPid {
     let c = &s.controller;
     let name = c.kind.name();
     let joints = s
@@ -94,7 +125,7 @@ pub fn controller_of(s: &Scenario) -> IndependentPid {
 impl<'m> Simulator<'m> {
     /// The scenario's plant, controller and integrator, at the initial state.
     pub fn new(s: &'m Scenario) -> Self {
-        Self::with_controller(s, Box::new(controller_of(s)))
+        Self::with_controller(s, controller_of(s))
     }
 
     /// The same with another controller.
@@ -316,20 +347,36 @@ impl<'m> Simulator<'m> {
 pub struct JointSummary {
     /// Joint name.
     pub joint: String,
-    /// `p`, `pd` or `pid`.
+    /// The controller type: `p`, `pd`, `pid`, `pd-gravity`, `feedforward` or
+    /// `computed-torque`.
     pub controller: String,
-    /// Gains (motor side).
+    /// K_p: motor side in command units (V/rad, N·m/rad for a torque source); for computed
+    /// torque the joint-side acceleration gain [1/s²] (and K_d [1/s]).
     pub kp: f64,
     /// K_d.
     pub kd: f64,
     /// K_i.
     pub ki: f64,
-    /// Steady-state error the linear design predicts at the target [rad, joint side]:
-    /// r² (g_k(q_target) + d_k) / (K K_p) for P/PD, 0 with integral action.
+    /// Steady-state error predicted at rest at the target [rad, joint side], from the
+    /// static balance τ = g(q_target) + d (THEORY.md §4's e_ss = r D / (K K_p) with the
+    /// load torque that is left uncompensated):
+    /// - P/PD: r² (g_k + d_k) / (K K_p); PID: 0 (integral action);
+    /// - PD + gravity and feedforward (both command ĝ(q_d) at rest, ĝ the controller's
+    ///   model's gravity): r² (g_k − ĝ_k + d_k) / (K K_p) — 0 when the model is exact and
+    ///   there is no disturbance;
+    /// - computed torque (it commands M̂(q) K_p e + ĝ at rest): e = K_p⁻¹ M̂⁻¹ (g − ĝ + d),
+    ///   M̂ the controller's mass matrix with the rotors at q_target, joint k's entry — also
+    ///   0 when exact (NaN when M̂ is singular there). A linear prediction: M̂, g and ĝ are
+    ///   taken at the target, not where the arm rests.
+    ///
+    /// r = 1/N, K = K_t/R_a for a DC motor (r = K = 1 for a torque source); g, d at the
+    /// target and the run's end.
     pub ess_predicted: f64,
-    /// How far static (Coulomb) friction can hold a P/PD loop from that prediction, either
-    /// way [rad]: r² |N| max(T_c+, |T_c−|) / (K K_p) (0 with integral action or no friction).
-    /// The linear design does not see friction; a joint at rest may stop anywhere in this band.
+    /// How far static (Coulomb) friction can hold the loop from that prediction, either way
+    /// [rad]: r² c_k / (K K_p) with c_k = |N| max(T_c+, |T_c−|) for P/PD, PD + gravity and
+    /// feedforward (their friction compensation follows q̇_d, 0 at rest); Σ_j |(K_p⁻¹ M̂⁻¹)_kj| c_j
+    /// for computed torque; 0 with integral action or no friction. The linear design does
+    /// not see friction; a joint at rest may stop anywhere in this band.
     pub ess_friction_bound: f64,
     /// The simulated final error q_d − q [rad].
     pub ess_simulated: f64,
@@ -358,16 +405,42 @@ pub fn summarize(s: &Scenario, out: &RunOutput) -> Vec<JointSummary> {
     let t_end = tr.time.last().copied().unwrap_or(0.0);
     // the response to the final target, from when the motion starts
     let step_at = s.reference.motion_start();
+    // the static load left uncompensated at the target: g − ĝ + d
+    let c = &s.controller;
+    let compensated = match (c.kind.law(), &c.model) {
+        (Some(_), Some(m)) => dynamics::gravity(m, &mut Data::new(m), &s.reference.target).to_vec(),
+        _ => vec![0.0; n],
+    };
+    let load: Vec<f64> = (0..n).map(|k| g_target[k] - compensated[k] + s.disturbance.at(t_end, k)).collect();
+    let coulomb: Vec<f64> = (0..n)
+        .map(|k| {
+            s.model.joint(k).drive.as_ref().map_or(0.0, |d| d.gear_ratio.abs() * d.coulomb_pos.max(-d.coulomb_neg))
+        })
+        .collect();
+    // computed torque: e = K_p⁻¹ M̂⁻¹ (g − ĝ + d), and the friction band through the same map
+    let ct = match (c.kind.law(), &c.model) {
+        (Some(Law::ComputedTorque), Some(m)) => {
+            let mass = dynamics::crba_with_drives(m, &mut Data::new(m), &s.reference.target).clone();
+            mass.try_inverse().map(|inv| {
+                let map = DMatrix::from_fn(n, n, |k, j| inv[(k, j)] / c.gains[k].kp);
+                let e: Vec<f64> = (0..n).map(|k| (0..n).map(|j| map[(k, j)] * load[j]).sum()).collect();
+                let band: Vec<f64> = (0..n).map(|k| (0..n).map(|j| map[(k, j)].abs() * coulomb[j]).sum()).collect();
+                (e, band)
+            })
+        }
+        _ => None,
+    };
     (0..n)
         .map(|k| {
-            let g = s.controller.gains[k];
+            let g = c.gains[k];
             let lin = s.actuators[k].actuator().linear();
             let r = 1.0 / lin.gear_ratio;
-            let load = g_target[k] + s.disturbance.at(t_end, k);
-            let ess_predicted = if g.ki != 0.0 { 0.0 } else { r * r * load / (lin.gain * g.kp) };
-            let coulomb =
-                s.model.joint(k).drive.as_ref().map_or(0.0, |d| d.gear_ratio.abs() * d.coulomb_pos.max(-d.coulomb_neg));
-            let ess_friction_bound = if g.ki != 0.0 { 0.0 } else { r * r * coulomb / (lin.gain * g.kp) };
+            let (ess_predicted, ess_friction_bound) = match (&ct, c.kind) {
+                (Some((e, band)), _) => (e[k], band[k]),
+                (None, ControllerKind::ComputedTorque) => (f64::NAN, f64::NAN),
+                _ if g.ki != 0.0 => (0.0, 0.0),
+                _ => (r * r * load[k] / (lin.gain * g.kp), r * r * coulomb[k] / (lin.gain * g.kp)),
+            };
             let ess_simulated = tr.error[k].last().copied().unwrap_or(f64::NAN);
             let start = s.reference.start[k];
             let target = s.reference.target[k];

@@ -39,6 +39,18 @@ pub enum Trajectory {
     Via(ViaPath),
     /// Pieces in sequence, with holds between them.
     Sequence(Sequence),
+    /// Another trajectory run faster or slower ([`Trajectory::at_speed`]).
+    Scaled(Box<Scaled>),
+}
+
+/// `inner` run `speed` times as fast: q(t) = q_inner(speed · t), q̇ = speed · q̇_inner,
+/// q̈ = speed² · q̈_inner — the same path, its duration divided by `speed`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scaled {
+    /// The trajectory at speed 1.
+    pub inner: Trajectory,
+    /// The time factor (finite, > 0).
+    pub speed: f64,
 }
 
 impl Trajectory {
@@ -48,6 +60,7 @@ impl Trajectory {
             Self::PointToPoint(m) => m.dof(),
             Self::Via(m) => m.dof(),
             Self::Sequence(m) => m.dof(),
+            Self::Scaled(m) => m.inner.dof(),
         }
     }
 
@@ -57,6 +70,7 @@ impl Trajectory {
             Self::PointToPoint(m) => m.duration(),
             Self::Via(m) => m.duration(),
             Self::Sequence(m) => m.duration(),
+            Self::Scaled(m) => m.inner.duration() / m.speed,
         }
     }
 
@@ -66,6 +80,7 @@ impl Trajectory {
             Self::PointToPoint(m) => m.start(),
             Self::Via(m) => m.start(),
             Self::Sequence(m) => m.start(),
+            Self::Scaled(m) => m.inner.start(),
         }
     }
 
@@ -75,6 +90,7 @@ impl Trajectory {
             Self::PointToPoint(m) => m.end(),
             Self::Via(m) => m.end(),
             Self::Sequence(m) => m.end(),
+            Self::Scaled(m) => m.inner.end(),
         }
     }
 
@@ -85,7 +101,27 @@ impl Trajectory {
             Self::PointToPoint(m) => m.sample(t, q, qd, qdd),
             Self::Via(m) => m.sample(t, q, qd, qdd),
             Self::Sequence(m) => m.sample(t, q, qd, qdd),
+            Self::Scaled(m) => {
+                m.inner.sample(m.speed * t, q, qd, qdd);
+                let s2 = m.speed * m.speed;
+                for (v, a) in qd.iter_mut().zip(qdd.iter_mut()) {
+                    *v *= m.speed;
+                    *a *= s2;
+                }
+            }
         }
+    }
+
+    /// The same path `speed` times as fast (duration / speed); `speed` finite and > 0.
+    /// Scaling a scaled trajectory multiplies the factors.
+    pub fn at_speed(&self, speed: f64) -> Result<Trajectory, TrajectoryError> {
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(TrajectoryError(format!("speed: expected a finite number > 0, found {speed}")));
+        }
+        Ok(match self {
+            Self::Scaled(m) => Self::Scaled(Box::new(Scaled { inner: m.inner.clone(), speed: m.speed * speed })),
+            other => Self::Scaled(Box::new(Scaled { inner: other.clone(), speed })),
+        })
     }
 }
 
@@ -148,5 +184,31 @@ pub(crate) fn check_positions(what: &str, q: &[f64], n: usize) -> Result<(), Tra
 pub(crate) fn hold(at: &[f64], q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
     for (((q, qd), qdd), &a) in q.iter_mut().zip(qd.iter_mut()).zip(qdd.iter_mut()).zip(at) {
         (*q, *qd, *qdd) = (a, 0.0, 0.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// q at speed s and time t is q at speed 1 and time s·t; q̇ scales by s, q̈ by s².
+    #[test]
+    fn at_speed_runs_the_same_path_faster() {
+        let slow: Trajectory = PointToPoint::new(Profile::Quintic, &[0.0, 1.0], &[2.0, -1.0], 2.0).unwrap().into();
+        let fast = slow.at_speed(4.0).unwrap();
+        assert_eq!(fast.duration(), 0.5);
+        let twice = fast.at_speed(0.5).unwrap(); // factors multiply: speed 2
+        assert_eq!(twice.duration(), 1.0);
+        let (mut a, mut b) = (([0.0; 2], [0.0; 2], [0.0; 2]), ([0.0; 2], [0.0; 2], [0.0; 2]));
+        for t in [0.0, 0.1, 0.27, 0.5, 0.9] {
+            slow.sample(4.0 * t, &mut a.0, &mut a.1, &mut a.2);
+            fast.sample(t, &mut b.0, &mut b.1, &mut b.2);
+            for i in 0..2 {
+                assert_eq!(b.0[i], a.0[i]);
+                assert!((b.1[i] - 4.0 * a.1[i]).abs() < 1e-12 && (b.2[i] - 16.0 * a.2[i]).abs() < 1e-10);
+            }
+        }
+        assert_eq!((fast.start(), fast.end(), fast.dof()), (slow.start(), slow.end(), 2));
+        assert!(slow.at_speed(0.0).is_err() && slow.at_speed(f64::INFINITY).is_err());
     }
 }
