@@ -5,6 +5,7 @@
 //! compare.json and report.html.
 
 use crate::cmd_run::{design_warnings, file_safe, run_json};
+use crate::interrupt::Interrupted;
 use crate::output::{print, write_atomic};
 use crate::RunFailed;
 use anyhow::{anyhow, bail, Context, Result};
@@ -14,10 +15,11 @@ use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, HLine, Series};
 use servolab::scenario::{load_scenario, load_scenario_as, parse_scenario_as, ControllerKind, Scenario};
 use servolab::sim::sweep::{self, format_sig};
-use servolab::sim::tracking::{run_tracked, TrackedRun};
+use servolab::sim::tracking::{run_tracked_cancellable, TrackedRun};
 use servolab::sim::Trace;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// The controllers compared when `--controllers` is not given.
@@ -61,7 +63,13 @@ pub struct Run {
     pub scenario: Scenario,
     /// The metrics and summary (the trace kept at speed 1 only), or why it could not run.
     pub outcome: Result<TrackedRun, String>,
+    /// Ctrl-C came before the run finished: it never started (`outcome` is
+    /// [`NOT_RUN`]) or it stopped part-way (measured up to there).
+    pub interrupted: bool,
 }
+
+/// The outcome of a run that Ctrl-C came before.
+pub const NOT_RUN: &str = "not run: the comparison was interrupted first";
 
 impl Run {
     /// Whether the run reached its end.
@@ -74,8 +82,14 @@ impl Run {
         self.scenario.reference.trajectory.duration()
     }
 
-    /// `ok`, `diverged at t = … s, joint …: …` or `could not run: …`.
+    /// `ok`, `diverged at t = … s, joint …: …`, `could not run: …` or `interrupted …`.
     pub fn status(&self) -> String {
+        if self.interrupted {
+            return match &self.outcome {
+                Ok(r) => format!("interrupted at t = {:.4} s", r.output.failure.as_ref().map_or(f64::NAN, |f| f.time)),
+                Err(_) => "interrupted before it started".to_string(),
+            };
+        }
         match &self.outcome {
             Ok(r) => r.output.failure.as_ref().map_or_else(|| "ok".to_string(), |f| format!("diverged {f}")),
             Err(e) => format!("could not run: {e}"),
@@ -93,6 +107,13 @@ pub struct Comparison {
     pub runs: Vec<Run>,
     /// Wall-clock time of the runs [s].
     pub elapsed: f64,
+}
+
+impl Comparison {
+    /// The number of runs that finished (all of them unless Ctrl-C came first).
+    pub fn finished(&self) -> usize {
+        self.runs.iter().filter(|r| !r.interrupted).count()
+    }
 }
 
 impl Comparison {
@@ -165,12 +186,15 @@ pub fn check_tuned(s: &Scenario, what: &str) -> Result<()> {
 
 /// Runs `kinds` at speed 1 and at each of `speeds` in parallel. `resolve(kind)` gives the
 /// scenario under `kind` (an error there is bad input: nothing runs); `progress` is called
-/// as each run finishes. Only the speed-1 runs keep their traces.
+/// as each run finishes. Only the speed-1 runs keep their traces. Once `cancel` is set the
+/// runs not started are skipped and the running ones stop at their next sample (both
+/// [`Run::interrupted`]).
 pub fn compare(
     resolve: &dyn Fn(ControllerKind) -> Result<Scenario>,
     kinds: &[ControllerKind],
     speeds: &[f64],
     progress: &(dyn Fn() + Sync),
+    cancel: &AtomicBool,
 ) -> Result<Comparison> {
     if kinds.is_empty() {
         bail!("--controllers: expected at least one controller type");
@@ -202,12 +226,20 @@ pub fn compare(
     }
     let labelled: Vec<(&str, &Scenario)> = scenarios.iter().map(|(k, _, s)| (k.name(), s)).collect();
     let start = Instant::now();
-    let outcomes = run_tracked(&labelled, &|i| scenarios[i].1 == 1.0, progress);
+    let outcomes = run_tracked_cancellable(&labelled, &|i| scenarios[i].1 == 1.0, progress, cancel);
     let elapsed = start.elapsed().as_secs_f64();
     let runs = scenarios
         .into_iter()
         .zip(outcomes)
-        .map(|((kind, speed, scenario), outcome)| Run { kind, speed, scenario, outcome })
+        .map(|((kind, speed, scenario), outcome)| {
+            let interrupted = match &outcome {
+                None => true,
+                Some(Ok(t)) => t.output.failure.as_ref().is_some_and(|f| f.is_interruption()),
+                Some(Err(_)) => false,
+            };
+            let outcome = outcome.unwrap_or_else(|| Err(NOT_RUN.to_string()));
+            Run { kind, speed, scenario, outcome, interrupted }
+        })
         .collect();
     Ok(Comparison { kinds: kinds.to_vec(), speeds, runs, elapsed })
 }
@@ -263,9 +295,9 @@ fn metric_cells(r: &Run) -> Vec<String> {
                 if m.completed { "yes".into() } else { r.status() },
             ]
         }
-        Err(e) => {
+        Err(_) => {
             let mut cells = vec!["-".to_string(); METRIC_HEADERS.len() - 1];
-            cells.push(format!("could not run: {e}"));
+            cells.push(r.status());
             cells
         }
     }
@@ -444,6 +476,7 @@ pub fn error_finding(c: &Comparison) -> String {
         .iter()
         .map(|r| match &r.outcome {
             Ok(t) => format!("{} {} rad", r.kind.name(), sci(t.metrics.max_error)),
+            Err(_) if r.interrupted => format!("{} not run (interrupted)", r.kind.name()),
             Err(_) => format!("{} could not run", r.kind.name()),
         })
         .collect();
@@ -622,6 +655,7 @@ pub fn run_object(r: &Run) -> Value {
         let failure = r.outcome.as_ref().ok().and_then(|t| t.output.failure.as_ref());
         m.insert("failure".into(), json!(failure));
         m.insert("error".into(), json!(r.outcome.as_ref().err()));
+        m.insert("interrupted".into(), json!(r.interrupted));
     }
     obj
 }
@@ -648,6 +682,9 @@ fn compare_json(c: &Comparison) -> Value {
         "reference": base.reference.kind.name(),
         "move_duration": base.reference.trajectory.duration(),
         "duration": base.simulation.duration,
+        "interrupted": c.finished() < c.runs.len(),
+        "finished": c.finished(),
+        "runs": c.runs.len(),
         "controllers": controllers,
         "speeds": c.sweep().iter().map(|r| run_object(r)).collect::<Vec<_>>(),
     })
@@ -684,6 +721,17 @@ fn report(c: &Comparison, figures: &[(usize, Vec<Figure>)], speed_figures: Vec<F
         },
         error_finding(c),
     ];
+    if c.finished() < c.runs.len() {
+        paragraphs.insert(
+            0,
+            format!(
+                "INTERRUPTED (Ctrl-C): {} of the {} runs finished; the others were not run or were stopped part-way \
+                 (marked interrupted below, measured up to where they stopped).",
+                c.finished(),
+                c.runs.len()
+            ),
+        );
+    }
     for r in c.at_one() {
         if !r.completed() {
             paragraphs.push(format!("{}: {}; its metrics are up to then.", r.kind.name(), r.status()));
@@ -793,7 +841,8 @@ pub fn run(a: Args) -> Result<()> {
     let n_runs = kinds.len() * (speeds.len() + usize::from(!speeds.contains(&1.0)));
     let bar = progress_bar(n_runs);
     let path = a.scenario.clone();
-    let c = compare(&|kind| Ok(load_scenario_as(&path, kind)?), &kinds, &speeds, &|| bar.inc(1))?;
+    let cancel = crate::interrupt::flag();
+    let c = compare(&|kind| Ok(load_scenario_as(&path, kind)?), &kinds, &speeds, &|| bar.inc(1), cancel)?;
     bar.finish_and_clear();
 
     let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("compare-{}", file_safe(&base.name))));
@@ -807,7 +856,7 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     let completed = c.runs.iter().filter(|r| r.completed()).count();
-    let failed: Vec<&Run> = c.runs.iter().filter(|r| !r.completed()).collect();
+    let failed: Vec<&Run> = c.runs.iter().filter(|r| !r.completed() && !r.interrupted).collect();
     if !failed.is_empty() && completed > 0 {
         for r in &failed {
             eprintln!("warning: {} at {}×: {}", r.kind.name(), format_sig(r.speed, 4), r.status());
@@ -842,6 +891,15 @@ pub fn run(a: Args) -> Result<()> {
         out += &format!("\nwrote {}/compare.json, traces, plots and report.html\n", dir.display());
         print(&out);
     }
+    if c.finished() < c.runs.len() {
+        return Err(Interrupted(format!(
+            "interrupted: wrote the {} of {} runs that finished ({}/compare.json, report.html)",
+            c.finished(),
+            c.runs.len(),
+            dir.display()
+        ))
+        .into());
+    }
     if completed == 0 {
         let first = c.runs.first().map(Run::status).unwrap_or_default();
         return Err(RunFailed(format!("no run completed (the first: {first})")).into());
@@ -851,5 +909,5 @@ pub fn run(a: Args) -> Result<()> {
 
 /// For the demo: the scenario `text` (relative paths from `base_dir`) under each of `kinds`.
 pub fn compare_text(text: &str, base_dir: &Path, kinds: &[ControllerKind], speeds: &[f64]) -> Result<Comparison> {
-    compare(&|kind| Ok(parse_scenario_as(text, base_dir, kind)?), kinds, speeds, &|| {})
+    compare(&|kind| Ok(parse_scenario_as(text, base_dir, kind)?), kinds, speeds, &|| {}, &AtomicBool::new(false))
 }

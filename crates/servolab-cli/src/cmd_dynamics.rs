@@ -3,7 +3,7 @@
 use crate::cmd_model::load_model;
 use crate::output::{print, write_atomic};
 use anyhow::{bail, Context, Result};
-use serde_json::{Map, Value};
+use servolab::dynamics::states::{parse_state, State};
 use servolab::dynamics::{aba, aba_with_drives, coriolis, crba, crba_with_drives, gravity, rnea, rnea_with_drives};
 use servolab::{Data, Model};
 use std::fmt::Write as _;
@@ -41,35 +41,6 @@ pub fn parse_list(s: &str) -> Result<Vec<f64>, String> {
             _ => Err(format!("expected a number, found '{t}'")),
         })
         .collect()
-}
-
-fn vector(obj: &Map<String, Value>, key: &str, n: usize) -> Result<Option<Vec<f64>>, String> {
-    let Some(v) = obj.get(key) else { return Ok(None) };
-    let Some(arr) = v.as_array() else {
-        return Err(format!("{key}: expected a list of {n} numbers, found {}", kind(v)));
-    };
-    if arr.len() != n {
-        return Err(format!("{key}: expected {n} numbers (the model has {n} joints), found {}", arr.len()));
-    }
-    arr.iter()
-        .enumerate()
-        .map(|(i, x)| match x.as_f64() {
-            Some(f) if f.is_finite() => Ok(f),
-            _ => Err(format!("{key}[{i}]: expected a finite number, found {x}")),
-        })
-        .collect::<Result<Vec<_>, _>>()
-        .map(Some)
-}
-
-fn kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "a list",
-        Value::Object(_) => "an object",
-    }
 }
 
 fn push_vec(out: &mut String, key: &str, v: &[f64]) {
@@ -137,33 +108,6 @@ fn evaluate(model: &Model, data: &mut Data, s: &State, drives: bool, out: &mut S
     out.push_str("}\n");
 }
 
-struct State {
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    qdd: Vec<f64>,
-    tau: Option<Vec<f64>>,
-}
-
-fn parse_state(line: &str, n: usize, first: bool) -> Result<Option<State>, String> {
-    let value: Value = serde_json::from_str(line).map_err(|e| format!("expected a JSON object: {e}"))?;
-    let Value::Object(obj) = value else {
-        return Err(format!("expected a JSON object {{\"q\": [...], ...}}, found {}", kind(&value)));
-    };
-    let Some(q) = vector(&obj, "q", n)? else {
-        if first && (obj.contains_key("joints") || obj.contains_key("model")) {
-            return Ok(None); // a reference file's header line
-        }
-        return Err("q: missing (expected \"q\": a list of joint positions)".to_string());
-    };
-    let qd = vector(&obj, "qd", n)?.unwrap_or_else(|| vec![0.0; n]);
-    let qdd = vector(&obj, "qdd", n)?.unwrap_or_else(|| vec![0.0; n]);
-    let tau = match vector(&obj, "tau_in", n)? {
-        Some(t) => Some(t),
-        None => vector(&obj, "tau", n)?,
-    };
-    Ok(Some(State { q, qd, qdd, tau }))
-}
-
 pub fn run(a: Args) -> Result<()> {
     let model = load_model(&a.model, a.gravity, a.drives.as_deref())?;
     if a.with_actuators && !model.joints().iter().any(|j| j.drive.is_some()) {
@@ -178,7 +122,7 @@ pub fn run(a: Args) -> Result<()> {
         if line.trim().is_empty() {
             continue;
         }
-        let state = parse_state(line, n, first).map_err(|m| anyhow::anyhow!("{}:{}: {m}", a.input.display(), k + 1))?;
+        let state = parse_state(line, n, first).map_err(|e| anyhow::Error::new(e.at_line(k + 1).in_file(&a.input)))?;
         first = false;
         if let Some(s) = state {
             evaluate(&model, &mut data, &s, a.with_actuators, &mut out);

@@ -4,6 +4,7 @@
 //! and joint of interest, summary.json and report.html.
 
 use crate::cmd_run::{design_warnings, file_safe, run_json};
+use crate::interrupt::Interrupted;
 use crate::output::{print, write_atomic};
 use crate::RunFailed;
 use anyhow::{anyhow, bail, Context, Result};
@@ -71,10 +72,11 @@ fn params_json(v: &Variant) -> Value {
     Value::Object(m)
 }
 
-/// summary.json's entry for one variant: `servolab run`'s run object with `params`,
-/// `error` and `warnings`, or, for a variant that could not run, the same keys with
-/// `completed: false`, `error` and no joints.
-fn variant_json(r: &VariantResult, plotted: bool) -> Value {
+/// summary.json's entry for variant `i` (0-based; `variant` is 1-based, the table's `#`):
+/// `servolab run`'s run object with `variant`, `params`, `error`, `warnings` and `plotted`,
+/// or, for a variant that could not run, the same keys with `completed: false`, `error` and
+/// no joints.
+fn variant_json(i: usize, r: &VariantResult, plotted: bool) -> Value {
     let v = &r.variant;
     let mut obj = match &r.outcome {
         Ok((s, out, rows)) => {
@@ -91,6 +93,7 @@ fn variant_json(r: &VariantResult, plotted: bool) -> Value {
         }),
     };
     if let Value::Object(m) = &mut obj {
+        m.insert("variant".into(), json!(i + 1));
         m.insert("params".into(), params_json(v));
         m.insert("plotted".into(), json!(plotted));
     }
@@ -164,7 +167,13 @@ fn metrics(rows: Option<&JointSummary>) -> [String; 8] {
 
 const METRIC_HEADERS: [&str; 8] = ["kp", "kd", "ki", "overshoot", "rise", "settling", "e_ss [rad]", "peak u"];
 
-/// The printed table for joint `j`: one row per variant.
+/// The finished variants (all of them unless the sweep was interrupted), with their index in
+/// the grid.
+fn finished(results: &[VariantResult]) -> impl Iterator<Item = (usize, &VariantResult)> {
+    results.iter().enumerate().filter(|(_, r)| r.finished())
+}
+
+/// The printed table for joint `j`: one row per finished variant.
 fn table_text(results: &[VariantResult], params: &[(String, Vec<f64>)], j: usize, name: &str) -> String {
     let widths: Vec<usize> = params.iter().map(|(k, _)| k.chars().count().max(10)).collect();
     let mut s = format!("joint {} '{name}':\n{:>5}", j + 1, "#");
@@ -175,7 +184,7 @@ fn table_text(results: &[VariantResult], params: &[(String, Vec<f64>)], j: usize
         s += &format!(" {h:>10}");
     }
     s += "  status\n";
-    for (i, r) in results.iter().enumerate() {
+    for (i, r) in finished(results) {
         s += &format!("{:>5}", i + 1);
         for ((_, x), w) in r.variant.params.iter().zip(&widths) {
             s += &format!(" {:>w$}", format_sig(*x, 6));
@@ -217,6 +226,7 @@ fn write_families(
 ) -> Result<Vec<Figure>> {
     let ran: Vec<(&VariantResult, &RunOutput, &JointSummary)> = plotted
         .iter()
+        .filter(|&&i| results[i].finished())
         .filter_map(|&i| match &results[i].outcome {
             Ok((_, out, rows)) => rows.get(j).map(|row| (&results[i], out, row)),
             Err(_) => None,
@@ -250,7 +260,7 @@ fn write_families(
     if runs.is_empty() {
         return Ok(Vec::new());
     }
-    let note = shown_note(runs.len(), results.len());
+    let note = shown_note(runs.len(), finished(results).count());
     let keys = keys_text(params);
     let mut figures = Vec::new();
     for (file, signal, what) in
@@ -278,10 +288,18 @@ fn report(
     figures: Vec<(usize, Vec<Figure>)>,
     shown: usize,
 ) -> Report {
-    let n = results.len();
-    let ran = results.iter().filter(|r| r.outcome.is_ok()).count();
-    let completed = results.iter().filter(|r| r.completed()).count();
-    let mut paragraphs = vec![format!(
+    let total = results.len();
+    let n = finished(results).count();
+    let ran = finished(results).filter(|(_, r)| r.outcome.is_ok()).count();
+    let completed = finished(results).filter(|(_, r)| r.completed()).count();
+    let mut paragraphs = Vec::new();
+    if n < total {
+        paragraphs.push(format!(
+            "INTERRUPTED (Ctrl-C): {n} of the {total} variants finished; the others were not run or were stopped \
+             part-way, and are left out of everything below."
+        ));
+    }
+    paragraphs.push(format!(
         "{n} variants of scenario {} (model {}), {}: {completed} completed, {} diverged, {} could not run.",
         base.name,
         base.model.name(),
@@ -297,7 +315,7 @@ fn report(
             .join(" × "),
         ran - completed,
         n - ran
-    )];
+    ));
     let sim = &base.simulation;
     paragraphs.push(format!(
         "Each run: {} s with {} (dt {} s), control {}.",
@@ -321,9 +339,7 @@ fn report(
         .map(|&j| Table {
             caption: format!("Joint {} — {}: every run", j + 1, base.model.joint(j).name),
             headers: headers.clone(),
-            rows: results
-                .iter()
-                .enumerate()
+            rows: finished(results)
                 .map(|(i, r)| {
                     let mut row = vec![(i + 1).to_string()];
                     row.extend(r.variant.params.iter().map(|(_, x)| format_sig(*x, 6)));
@@ -336,10 +352,8 @@ fn report(
         })
         .collect();
     let mut sections = vec![Section { heading: "Sweep".into(), paragraphs, tables, figures: Vec::new() }];
-    let failed: Vec<(usize, &VariantResult)> = results.iter().enumerate().filter(|(_, r)| !r.completed()).collect();
-    let warned: Vec<(usize, &VariantResult, Vec<String>)> = results
-        .iter()
-        .enumerate()
+    let failed: Vec<(usize, &VariantResult)> = finished(results).filter(|(_, r)| !r.completed()).collect();
+    let warned: Vec<(usize, &VariantResult, Vec<String>)> = finished(results)
         .filter_map(|(i, r)| r.outcome.as_ref().ok().map(|(s, _, _)| (i, r, design_warnings(s))))
         .filter(|(_, _, w)| !w.is_empty())
         .collect();
@@ -386,7 +400,7 @@ fn report(
     }
     Report {
         title: format!("servolab sweep — {}", base.name),
-        subtitle: format!("{} over {n} variants, model {}", keys_text(params), base.model.name()),
+        subtitle: format!("{} over {total} variants, model {}", keys_text(params), base.model.name()),
         sections,
     }
 }
@@ -420,26 +434,40 @@ pub fn run(a: Args) -> Result<()> {
 
     let bar = progress_bar(n);
     let start = Instant::now();
-    let results =
-        sweep::run_sweep_keeping(&text, &base_dir, &variants, &|i| plotted.binary_search(&i).is_ok(), &|| bar.inc(1));
+    let keep = |i: usize| plotted.binary_search(&i).is_ok();
+    let cancel = crate::interrupt::flag();
+    let results = sweep::run_sweep_cancellable(&text, &base_dir, &variants, &keep, &|| bar.inc(1), cancel);
     let elapsed = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    let ran = results.iter().filter(|r| r.outcome.is_ok()).count();
-    let completed = results.iter().filter(|r| r.completed()).count();
+    // an interrupted sweep writes the variants that finished, and says so
+    let done = finished(&results).count();
+    let interrupted = done < n;
+    let ran = finished(&results).filter(|(_, r)| r.outcome.is_ok()).count();
+    let completed = finished(&results).filter(|(_, r)| r.completed()).count();
     let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sweep", file_safe(&base.name))));
     std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
 
-    let summary = json!({
+    let mut summary = json!({
         "scenario": base.name,
         "params": params.iter().map(|(k, v)| json!({"key": k, "values": v})).collect::<Vec<_>>(),
         "variants": n,
+        "interrupted": interrupted,
+        "finished": done,
         "completed": completed,
         "diverged": ran - completed,
-        "invalid": n - ran,
+        "invalid": done - ran,
         "joints": joints.iter().map(|j| j + 1).collect::<Vec<_>>(),
-        "runs": results.iter().enumerate().map(|(i, r)| variant_json(r, plotted.binary_search(&i).is_ok())).collect::<Vec<_>>(),
+        "runs": finished(&results).map(|(i, r)| variant_json(i, r, keep(i))).collect::<Vec<_>>(),
     });
+    if interrupted {
+        summary["unfinished"] = results
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.finished())
+            .map(|(i, r)| json!({"variant": i + 1, "name": r.variant.label, "params": params_json(&r.variant)}))
+            .collect();
+    }
     let summary_text = format!("{}\n", serde_json::to_string_pretty(&summary)?);
     write_atomic(&dir.join("summary.json"), summary_text.as_bytes())?;
     let mut figures = Vec::new();
@@ -448,14 +476,15 @@ pub fn run(a: Args) -> Result<()> {
         figures.push((j, write_families(&dir, &results, &plotted, &params, j, name)?));
     }
     let plots = figures.iter().any(|(_, f)| !f.is_empty());
-    let shown = plotted.iter().filter(|&&i| results[i].outcome.is_ok()).count();
+    let shown = plotted.iter().filter(|&&i| results[i].finished() && results[i].outcome.is_ok()).count();
     let html = report(&base, &results, &params, &joints, figures, shown).render();
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
 
-    let warned =
-        results.iter().filter(|r| r.outcome.as_ref().is_ok_and(|(s, _, _)| !design_warnings(s).is_empty())).count();
+    let warned = finished(&results)
+        .filter(|(_, r)| r.outcome.as_ref().is_ok_and(|(s, _, _)| !design_warnings(s).is_empty()))
+        .count();
     if warned > 0 {
-        eprintln!("warning: {warned} of {n} variants' tuned designs have warnings (see summary.json, report.html)");
+        eprintln!("warning: {warned} of {done} variants' tuned designs have warnings (see summary.json, report.html)");
     }
     if a.json {
         print(&summary_text);
@@ -473,14 +502,24 @@ pub fn run(a: Args) -> Result<()> {
             out += &table_text(&results, &params, j, &base.model.joint(j).name);
             out += "\n";
         }
+        if interrupted {
+            out += &format!("interrupted: {done} of {n} variants finished, the others are left out\n");
+        }
         out += &format!(
             "{completed} completed, {} diverged, {} could not run; wrote {}/summary.json, {}report.html\n",
             ran - completed,
-            n - ran,
+            done - ran,
             dir.display(),
             if plots { "family plots and " } else { "" }
         );
         print(&out);
+    }
+    if interrupted {
+        return Err(Interrupted(format!(
+            "interrupted: wrote the {done} of {n} variants that finished ({}/summary.json, report.html)",
+            dir.display()
+        ))
+        .into());
     }
     if ran == 0 {
         let first = results.first().map(status).unwrap_or_default();

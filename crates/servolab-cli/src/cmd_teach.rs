@@ -115,6 +115,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let mut session = Session { out, existed, written: false, dirty: false };
     let mut failures = 0usize;
+    let mut first_failure: Option<String> = None;
     let mut stdin = std::io::stdin().lock();
     let mut buf = Vec::new();
     let mut line_no = 0usize;
@@ -154,7 +155,16 @@ pub fn run(a: Args) -> Result<()> {
             }
             Err(m) if terminal => eprintln!("error: {m}"),
             Err(m) => {
-                eprintln!("teach: line {line_no}: {m}");
+                // the first failure waits: alone, it becomes the one error line at the end
+                let line = format!("teach: line {line_no}: {m}");
+                if let Some(first) = first_failure.take() {
+                    eprintln!("{first}");
+                    eprintln!("{line}");
+                } else if failures == 0 {
+                    first_failure = Some(line);
+                } else {
+                    eprintln!("{line}");
+                }
                 failures += 1;
             }
         }
@@ -167,6 +177,13 @@ pub fn run(a: Args) -> Result<()> {
         print(&format!("{}: {n} point{}\n", out.display(), if n == 1 { "" } else { "s" }));
     } else {
         print(&format!("no points recorded: {} not written\n", out.display()));
+    }
+    if let Some(first) = first_failure {
+        bail!(
+            "{first}; 1 of {line_no} command lines failed; {} has the {n} point{} recorded",
+            out.display(),
+            if n == 1 { "" } else { "s" }
+        );
     }
     if failures > 0 {
         bail!(

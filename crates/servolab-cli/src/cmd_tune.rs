@@ -54,11 +54,11 @@ pub struct Args {
     /// or q=Q1,Q2,… (one configuration).
     #[arg(long, default_value = "mean")]
     pub inertia_at: String,
-    /// Workspace samples for J_eff's range.
-    #[arg(long, default_value_t = 1000)]
+    /// Workspace samples for J_eff's range (1 … 1000000).
+    #[arg(long, default_value_t = 1000, allow_hyphen_values = true)]
     pub samples: usize,
     /// Seed of the workspace sampling.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Derivative placement of the PID loop: error (the lecture's C(s) = K_p + K_d s + K_i/s)
     /// or measurement. The PD loop's derivative is always on the measurement.
@@ -139,11 +139,11 @@ impl Args {
 pub struct JointsArgs {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
-    /// Workspace samples.
-    #[arg(long, default_value_t = 1000)]
+    /// Workspace samples (1 … 1000000).
+    #[arg(long, default_value_t = 1000, allow_hyphen_values = true)]
     pub samples: usize,
     /// Seed of the sampling.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// A drives file for the model's joints.
     #[arg(long)]
@@ -151,6 +151,15 @@ pub struct JointsArgs {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `--samples`: 1 … [`joint::MAX_SAMPLES`].
+fn samples(n: usize) -> Result<usize> {
+    if (1..=joint::MAX_SAMPLES).contains(&n) {
+        Ok(n)
+    } else {
+        bail!("--samples: expected a count from 1 to at most {}, found {n}", joint::MAX_SAMPLES)
+    }
 }
 
 fn finite(name: &str, x: f64) -> Result<f64> {
@@ -213,6 +222,7 @@ pub fn report(a: &Args) -> Result<(String, Design)> {
     for (name, x) in [("--omega", a.omega), ("--zeta", a.zeta), ("--step", a.step), ("--ki-margin", a.ki_margin)] {
         finite(name, x)?;
     }
+    samples(a.samples)?;
     let derivative = match a.derivative.as_str() {
         "error" => Derivative::Error,
         "measurement" => Derivative::Measurement,
@@ -677,6 +687,7 @@ pub fn joints(a: JointsArgs) -> Result<()> {
 
 /// The `joints` table (or JSON when `a.json`).
 pub fn joints_report(a: &JointsArgs) -> Result<String> {
+    samples(a.samples)?;
     let model = load_model(&a.model, None, a.drives.as_deref())?;
     let mut data = Data::new(&model);
     let stats = joint::inertia_stats(&model, &mut data, a.samples, a.seed);

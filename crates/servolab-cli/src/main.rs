@@ -11,6 +11,7 @@ mod cmd_run;
 mod cmd_sweep;
 mod cmd_teach;
 mod cmd_tune;
+mod interrupt;
 mod output;
 
 use anyhow::Result;
@@ -73,13 +74,41 @@ impl std::fmt::Display for RunFailed {
 
 impl std::error::Error for RunFailed {}
 
+/// `text`'s non-empty lines joined by "; ": an error is one line on stderr.
+fn one_line(text: &str) -> String {
+    text.lines().map(str::trim).filter(|l| !l.is_empty()).collect::<Vec<_>>().join("; ")
+}
+
+/// clap's usage error as one line: the message and its tips (`error: invalid value 'x' for
+/// '--omega <OMEGA>': …`, `error: the following required arguments were not provided:
+/// --omega <OMEGA>`), without the usage block that follows.
+fn usage_error_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let mut line = String::new();
+    for part in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if part.starts_with("Usage:") || part.starts_with("For more information") {
+            break;
+        }
+        if !line.is_empty() {
+            line.push_str(if line.ends_with(':') { " " } else { "; " });
+        }
+        line.push_str(part);
+    }
+    line
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
-            let _ = e.print();
-            return ExitCode::from(code);
+            // --help, --version and a bare `servolab` print their text; a usage error is one line
+            let help = e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand;
+            if e.use_stderr() && !help {
+                eprintln!("{}", usage_error_line(&e));
+            } else {
+                let _ = e.print();
+            }
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
     let result: Result<()> = match cli.command {
@@ -98,6 +127,10 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<interrupt::Interrupted>().is_some() => {
+            eprintln!("{e}");
+            ExitCode::from(interrupt::EXIT_CODE)
+        }
         Err(e) => {
             // one line: the error and its causes
             let mut msg = format!("error: {e}");
@@ -108,7 +141,7 @@ fn main() -> ExitCode {
                     msg.push_str(&format!(": {c}"));
                 }
             }
-            eprintln!("{msg}");
+            eprintln!("{}", one_line(&msg));
             if e.downcast_ref::<RunFailed>().is_some() {
                 ExitCode::from(1)
             } else {

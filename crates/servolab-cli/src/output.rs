@@ -7,6 +7,10 @@ use std::path::Path;
 
 /// Writes `bytes` to `path` through a temporary file in the same directory and a rename,
 /// so an interrupted run never leaves a half-written file under the final name.
+///
+/// The temporary file is `.NAME.tmpPID` beside `path`. A run killed while writing (SIGKILL,
+/// power loss) leaves it behind, hidden; the next successful write of the same `path`
+/// removes those of processes that no longer exist (where `/proc` tells).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -24,7 +28,27 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = std::fs::remove_file(&tmp);
         return Err(e).with_context(|| format!("{}: cannot write", path.display()));
     }
+    remove_stale_temps(&dir, &name.to_string_lossy());
     Ok(())
+}
+
+/// Removes the `.NAME.tmpPID` files in `dir` whose process is gone (`/proc/PID` missing),
+/// left by runs killed while writing `NAME`. Does nothing where there is no `/proc`.
+fn remove_stale_temps(dir: &Path, name: &str) {
+    let proc = Path::new("/proc");
+    if !proc.join("self").exists() {
+        return;
+    }
+    let prefix = format!(".{name}.tmp");
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(pid) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
+        let dead = pid.parse::<u32>().is_ok_and(|p| p != std::process::id() && !proc.join(pid).exists());
+        if dead {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// Prints to stdout; a closed pipe (`| head`) ends quietly instead of panicking.

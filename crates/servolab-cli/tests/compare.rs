@@ -2,7 +2,8 @@
 //! the claims of examples/tracking.toml (model-based control tracks far better than PID at
 //! its speed, nothing saturates there, everything at 4×), the files written, a run that
 //! diverges beside others that finish (exit 0; exit 1 when every run fails), and bad input —
-//! an unknown controller, given gains, a bad speed — as one line with exit 2.
+//! an unknown controller, given gains, a bad speed — as one line with exit 2; and Ctrl-C:
+//! the finished runs written, the others marked, exit 130.
 
 mod common;
 use common::{assert_bad_input, json_of, servolab, tmpdir, write};
@@ -210,4 +211,49 @@ fn a_diverging_run_is_reported_and_the_others_finish() {
         servolab(&["compare", &path, "--controllers", "pid", "--speeds", "1", "--out", out_dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no run completed"));
+}
+
+#[test]
+fn ctrl_c_writes_what_finished_marks_the_rest_and_exits_130() {
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let dir = tmpdir("compare-interrupt");
+    let out_dir = dir.join("out");
+    // 4 controllers at 8 speeds (1 among them): 32 runs of the Puma, seconds on two cores
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
+        .args(["compare", &tracking(), "--speeds", "0.5:4:8", "--out", out_dir.to_str().unwrap()])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(dir.join("stderr")).unwrap())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(30) {
+            let _ = child.kill();
+            panic!("compare did not stop within 30 s of Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let err = std::fs::read_to_string(dir.join("stderr")).unwrap();
+    assert_eq!(status.code(), Some(130), "{err}");
+    let v: Value = serde_json::from_slice(&std::fs::read(out_dir.join("compare.json")).unwrap()).unwrap();
+    assert_eq!(v["interrupted"], true);
+    let (finished, runs) = (v["finished"].as_u64().unwrap(), v["runs"].as_u64().unwrap());
+    assert!(finished < runs && runs == 32, "{finished} of {runs}");
+    assert!(err.contains(&format!("interrupted: wrote the {finished} of 32 runs that finished")), "{err}");
+    // every run object says whether it finished; an unfinished one is never `completed`
+    let all: Vec<&Value> = v["controllers"].as_array().unwrap().iter().chain(v["speeds"].as_array().unwrap()).collect();
+    assert!(all.iter().any(|r| r["interrupted"] == true));
+    for r in &all {
+        if r["interrupted"] == true {
+            assert_eq!(r["completed"], false, "{r}");
+        }
+    }
+    assert!(std::fs::read_to_string(out_dir.join("report.html")).unwrap().contains("INTERRUPTED"));
 }

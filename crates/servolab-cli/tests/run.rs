@@ -125,3 +125,61 @@ fn a_diverging_run_exits_1_and_keeps_the_trace_up_to_the_failure() {
     assert_eq!(summary["runs"][0]["completed"], false);
     assert!(summary["runs"][0]["failure"]["time"].as_f64().unwrap() > 0.0);
 }
+
+/// Two joints about the vertical; the second moves a link without an `<inertial>` (a
+/// massless tip, as CAD exports write tool links) and has no drive: D(q) is singular.
+const MASSLESS_TIP: &str = r#"<?xml version="1.0"?>
+<robot name="massless-tip">
+  <link name="base"/>
+  <link name="upper">
+    <inertial><origin xyz="0.25 0 0"/><mass value="2.0"/>
+      <inertia ixx="0.01" iyy="0.05" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <link name="tip"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="100" velocity="5"/>
+  </joint>
+  <joint name="wrist" type="revolute">
+    <parent link="upper"/><child link="tip"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="100" velocity="5"/>
+  </joint>
+</robot>
+"#;
+
+#[test]
+fn a_singular_mass_matrix_exits_1_naming_the_joint_with_the_outputs_written() {
+    let dir = tmpdir("singular");
+    std::fs::write(dir.join("tip.urdf"), MASSLESS_TIP).unwrap();
+    let scenario = dir.join("tip.toml");
+    std::fs::write(
+        &scenario,
+        "model = \"tip.urdf\"\n[simulation]\nduration = 1.0\n[controller]\ntype = \"pd\"\nkp = 100.0\nkd = 5.0\n\
+         [reference]\ntarget = [0.05, 0.1]\n",
+    )
+    .unwrap();
+    let out_dir = dir.join("out");
+    let out = servolab(&["run", &scenario.to_string_lossy(), "--out", out_dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        err.contains(
+            "at t = 0.000000 s, joint 2, acceleration: not finite — the mass matrix is singular (the links this joint \
+             moves have no mass or inertia)"
+        ),
+        "{err}"
+    );
+    let summary: Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap()).unwrap();
+    let f = &summary["runs"][0]["failure"];
+    assert_eq!(
+        (f["joint"].as_u64(), f["quantity"].as_str(), f["time"].as_f64()),
+        (Some(1), Some("acceleration"), Some(0.0))
+    );
+    // the initial sample, once
+    let csv = std::fs::read_to_string(out_dir.join("trace.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 2, "{csv}");
+    for f in ["report.html", "step_wrist.svg", "step_wrist.png", "error_shoulder.svg"] {
+        assert!(out_dir.join(f).is_file(), "{f} missing");
+    }
+}

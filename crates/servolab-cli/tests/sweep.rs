@@ -1,12 +1,15 @@
 //! `servolab sweep`: the outputs and summary.json (one run per variant, `servolab run`'s
 //! per-joint keys), the table, diverged and invalid variants, exit codes, bad --param and
-//! --values as one line with exit 2, and no progress-bar escape codes when stderr is a pipe.
+//! --values as one line with exit 2, no progress-bar escape codes when stderr is a pipe, and
+//! Ctrl-C: what finished is written and said, exit 130.
 
 mod common;
 use common::{assert_bad_input, example, servolab, tmpdir, write};
 
 use serde_json::Value;
-use std::process::Output;
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 fn assert_no_escape_codes(out: &Output) {
     let err = String::from_utf8_lossy(&out.stderr);
@@ -136,6 +139,11 @@ fn diverging_and_invalid_variants_are_results_exit_0() {
     assert_eq!(runs.len(), 4);
     assert_eq!(runs[0]["completed"], false);
     assert!(runs[0]["failure"]["time"].as_f64().unwrap() < 1.0);
+    // which joint, what quantity and why, in summary.json and in the status column
+    let f = &runs[0]["failure"];
+    assert_eq!(f["joint"], 0, "{f}");
+    let (quantity, cause) = (f["quantity"].as_str().unwrap(), f["cause"].as_str().unwrap());
+    assert!(stdout.contains(&format!("joint 1, {quantity}: {cause}")), "{stdout}");
     assert!(runs[0]["error"].is_null());
     assert_eq!(runs[3]["completed"], true);
     assert_eq!(v["diverged"], 1, "only K_d < 0 diverges (K_d = 0 oscillates, undamped): {v}");
@@ -218,4 +226,107 @@ fn bad_params_and_values_are_one_line_exit_2() {
     assert_bad_input(&bad, &["bad.toml", "simulation.duration"]);
     // nothing was written for bad input
     assert!(!dir.join("summary.json").exists());
+}
+
+/// Asserts that every output under its final name in `dir` is whole: JSON parses, SVG ends
+/// with `</svg>`, PNG with its IEND chunk, HTML with `</html>`.
+fn assert_outputs_whole(dir: &Path) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if name.starts_with('.') {
+            continue; // a temporary name, never read as a result
+        }
+        let bytes = std::fs::read(&path).unwrap();
+        let text = || String::from_utf8_lossy(&bytes).trim_end().to_string();
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("json") => assert!(serde_json::from_slice::<Value>(&bytes).is_ok(), "{name} does not parse"),
+            Some("svg") => assert!(text().ends_with("</svg>"), "{name} is cut short"),
+            Some("html") => assert!(text().ends_with("</html>"), "{name} is cut short"),
+            Some("png") => {
+                assert!(bytes.ends_with(&[0, 0, 0, 0, b'I', b'E', b'N', b'D', 0xAE, 0x42, 0x60, 0x82]), "{name}")
+            }
+            _ => panic!("unexpected output {name}"),
+        }
+    }
+}
+
+#[test]
+fn ctrl_c_writes_the_variants_that_finished_and_exits_130() {
+    let dir = tmpdir("interrupt");
+    let out_dir = dir.join("out");
+    // 200 variants of 2 s at dt = 1e-5 (0.1 s each): several finish in the first second,
+    // far from all
+    let stdout = std::fs::File::create(dir.join("stdout")).unwrap();
+    let stderr = std::fs::File::create(dir.join("stderr")).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
+        .args([
+            "sweep",
+            &example("single-joint.toml"),
+            "--param",
+            "simulation.dt",
+            "--values",
+            "1e-5",
+            "--param",
+            "simulation.duration",
+            "--values",
+            "2",
+            "--param",
+            "controller.tune.zeta",
+            "--values",
+            "0.5:1:200",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ])
+        .stdin(Stdio::null())
+        .stdout(stdout)
+        .stderr(stderr)
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(sent.success(), "kill -INT failed");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(30) {
+            let _ = child.kill();
+            panic!("the sweep did not stop within 30 s of Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let err = std::fs::read_to_string(dir.join("stderr")).unwrap();
+    let out = std::fs::read_to_string(dir.join("stdout")).unwrap();
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // it stopped soon: the running variants at their next sample, the rest never started
+    assert!(start.elapsed() < Duration::from_secs(10), "took {:?} after Ctrl-C", start.elapsed());
+
+    let v: Value = serde_json::from_slice(&std::fs::read(out_dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(v["interrupted"], true);
+    assert_eq!(v["variants"], 200);
+    let finished = v["finished"].as_u64().unwrap() as usize;
+    assert!(0 < finished && finished < 200, "finished {finished} of 200");
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), finished, "runs holds the finished variants only");
+    assert_eq!(v["unfinished"].as_array().unwrap().len(), 200 - finished);
+    for r in runs {
+        assert_eq!(r["completed"], true, "a finished variant ran to its end: {r}");
+    }
+    let mut numbers: Vec<u64> =
+        runs.iter().chain(v["unfinished"].as_array().unwrap()).map(|r| r["variant"].as_u64().unwrap()).collect();
+    numbers.sort_unstable();
+    assert_eq!(numbers, (1..=200).collect::<Vec<u64>>(), "every variant is finished or listed unfinished");
+    assert!(
+        err.contains(&format!("interrupted: wrote the {finished} of 200 variants that finished")),
+        "stderr says so: {err}"
+    );
+    assert!(out.contains(&format!("interrupted: {finished} of 200 variants finished")), "{out}");
+    assert_eq!(out.lines().filter(|l| l.trim_end().ends_with(" ok")).count(), finished, "{out}");
+    let html = std::fs::read_to_string(out_dir.join("report.html")).unwrap();
+    assert!(html.contains("INTERRUPTED"), "the report says so");
+    assert!(out_dir.join("family_q_joint1.svg").is_file());
+    assert_outputs_whole(&out_dir);
 }

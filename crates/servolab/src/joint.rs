@@ -100,6 +100,10 @@ fn share(jm: f64, j: f64) -> f64 {
     }
 }
 
+/// Most workspace samples the CLI and the scenarios ask [`inertia_stats`] for: 10⁶ take
+/// about a second on a six-joint arm, and J_eff's range has settled long before.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 /// J_eff of every joint over `samples` configurations drawn uniformly within the joint
 /// limits (unbounded revolute joints: [−π, π]) from `seed`; the same seed gives the same
 /// numbers. The mean is over the samples; min and max are the sampled extremes (the true

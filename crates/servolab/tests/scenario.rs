@@ -26,8 +26,11 @@ fn ur5_urdf() -> PathBuf {
 struct TempDir(PathBuf);
 
 impl TempDir {
+    /// A directory of its own: tests run in parallel and share tags, so each gets a number.
     fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("servolab-scenario-{tag}-{}", std::process::id()));
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!("servolab-scenario-{tag}-{}-{k}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         TempDir(dir)
     }

@@ -3,12 +3,58 @@
 #![allow(dead_code)] // each test file uses its own subset
 
 use serde_json::Value;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 /// Runs `servolab ARGS…` and collects its output.
 pub fn servolab(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_servolab")).args(args).output().expect("runs")
+}
+
+/// How long a run of the binary may take in [`servolab_bounded`] before it counts as a hang.
+pub const HANG_LIMIT: Duration = Duration::from_secs(20);
+
+/// Runs `servolab ARGS…` with `stdin` on its standard input (`None`: an empty, closed
+/// stdin), and fails with "hang" — after killing it — when it runs longer than `limit`.
+/// Threads drain stdout and stderr, so a chatty run cannot block on a full pipe.
+pub fn servolab_bounded(args: &[&str], stdin: Option<&[u8]>, limit: Duration) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
+        .args(args)
+        .stdin(if stdin.is_some() { Stdio::piped() } else { Stdio::null() })
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let feed = child.stdin.take().zip(stdin.map(<[u8]>::to_vec));
+    // a run that stops reading its stdin ends the write with an error, which is fine
+    let writer = std::thread::spawn(move || feed.map(|(mut pipe, bytes)| pipe.write_all(&bytes)));
+    let drain = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut buf = Vec::new();
+            if let Some(mut p) = pipe {
+                let _ = p.read_to_end(&mut buf);
+            }
+            buf
+        })
+    };
+    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waits") {
+            break status;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("hang: `servolab {}` ran longer than {limit:?} and was killed", args.join(" "));
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    };
+    let _ = writer.join();
+    Output { status, stdout: stdout.join().unwrap_or_default(), stderr: stderr.join().unwrap_or_default() }
 }
 
 /// A path under `../shared` (the repository's sibling folder).

@@ -129,6 +129,18 @@ impl Drive {
         if self.gear_ratio == 0.0 {
             return Err(("gear_ratio", "expected a non-zero gear ratio, found 0".into()));
         }
+        // the joint sees N² J_m, N² B_m and |N| T_c: each must stay a finite number
+        let n = self.gear_ratio;
+        let reflected = [n * n, n * n * self.rotor_inertia, n * n * self.viscous_friction, n * self.coulomb_pos];
+        if !reflected.iter().all(|x| x.is_finite()) || !(n * self.coulomb_neg).is_finite() {
+            return Err((
+                "gear_ratio",
+                format!(
+                    "expected a gear ratio whose reflected terms N², N² J_m, N² B_m and |N| T_c are finite, \
+                     found N = {n:e}"
+                ),
+            ));
+        }
         let positive = |name: &'static str, v: Option<f64>| match v {
             Some(x) if !(x.is_finite() && x > 0.0) => Err((name, format!("expected a finite number > 0, found {x}"))),
             _ => Ok(()),

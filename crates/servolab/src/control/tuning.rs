@@ -175,6 +175,14 @@ pub fn characteristic(plant: &Plant, g: &Gains) -> Poly {
     }
 }
 
+/// Whether every coefficient the loop's transfer functions are built from is a finite
+/// number: a huge ω (or plant) overflows K_p = ω² J / K and the Routh bound to ∞.
+fn loop_is_finite(plant: &Plant, g: &Gains) -> bool {
+    let (j, b, k) = (plant.inertia, plant.damping, plant.gain);
+    let products = [g.kp, g.kd, g.ki, k * g.kp, k * g.kd, k * g.ki, g.kp * j, g.kp * b, g.ki * j, g.ki * b];
+    characteristic(plant, g).coeffs().iter().chain(&products).all(|x| x.is_finite())
+}
+
 /// Θ(s) / Θ_d(s) of the loop (PD when K_i = 0).
 pub fn closed_loop(plant: &Plant, g: &Gains, derivative: Derivative) -> TransferFunction {
     let k = plant.gain;
@@ -380,6 +388,18 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
     let ki_max = ki_bound(plant, &pd_g);
     let ki = opts.ki.unwrap_or(ki_max / opts.ki_margin);
     let pid_g = Gains { ki, ..pd_g };
+    for g in [&pd_g, &pid_g] {
+        if !loop_is_finite(plant, g) {
+            return Err(InputError::new(
+                "omega",
+                format!(
+                    "expected an ω whose gains and loop coefficients are finite numbers, found ω = {:e} rad/s \
+                     (K_p = {:e}, K_d = {:e}, K_i = {:e})",
+                    opts.omega, g.kp, g.kd, g.ki
+                ),
+            ));
+        }
+    }
     let pd = LoopReport::new(plant, pd_g, Derivative::Measurement, step_motor, &opts.step_options);
     let pid = LoopReport::new(plant, pid_g, opts.pid_derivative, step_motor, &opts.step_options);
     let routh = crate::analysis::routh_table(&characteristic(plant, &pid_g));

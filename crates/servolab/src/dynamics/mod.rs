@@ -16,6 +16,7 @@ mod crba;
 mod energy;
 mod gravity;
 mod rnea;
+pub mod states;
 
 pub use aba::{aba, aba_with_drives};
 pub use coriolis::coriolis;

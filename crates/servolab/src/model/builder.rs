@@ -322,7 +322,9 @@ fn validate_joint(j: &JointSpec) -> Result<(), InputError> {
 /// Checks that a mass [kg] and an inertia tensor about the centre of mass [kg·m²] can
 /// belong to a rigid body: finite, m ≥ 0, the tensor symmetric positive semi-definite,
 /// and its principal moments obeying the triangle inequality (I₁ + I₂ ≥ I₃).
-/// Point masses (zero tensor) are allowed.
+/// Point masses (zero tensor) are allowed, and so is a massless frame link (m = 0 and a
+/// zero tensor, as URDFs write their tool and flange links); a non-zero tensor with m = 0
+/// is not: rotational inertia needs mass.
 pub fn validate_inertia(mass: f64, inertia: &Mat3) -> Result<(), String> {
     if !mass.is_finite() {
         return Err(format!("mass: expected a finite number, found {mass}"));
@@ -332,6 +334,13 @@ pub fn validate_inertia(mass: f64, inertia: &Mat3) -> Result<(), String> {
     }
     if !inertia.iter().all(|v| v.is_finite()) {
         return Err("inertia: expected finite numbers".to_string());
+    }
+    if mass == 0.0 && inertia.iter().any(|&v| v != 0.0) {
+        return Err(
+            "mass: expected a mass > 0 for a non-zero inertia tensor, found 0 (a massless frame link has mass 0 \
+             and a zero tensor)"
+                .to_string(),
+        );
     }
     let scale = inertia.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let tol = 1e-9 * scale + 1e-300;
@@ -410,5 +419,8 @@ mod tests {
         assert!(validate_inertia(1.0, &Mat3::from_diagonal(&Vec3::new(1.0, 1.0, 2.5))).is_err());
         assert!(validate_inertia(1.0, &Mat3::from_diagonal(&Vec3::new(1.0, -1.0, 0.5))).is_err());
         assert!(validate_inertia(f64::NAN, &Mat3::identity()).is_err());
+        // a massless frame link, but no inertia without mass
+        assert!(validate_inertia(0.0, &Mat3::zeros()).is_ok());
+        assert!(validate_inertia(0.0, &Mat3::identity()).unwrap_err().contains("mass > 0"));
     }
 }

@@ -64,7 +64,8 @@ pub(crate) fn find_key(fragment: &str, key: &str) -> Option<usize> {
 /// `arrays`: the names of the arrays of tables (`[[links]]`) whose entries the key path
 /// counts, as in [`key_path_at`].
 pub(crate) fn toml_error(text: &str, e: &toml::de::Error, arrays: &[&str]) -> InputError {
-    let msg = e.message().trim().to_string();
+    // one line: toml puts what it expected on a line of its own
+    let msg = e.message().lines().map(str::trim).filter(|l| !l.is_empty()).collect::<Vec<_>>().join("; ");
     // a key missing from the top-level table: toml spans the root's keys from offset 0
     let top_level_missing =
         |s: &Range<usize>| msg.starts_with("missing field") && s.start == 0 && !text.trim_start().starts_with('[');
@@ -72,10 +73,22 @@ pub(crate) fn toml_error(text: &str, e: &toml::de::Error, arrays: &[&str]) -> In
         // an empty span past the start (a truncated file: toml points at the end) still has a line
         Some(span) if (span.end > span.start || span.start > 0) && !top_level_missing(&span) => {
             let src = Source { text };
-            InputError::new(key_path_at(text, span.start, arrays), msg).at_line(src.line_of(span.start))
+            InputError::new(shorten(key_path_at(text, span.start, arrays)), msg).at_line(src.line_of(span.start))
         }
         _ => InputError::new("", msg),
     }
+}
+
+/// A key path of hostile length (100,000 nested inline tables) cut to its first and last
+/// segments, so the error stays readable.
+fn shorten(path: String) -> String {
+    const MAX: usize = 160;
+    if path.chars().count() <= MAX {
+        return path;
+    }
+    let head: String = path.chars().take(MAX / 2).collect();
+    let tail: Vec<char> = path.chars().rev().take(MAX / 4).collect();
+    format!("{head}…{}", tail.into_iter().rev().collect::<String>())
 }
 
 fn is_key_char(c: char) -> bool {
@@ -208,6 +221,14 @@ mod tests {
         assert_eq!(key_path_at(t, t.find("1\n").unwrap(), &["a"]), "a[1].x.k");
         assert_eq!(key_path_at(t, t.find("2\n").unwrap(), &["a"]), "b.k");
         assert_eq!(key_path_at(t, t.find("1\n").unwrap(), &[]), "a.x.k");
+    }
+
+    #[test]
+    fn hostile_key_paths_are_shortened() {
+        let t = format!("{}b = 1\n", "a.".repeat(5000));
+        let e = toml::from_str::<toml::Table>(&t).unwrap_err();
+        let e = toml_error(&t, &e, &[]);
+        assert!(e.item.starts_with("a.a.a") && e.item.contains('…') && e.item.chars().count() < 250, "{}", e.item);
     }
 
     #[test]

@@ -66,9 +66,9 @@ pub fn load_urdf(path: &Path, opts: &UrdfOptions) -> Result<Model, Error> {
 /// Every link becomes a [`FrameKind::Link`] frame; the root link and everything welded to
 /// it by fixed joints form the base. Errors name the element, the attribute and the line.
 pub fn parse_urdf(xml: &str, opts: &UrdfOptions) -> Result<Model, InputError> {
+    check_nesting(xml)?;
     let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
-    let doc = Document::parse_with_options(xml, options)
-        .map_err(|e| InputError::new("XML", e.to_string()).at_line(e.pos().row as usize))?;
+    let doc = Document::parse_with_options(xml, options).map_err(|e| xml_error(xml, &e))?;
     let reader = Reader { doc: &doc, ns: doc.root_element().tag_name().namespace() };
     // (XML) => (links, joints): names, numbers and references checked
     let robot = reader.read_robot()?;
@@ -77,6 +77,102 @@ pub fn parse_urdf(xml: &str, opts: &UrdfOptions) -> Result<Model, InputError> {
     // tree => model: moving joints depth-first, fixed joints lumped, one frame per link
     let gravity = opts.gravity.unwrap_or_else(|| Vec3::from(DEFAULT_GRAVITY));
     reader.build_model(&robot, &tree, gravity)
+}
+
+/// Deepest element nesting a URDF may have (URDFs nest about 6 deep:
+/// `<robot><link><visual><geometry><mesh>`).
+///
+/// roxmltree 0.20 parses each level of nesting with a recursive call (about 0.7 kB of
+/// stack), so a hostile document of 100,000 nested elements would overflow the stack and
+/// abort the process before any error could be returned; [`parse_urdf`] refuses it first.
+/// Entities a DTD declares may hold elements too; a chain of references (roxmltree allows
+/// 10) can then reach 11 × 128 levels, about 1 MB of stack: within a thread's 2 MB.
+pub const MAX_NESTING: usize = 128;
+
+/// Refuses elements nested deeper than [`MAX_NESTING`], before roxmltree sees the text.
+///
+/// A conservative scan of the markup: each start tag not closed by `/>` opens a level, each
+/// end tag closes one; comments, CDATA sections and processing instructions are skipped;
+/// markup inside a DTD (entity values) is counted like the document's.
+fn check_nesting(xml: &str) -> Result<(), InputError> {
+    let b = xml.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while let Some(k) = xml.get(i..).and_then(|r| r.find('<')) {
+        let p = i + k;
+        let rest = &xml[p..];
+        let past = |end: &str| rest.find(end).map_or(xml.len(), |e| p + e + end.len());
+        i = if rest.starts_with("<!--") {
+            past("-->")
+        } else if rest.starts_with("<![CDATA[") {
+            past("]]>")
+        } else if rest.starts_with("<?") {
+            past("?>")
+        } else if rest.starts_with("</") {
+            depth = depth.saturating_sub(1);
+            p + 2
+        } else if rest.starts_with("<!") {
+            p + 2 // a DTD: what it declares is scanned too
+        } else {
+            // a start tag: its '>' outside quoted attribute values; `/>` closes it at once
+            let mut q = p + 1;
+            let mut quote = None;
+            let mut empty = false;
+            while let Some(&c) = b.get(q) {
+                match (quote, c) {
+                    (Some(open), _) if c == open => quote = None,
+                    (Some(_), _) => {}
+                    (None, b'"' | b'\'') => quote = Some(c),
+                    (None, b'>') => {
+                        empty = q > p + 1 && b[q - 1] == b'/';
+                        break;
+                    }
+                    (None, b'<') => break, // not well-formed: roxmltree will say where
+                    _ => {}
+                }
+                q += 1;
+            }
+            if !empty {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    let line = b[..p].iter().filter(|&&c| c == b'\n').count() + 1;
+                    let name: String =
+                        rest[1..].chars().take_while(|c| !c.is_whitespace() && !"/>".contains(*c)).collect();
+                    return Err(InputError::new(
+                        "XML",
+                        format!(
+                            "expected elements nested at most {MAX_NESTING} deep (a URDF nests about 6), found \
+                             <{name}> nested deeper"
+                        ),
+                    )
+                    .at_line(line));
+                }
+            }
+            q
+        };
+    }
+    Ok(())
+}
+
+/// roxmltree's error with the line it happened on; a file that ends too early is reported
+/// at its last line (roxmltree gives those no position).
+fn xml_error(xml: &str, e: &roxmltree::Error) -> InputError {
+    let last_line = xml.trim_end().bytes().filter(|&c| c == b'\n').count() + 1;
+    match e {
+        roxmltree::Error::UnexpectedEndOfStream => {
+            InputError::new("XML", "unexpected end of the file inside an element (is the file truncated?)")
+                .at_line(last_line)
+        }
+        roxmltree::Error::UnclosedRootNode => InputError::new(
+            "XML",
+            "unexpected end of the file: the root element is never closed (is the file truncated?)",
+        )
+        .at_line(last_line),
+        roxmltree::Error::NoRootNode => {
+            InputError::new("XML", "expected a <robot> root element, found none").at_line(1)
+        }
+        _ => InputError::new("XML", e.to_string()).at_line(e.pos().row as usize),
+    }
 }
 
 /// The order in which the child joints of one link are visited (and so numbered).
@@ -368,9 +464,12 @@ impl<'a, 'i> Reader<'a, 'i> {
         }
         let [ixx, ixy, ixz, iyy, iyz, izz] = v;
         let inertia = Mat3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz);
-        validate_inertia(mass, &inertia).map_err(|m| {
-            let m = m.strip_prefix("inertia: ").unwrap_or(&m);
-            self.err(inertia_node, item(owner, &inertia_tags, None), m)
+        validate_inertia(mass, &inertia).map_err(|m| match m.strip_prefix("mass: ") {
+            Some(m) => self.err(mass_node, item(owner, &mass_tags, Some("value")), m),
+            None => {
+                let m = m.strip_prefix("inertia: ").unwrap_or(&m);
+                self.err(inertia_node, item(owner, &inertia_tags, None), m)
+            }
         })?;
         Ok(Inertial { origin, mass, inertia })
     }
@@ -711,6 +810,23 @@ mod tests {
         assert_eq!(finite("inf"), None);
         assert_eq!(finite("1e999"), None);
         assert_eq!(finite(""), None);
+    }
+
+    #[test]
+    fn nesting_is_counted_outside_comments_and_quotes() {
+        let deep = |n: usize| format!("<robot>{}{}</robot>", "<a>".repeat(n), "</a>".repeat(n));
+        assert!(check_nesting(&deep(MAX_NESTING - 1)).is_ok());
+        let e = check_nesting(&deep(MAX_NESTING)).unwrap_err();
+        assert_eq!((e.item.as_str(), e.line), ("XML", Some(1)));
+        assert!(e.message.contains("<a> nested deeper"), "{e}");
+        // empty elements, end tags, comments, CDATA and '>' in attribute values
+        let wide = "<r><a/><b x=\"/>\"/></r>".repeat(500);
+        assert!(check_nesting(&wide).is_ok());
+        let hidden = format!("<r><!-- {} --><![CDATA[{}]]></r>", "<a>".repeat(500), "<a>".repeat(500));
+        assert!(check_nesting(&hidden).is_ok());
+        // what a DTD declares counts
+        let dtd = format!("<!DOCTYPE r [<!ENTITY e \"{}\">]><r/>", "<a>".repeat(200));
+        assert!(check_nesting(&dtd).is_err());
     }
 
     #[test]

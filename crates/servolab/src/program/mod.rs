@@ -333,7 +333,10 @@ pub fn load_program(path: &Path, model: Option<&Model>) -> Result<(Program, Mode
 pub(crate) fn check_limits(model: &Model, q: &[f64]) -> Result<(), String> {
     for (j, &x) in model.joints().iter().zip(q) {
         let l = &j.limits;
-        if !x.is_finite() || x < l.lower || x > l.upper {
+        if !x.is_finite() {
+            return Err(format!("joint '{}': expected a finite number, found {x}", j.name));
+        }
+        if x < l.lower || x > l.upper {
             let u = if j.kind == JointKind::Revolute { "rad" } else { "m" };
             return Err(format!(
                 "joint '{}': expected a value within its limits [{}, {}] {u}, found {x} {u}",

@@ -48,7 +48,7 @@
 //! zeta = 1.0                       # > 0, number or per-joint list
 //! inertia_at = "mean"              # "min" | "mean" | "max": which J_eff over the sampled workspace
 //! ki_margin = 10.0                 # > 0: K_i = Routh–Hurwitz bound / ki_margin
-//! samples = 1000                   # ≥ 1 workspace samples for J_eff
+//! samples = 1000                   # 1 … 1000000 workspace samples for J_eff
 //! seed = 1                         # ≥ 0 seed of the workspace sampler
 //!
 //! [controller.model]               # model-based types only: the controller's own model of the robot
@@ -676,6 +676,18 @@ pub struct Defaults {
     pub payload_com: [f64; 3],
 }
 
+/// Most integrator steps one run may take (duration / dt; the fewest an adaptive integrator
+/// takes): 10⁴ times the examples' longest runs. A longer run is refused before it starts.
+pub const MAX_STEPS: f64 = 1e9;
+
+/// Most integrator steps in one control period (the integrator's `max_steps`): a smaller dt
+/// would make the run fail at its first sample.
+pub const MAX_STEPS_PER_PERIOD: f64 = 1e6;
+
+/// Most memory the recorded trace may take [bytes] (1 GiB): duration × record_rate samples
+/// of 1 + 7 n numbers each.
+pub const MAX_TRACE_BYTES: f64 = 1073741824.0;
+
 /// The defaults of the schema.
 pub const DEFAULTS: Defaults = Defaults {
     name: "scenario",
@@ -847,7 +859,7 @@ fn resolve(
         None => (None, None),
     };
 
-    let simulation = simulation(&cx, raw.simulation.as_ref())?;
+    let simulation = simulation(&cx, raw.simulation.as_ref(), n)?;
 
     // initial state
     let (q0, qd0) = match &raw.initial {
@@ -1052,7 +1064,8 @@ fn within_limits<T>(cx: &Ctx, key: &str, model: &Model, q: &[f64], v: Option<&Sp
 
 // --- sections ------------------------------------------------------------------------------
 
-fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>) -> Result<SimulationSettings, InputError> {
+/// `[simulation]` for a model of `n` joints.
+fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>, n: usize) -> Result<SimulationSettings, InputError> {
     let Some(s) = raw else {
         return Err(InputError::new(
             "simulation.duration",
@@ -1067,6 +1080,7 @@ fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>) -> Result<SimulationSe
             "simulation",
         ));
     };
+    let duration_span = duration.span();
     let duration = positive(cx, "simulation.duration", " [s]", duration)?;
     let dt = match &s.dt {
         Some(v) => {
@@ -1130,6 +1144,43 @@ fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>) -> Result<SimulationSe
         Some(v) => 1.0 / positive(cx, "simulation.record_rate", " [Hz]", v)?,
         None => control_period.unwrap_or(1.0 / DEFAULTS.control_rate),
     };
+    // a run that could never finish, or whose trace would not fit in memory, is refused here
+    let span = |v: &Option<Spanned<f64>>| v.as_ref().map_or(duration_span.clone(), |v| v.span());
+    let per_period = control_period.map_or(1.0, |p| p / dt);
+    if per_period > MAX_STEPS_PER_PERIOD {
+        let (key, at) = match (&s.dt, &s.control_rate) {
+            (None, Some(rate)) => ("simulation.control_rate", rate.span()),
+            _ => ("simulation.dt", span(&s.dt)),
+        };
+        let msg = format!(
+            "expected at most {MAX_STEPS_PER_PERIOD:e} integrator steps per control period (1 / control_rate ÷ dt), \
+             found {per_period:.3e}; raise dt or the control rate"
+        );
+        return Err(cx.src.err_at(key, msg, at));
+    }
+    let values = 1 + 7 * n;
+    let samples = (duration / record_period).ceil() + 2.0;
+    let bytes = samples * values as f64 * 8.0;
+    if bytes > MAX_TRACE_BYTES {
+        let (key, at) = match &s.record_rate {
+            Some(rate) if record_period < 1.0 / DEFAULTS.control_rate => ("simulation.record_rate", rate.span()),
+            _ => ("simulation.duration", duration_span.clone()),
+        };
+        let msg = format!(
+            "expected a trace of at most 1 GiB, found {samples:.3e} samples (duration × record_rate) of {values} \
+             numbers = {:.3e} GiB; shorten the duration or lower the record rate",
+            bytes / MAX_TRACE_BYTES
+        );
+        return Err(cx.src.err_at(key, msg, at));
+    }
+    let steps = duration / dt;
+    if steps > MAX_STEPS {
+        let msg = format!(
+            "expected at most {MAX_STEPS:e} integrator steps (duration ÷ dt), found {steps:.3e}; shorten the \
+             duration or raise dt"
+        );
+        return Err(cx.src.err_at("simulation.duration", msg, duration_span));
+    }
     Ok(SimulationSettings { duration, dt, integrator, rtol, atol, control_period, record_period })
 }
 
@@ -2121,7 +2172,14 @@ fn tuned_gains(
         None => DEFAULTS.ki_margin,
     };
     let samples = match &t.samples {
-        Some(v) => integer(cx, "controller.tune.samples", 1, v)? as usize,
+        Some(v) => {
+            let n = integer(cx, "controller.tune.samples", 1, v)?;
+            if n > joint::MAX_SAMPLES as i64 {
+                let msg = format!("expected an integer from 1 to at most {}, found {n}", joint::MAX_SAMPLES);
+                return Err(cx.at("controller.tune.samples", msg, v));
+            }
+            n as usize
+        }
         None => DEFAULTS.samples,
     };
     let seed = match &t.seed {

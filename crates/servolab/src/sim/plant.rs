@@ -37,6 +37,35 @@ pub enum FrictionMode {
     Stuck,
 }
 
+/// Why the plant's derivative f(t, x) was not finite at a finite state: what
+/// [`RobotPlant::take_fault`] reports, for the simulator's [`Failure`](super::Failure).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlantFault {
+    /// The net torque on `joint` (actuator − disturbance) is NaN or ∞.
+    Torque {
+        /// The joint (0-based).
+        joint: usize,
+    },
+    /// D(q) (with the rotors' N² J_m) is singular: the articulated inertia of `joint` about
+    /// its axis — the inertia of the links it moves, as the ABA sees it — is zero, so q̈ is
+    /// 0/0 or x/0 there (and the NaN spreads to the joints towards the base).
+    Singular {
+        /// The joint (0-based) whose articulated inertia is zero, the last in model order
+        /// (on a chain, the one farthest from the base: the NaN starts there).
+        joint: usize,
+    },
+    /// q̈ of `joint` overflowed with finite torques and a regular D(q).
+    Acceleration {
+        /// The joint (0-based).
+        joint: usize,
+    },
+    /// di/dt of `joint`'s motor is not finite.
+    Current {
+        /// The joint (0-based).
+        joint: usize,
+    },
+}
+
 /// The robot, its actuators and the disturbance, as an [`OdeSystem`].
 pub struct RobotPlant<'m> {
     model: &'m Model,
@@ -53,6 +82,8 @@ pub struct RobotPlant<'m> {
     tau: Vec<f64>,
     accel: Vec<f64>,
     modes_changed: bool,
+    /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
+    fault: Option<PlantFault>,
     n: usize,
     dim: usize,
 }
@@ -96,6 +127,7 @@ impl<'m> RobotPlant<'m> {
             tau: vec![0.0; n],
             accel: vec![0.0; n],
             modes_changed: true,
+            fault: None,
             n,
             dim,
         }
@@ -146,6 +178,34 @@ impl<'m> RobotPlant<'m> {
                 (tau, f64::NAN, tau)
             }
         }
+    }
+
+    /// The last fault [`OdeSystem::rhs`] met (a non-finite q̈ or di/dt at a finite state),
+    /// cleared. The simulator takes it before each step, and again when the step failed on a
+    /// non-finite number, to say which joint and why. Allocation-free.
+    pub fn take_fault(&mut self) -> Option<PlantFault> {
+        self.fault.take()
+    }
+
+    /// What made `dx` (just computed by `rhs` at a finite `x`) non-finite, if it is:
+    /// a non-finite torque, else the outermost joint whose articulated inertia is zero
+    /// (the ABA's D⁻¹ not finite), else the first joint whose q̈ or di/dt overflowed.
+    fn classify(&self, dx: &[f64]) -> Option<PlantFault> {
+        let n = self.n;
+        if !all_finite(&dx[n..]) {
+            if let Some(joint) = self.tau.iter().position(|t| !t.is_finite()) {
+                return Some(PlantFault::Torque { joint });
+            }
+            if let Some(joint) = (0..n).rev().find(|&k| !self.data.dinv[k].is_finite()) {
+                return Some(PlantFault::Singular { joint });
+            }
+            if let Some(joint) = (0..n).find(|&k| !dx[n + k].is_finite()) {
+                return Some(PlantFault::Acceleration { joint });
+            }
+            let joint = (0..n).find(|&k| self.current_index[k].is_some_and(|ix| !dx[ix].is_finite()))?;
+            return Some(PlantFault::Current { joint });
+        }
+        None
     }
 
     /// Joint-side Coulomb friction of joint k in mode `mode` (0 when stuck: handled apart).
@@ -247,6 +307,12 @@ impl OdeSystem for RobotPlant<'_> {
                 dx[k] = 0.0;
             }
         }
+        // (x finite, dx not) => the fault, for the simulator to name
+        if all_finite(x) {
+            if let Some(f) = self.classify(dx) {
+                self.fault = Some(f);
+            }
+        }
     }
 
     fn events(&self) -> usize {
@@ -321,4 +387,9 @@ impl OdeSystem for RobotPlant<'_> {
         }
         self.modes_changed = changed;
     }
+}
+
+/// Whether every entry of `v` is finite.
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|a| a.is_finite())
 }

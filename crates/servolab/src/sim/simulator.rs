@@ -3,7 +3,7 @@
 
 use super::integrator::{new_integrator, Integrator, IntegratorError, IntegratorOptions, StepStats};
 use super::metrics::{step_metrics, SampledStep};
-use super::plant::RobotPlant;
+use super::plant::{PlantFault, RobotPlant};
 use super::trace::Trace;
 use super::OdeSystem;
 use crate::control::Law;
@@ -14,18 +14,44 @@ use crate::model::Model;
 use crate::scenario::{ControllerKind, ReferenceKind, Scenario};
 use crate::Data;
 use nalgebra::DMatrix;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Why a run stopped early.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Failure {
-    /// Simulated time when it was detected [s].
+    /// Simulated time when it was detected [s]: the sample whose reference or command had no
+    /// number, or the time of the last good state before the integrator met one (the trace
+    /// ends there).
     pub time: f64,
     /// The joint (0-based), when one is to blame.
     pub joint: Option<usize>,
-    /// The quantity: `position`, `velocity`, `current`, `step size`.
+    /// The quantity: `position`, `velocity`, `acceleration`, `current`, `torque`,
+    /// `reference`, `command`, `step size`, `integrator`; or [`Failure::INTERRUPTED`] for a
+    /// run stopped on request.
     pub quantity: String,
     /// What happened.
     pub cause: String,
+}
+
+impl Failure {
+    /// The quantity of a run stopped on request ([`Simulator::run_cancellable`]) — not a
+    /// fault of the system.
+    pub const INTERRUPTED: &'static str = "interrupted";
+
+    /// A run stopped on request at time `time` [s].
+    pub fn interrupted(time: f64) -> Self {
+        Self {
+            time,
+            joint: None,
+            quantity: Self::INTERRUPTED.into(),
+            cause: "stopped on request (Ctrl-C) before its end".into(),
+        }
+    }
+
+    /// Whether the run was stopped on request rather than by a fault.
+    pub fn is_interruption(&self) -> bool {
+        self.quantity == Self::INTERRUPTED
+    }
 }
 
 impl std::fmt::Display for Failure {
@@ -176,9 +202,26 @@ impl<'m> Simulator<'m> {
     }
 
     /// The controller's sample at the current time: reference, commands (held in the plant).
-    fn control(&mut self) {
+    /// A reference or a command that is not a number stops the run here, at this sample.
+    fn control(&mut self) -> Result<(), Failure> {
         let n = self.plant.model().nv();
         self.sample_reference(self.t);
+        // (t) => q_ref, q̇_ref, q̈_ref: every one a number, or the trajectory is broken here
+        for (what, v) in [("q_ref", &self.q_ref), ("q̇_ref", &self.qd_ref), ("q̈_ref", &self.qdd_ref)] {
+            if let Some(k) = v.iter().position(|a| !a.is_finite()) {
+                return Err(Failure {
+                    time: self.t,
+                    joint: Some(k),
+                    quantity: "reference".into(),
+                    cause: format!(
+                        "not finite ({what} = {}) — the reference trajectory gives no number here (a move too long or \
+                         too fast to represent)",
+                        v[k]
+                    ),
+                });
+            }
+        }
+        // (t, q, q̇, reference) => u, held until the next sample
         let dt = self.prev_t.map_or(0.0, |p| self.t - p);
         let input = ControlInput {
             t: self.t,
@@ -190,50 +233,99 @@ impl<'m> Simulator<'m> {
         };
         self.controller.update(&input, dt, &mut self.plant.u);
         self.prev_t = Some(self.t);
+        if let Some(k) = self.plant.u.iter().position(|a| !a.is_finite()) {
+            return Err(Failure {
+                time: self.t,
+                joint: Some(k),
+                quantity: "command".into(),
+                cause: format!(
+                    "not finite (u = {}) — the controller '{}' returned no number",
+                    self.plant.u[k],
+                    self.controller.name()
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// One control period: sample the controller, hold its commands over `span` seconds of
-    /// plant time. Allocation-free.
+    /// plant time. On a failure, [`Simulator::time`] and [`Simulator::state`] are those of the
+    /// last good state. Allocation-free.
     pub fn step(&mut self, span: f64) -> Result<(), Failure> {
-        self.control();
+        self.control()?;
         self.integrate(span)
     }
 
-    /// Integrates the plant over `span` with the held commands.
+    /// Integrates the plant over `span` with the held commands; on an integrator error, the
+    /// time goes back to that of the last accepted state (where the integrator left x).
     fn integrate(&mut self, span: f64) -> Result<(), Failure> {
-        let n = self.plant.model().nv();
-        let result = self.integrator.advance(&mut self.plant, self.t, &mut self.x, span);
-        self.t += span;
+        let t0 = self.t;
+        self.plant.take_fault();
+        let result = self.integrator.advance(&mut self.plant, t0, &mut self.x, span);
         match result {
-            Ok(()) => self.check(),
-            Err(IntegratorError::NonFinite { t, index }) => {
-                let (joint, quantity) = if index < n {
-                    (Some(index), "position")
-                } else if index < 2 * n {
-                    (Some(index - n), "velocity")
-                } else {
-                    (None, "current")
-                };
-                Err(Failure {
-                    time: t,
-                    joint,
-                    quantity: quantity.into(),
-                    cause: "not a finite number (NaN or ∞)".into(),
-                })
+            Ok(()) => {
+                self.t = t0 + span;
+                self.check()
             }
-            Err(IntegratorError::StepTooSmall { t, h }) => Err(Failure {
+            Err(e) => {
+                let f = self.integrator_failure(e, t0);
+                self.t = f.time;
+                Err(f)
+            }
+        }
+    }
+
+    /// The failure for an integrator error in the step from `t0`: for a non-finite number,
+    /// the plant's own account of it when it has one (a singular D(q), a torque, an
+    /// overflowed q̈ or di/dt, naming the joint), else the state entry that blew up.
+    fn integrator_failure(&mut self, e: IntegratorError, t0: f64) -> Failure {
+        let n = self.plant.model().nv();
+        match e {
+            IntegratorError::NonFinite { t, index } => {
+                let (joint, quantity, cause) = match self.plant.take_fault() {
+                    Some(PlantFault::Singular { joint }) => (
+                        Some(joint),
+                        "acceleration",
+                        "not finite — the mass matrix is singular (the links this joint moves have no mass or \
+                         inertia)"
+                            .to_string(),
+                    ),
+                    Some(PlantFault::Torque { joint }) => (
+                        Some(joint),
+                        "torque",
+                        "not finite — the actuator or the disturbance gave no number".to_string(),
+                    ),
+                    Some(PlantFault::Acceleration { joint }) => (
+                        Some(joint),
+                        "acceleration",
+                        "not finite — q̈ overflowed (the system is blowing up)".to_string(),
+                    ),
+                    Some(PlantFault::Current { joint }) => {
+                        (Some(joint), "current", "not finite — di/dt overflowed".to_string())
+                    }
+                    None if index < n => {
+                        (Some(index), "position", "not a finite number (NaN or ∞) within the step".to_string())
+                    }
+                    None if index < 2 * n => {
+                        (Some(index - n), "velocity", "not a finite number (NaN or ∞) within the step".to_string())
+                    }
+                    None => (None, "current", "not a finite number (NaN or ∞) within the step".to_string()),
+                };
+                Failure { time: t, joint, quantity: quantity.into(), cause }
+            }
+            IntegratorError::StepTooSmall { t, h } => Failure {
                 time: t,
                 joint: None,
                 quantity: "step size".into(),
                 cause: format!("the adaptive step fell to {h:.3e} s (the system is stiff or blowing up)"),
-            }),
-            Err(IntegratorError::TooManySteps { t }) => Err(Failure {
+            },
+            IntegratorError::TooManySteps { t } => Failure {
                 time: t,
                 joint: None,
                 quantity: "step size".into(),
                 cause: "too many integrator steps in one control period".into(),
-            }),
-            Err(e) => Err(Failure { time: self.t, joint: None, quantity: "integrator".into(), cause: e.to_string() }),
+            },
+            e => Failure { time: t0, joint: None, quantity: "integrator".into(), cause: e.to_string() },
         }
     }
 
@@ -304,6 +396,12 @@ impl<'m> Simulator<'m> {
 
     /// Runs the scenario to its end (or to a failure), recording at the record rate.
     pub fn run(&mut self) -> RunOutput {
+        self.run_cancellable(&AtomicBool::new(false))
+    }
+
+    /// [`Simulator::run`], stopping early — with the failure [`Failure::interrupted`], the
+    /// trace up to then kept — at the first control sample after `cancel` becomes true.
+    pub fn run_cancellable(&mut self, cancel: &AtomicBool) -> RunOutput {
         let s = self.scenario;
         let sim = &s.simulation;
         let n = s.model.nv();
@@ -319,13 +417,22 @@ impl<'m> Simulator<'m> {
         let mut data = Data::new(&s.model);
         let mut max_d = vec![0.0; n];
         let mut failure = None;
+        // whether the failure came from a sample (its reference or command had no number)
+        let mut at_sample = false;
         for i in 0..steps {
             let span = (sim.duration - self.t).min(period);
             if span <= 0.0 {
                 break;
             }
+            if cancel.load(Ordering::Relaxed) {
+                failure = Some(Failure::interrupted(self.t));
+                break;
+            }
             // the sample: the controller's command, recorded with the state it saw
-            self.control();
+            if let Err(f) = self.control() {
+                (failure, at_sample) = (Some(f), true);
+                break;
+            }
             if i % every == 0 {
                 self.record(&mut trace, &mut data, &mut max_d);
             }
@@ -334,9 +441,25 @@ impl<'m> Simulator<'m> {
                 break;
             }
         }
-        if self.x.iter().all(|v| v.is_finite()) {
-            self.control();
-            self.record(&mut trace, &mut data, &mut max_d);
+        // the last state, unless recorded already or not a number: at the end (or where the
+        // run was interrupted) a sample like the others; where the plant failed, with the
+        // command it held
+        let fresh = !trace.time.last().is_some_and(|&t| t >= self.t);
+        if fresh && !at_sample && self.x.iter().all(|v| v.is_finite()) {
+            let sampled = match &failure {
+                None => match self.control() {
+                    Ok(()) => true,
+                    Err(f) => {
+                        failure = Some(f); // the reference or command at the end has no number
+                        false
+                    }
+                },
+                Some(f) if f.is_interruption() => self.control().is_ok(),
+                Some(_) => true,
+            };
+            if sampled {
+                self.record(&mut trace, &mut data, &mut max_d);
+            }
         }
         RunOutput { trace, failure, stats: self.integrator.stats(), max_disturbance: max_d }
     }

@@ -9,7 +9,9 @@
 //! A variant that cannot run (its text does not resolve: a negative `simulation.dt`, a gain
 //! the design rejects, …) carries its error and does not stop the others; a variant that
 //! diverges is a result like any other, its [`RunOutput`] holding the trace up to the
-//! failure and the [`Failure`](super::Failure).
+//! failure and the [`Failure`](super::Failure). [`run_sweep_cancellable`] stops on a flag
+//! (Ctrl-C): the variants finished by then are complete, the rest are marked
+//! [`VariantResult::interrupted`].
 //!
 //! ```
 //! use servolab::sim::sweep::{grid, parse_values};
@@ -26,6 +28,7 @@ use crate::error::InputError;
 use crate::scenario::{parse_scenario, with_override, Scenario, NUMERIC_KEYS};
 use rayon::prelude::*;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Most variants a sweep may have (the product of the lists' lengths): every variant's
 /// results are kept in memory.
@@ -53,12 +56,26 @@ pub struct VariantResult {
     /// The resolved scenario, its run (complete, or up to a failure: `failure` set) and the
     /// per-joint summary; or, when the variant could not run, why (one line).
     pub outcome: Result<(Scenario, RunOutput, Vec<JointSummary>), String>,
+    /// The sweep was cancelled before this variant finished ([`run_sweep_cancellable`]): it
+    /// never started (`outcome` is [`NOT_RUN`]) or its run stopped early (its failure
+    /// [`is_interruption`](super::Failure::is_interruption)). Its outcome says nothing about
+    /// the variant.
+    pub interrupted: bool,
 }
+
+/// The outcome of a variant the sweep skipped because it was cancelled first.
+pub const NOT_RUN: &str = "not run: the sweep was interrupted first";
 
 impl VariantResult {
     /// Whether the variant ran to its end without a failure.
     pub fn completed(&self) -> bool {
         matches!(&self.outcome, Ok((_, out, _)) if out.failure.is_none())
+    }
+
+    /// Whether the variant's outcome is final: it completed, diverged or could not run, and
+    /// was not cut short by a cancelled sweep.
+    pub fn finished(&self) -> bool {
+        !self.interrupted
     }
 }
 
@@ -287,11 +304,22 @@ pub fn run_variant(
     variant: &Variant,
     keep_trace: bool,
 ) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
+    run_variant_cancellable(text, base_dir, variant, keep_trace, &AtomicBool::new(false))
+}
+
+/// [`run_variant`], its run stopped at the first control sample after `cancel` is set.
+fn run_variant_cancellable(
+    text: &str,
+    base_dir: &Path,
+    variant: &Variant,
+    keep_trace: bool,
+    cancel: &AtomicBool,
+) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
     let edited = variant_text(text, variant).map_err(|e| e.to_string())?;
     let scenario = parse_scenario(&edited, base_dir).map_err(|e| e.to_string())?;
     // a numeric corner the validation let through must not take the other variants down
     let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        let mut out = Simulator::new(&scenario).run();
+        let mut out = Simulator::new(&scenario).run_cancellable(cancel);
         let rows = summarize(&scenario, &out);
         if !keep_trace {
             let mut empty = Trace::new(out.trace.joint_names.clone(), 0);
@@ -340,13 +368,35 @@ pub fn run_sweep_keeping(
     keep: &(dyn Fn(usize) -> bool + Sync),
     progress: &(dyn Fn() + Sync),
 ) -> Vec<VariantResult> {
+    run_sweep_cancellable(text, base_dir, variants, keep, progress, &AtomicBool::new(false))
+}
+
+/// [`run_sweep_keeping`] that can be cancelled (Ctrl-C): once `cancel` is true, the variants
+/// not started yet are skipped (outcome `Err(`[`NOT_RUN`]`)`) and the running ones stop at
+/// their next control sample (a partial run whose failure is
+/// [`Failure::interrupted`](super::Failure::interrupted)); both are marked
+/// [`VariantResult::interrupted`]. The variants that finished before are complete results.
+/// Still one result per variant, in grid order; `progress` is not called for skipped ones.
+pub fn run_sweep_cancellable(
+    text: &str,
+    base_dir: &Path,
+    variants: &[Variant],
+    keep: &(dyn Fn(usize) -> bool + Sync),
+    progress: &(dyn Fn() + Sync),
+    cancel: &AtomicBool,
+) -> Vec<VariantResult> {
     variants
         .par_iter()
         .enumerate()
         .map(|(i, v)| {
-            let outcome = run_variant(text, base_dir, v, keep(i));
+            if cancel.load(Ordering::Relaxed) {
+                return VariantResult { variant: v.clone(), outcome: Err(NOT_RUN.to_string()), interrupted: true };
+            }
+            let outcome = run_variant_cancellable(text, base_dir, v, keep(i), cancel);
+            let interrupted =
+                matches!(&outcome, Ok((_, out, _)) if out.failure.as_ref().is_some_and(|f| f.is_interruption()));
             progress();
-            VariantResult { variant: v.clone(), outcome }
+            VariantResult { variant: v.clone(), outcome, interrupted }
         })
         .collect()
 }

@@ -21,6 +21,7 @@ use crate::scenario::Scenario;
 use crate::spatial::Vec3;
 use crate::Data;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Relative margin under a command limit that still counts as "at the limit" (the same rule
 /// as [`summarize`](super::summarize)'s per-joint `saturated_fraction`).
@@ -212,11 +213,30 @@ pub fn run_tracked(
     keep: &(dyn Fn(usize) -> bool + Sync),
     progress: &(dyn Fn() + Sync),
 ) -> Vec<Result<TrackedRun, String>> {
+    let never = AtomicBool::new(false);
+    let done = run_tracked_cancellable(runs, keep, progress, &never);
+    // (never cancelled, so every run is Some)
+    done.into_iter().map(|r| r.unwrap_or_else(|| Err("not run".to_string()))).collect()
+}
+
+/// [`run_tracked`] that can be cancelled (Ctrl-C): once `cancel` is true, the runs not
+/// started yet are skipped (`None`) and the running ones stop at their next control sample
+/// (measured up to there, their failure
+/// [`Failure::interrupted`](super::Failure::interrupted)). `Some` for every run otherwise.
+pub fn run_tracked_cancellable(
+    runs: &[(&str, &Scenario)],
+    keep: &(dyn Fn(usize) -> bool + Sync),
+    progress: &(dyn Fn() + Sync),
+    cancel: &AtomicBool,
+) -> Vec<Option<Result<TrackedRun, String>>> {
     runs.par_iter()
         .enumerate()
         .map(|(i, &(label, s))| {
+            if cancel.load(Ordering::Relaxed) {
+                return None;
+            }
             let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                let mut output = Simulator::new(s).run();
+                let mut output = Simulator::new(s).run_cancellable(cancel);
                 let metrics = tracking_metrics(s, &output, label);
                 let summary = summarize(s, &output);
                 if !keep(i) {
@@ -228,14 +248,14 @@ pub fn run_tracked(
                 TrackedRun { metrics, summary, output }
             }));
             progress();
-            run.map_err(|p| {
+            Some(run.map_err(|p| {
                 let what = p
                     .downcast_ref::<&str>()
                     .map(|s| s.to_string())
                     .or_else(|| p.downcast_ref::<String>().cloned())
                     .unwrap_or_else(|| "unknown cause".to_string());
                 format!("internal error in the simulation (please report): {what}")
-            })
+            }))
         })
         .collect()
 }
