@@ -133,8 +133,18 @@ fn cut(text: &str, at: &str, keep: usize) -> String {
 
 /// A valid two-joint arm; `subs` replace the placeholders of link l2 and joint j2.
 /// Lines: l2's `<inertial>` is on line 8, j2's `<joint>` on 14, its `<limit>` on 16.
+/// `template` with each placeholder of `defaults` replaced by its entry in `subs`, else by
+/// its default.
+fn fill(mut t: String, defaults: &[(&str, &str)], subs: &[(&str, &str)]) -> String {
+    for &(key, default) in defaults {
+        let v = subs.iter().find(|(k, _)| *k == key).map_or(default, |(_, v)| v);
+        t = t.replace(key, v);
+    }
+    t
+}
+
 fn arm(subs: &[(&str, &str)]) -> String {
-    let mut t = r#"<?xml version="1.0"?>
+    let t = r#"<?xml version="1.0"?>
 <robot name="arm">
   <link name="base"/>
   <link name="l1">
@@ -167,11 +177,7 @@ EXTRA</robot>
         ("L2", "l2"),
         ("J2", "j2"),
     ];
-    for (key, default) in defaults {
-        let v = subs.iter().find(|(k, _)| *k == key).map_or(default, |(_, v)| v);
-        t = t.replace(key, v);
-    }
-    t
+    fill(t, &defaults, subs)
 }
 
 /// A serial chain of `n` revolute joints, one element per line: joint k (1-based) on line
@@ -367,7 +373,7 @@ fn big_valid_urdfs_load_in_bounded_time() {
 /// Lines: links[1]'s mass on 13, inertia 14, qlim 15, EXTRA 16; its drive's gear_ratio on
 /// 19, resistance 21, voltage_limit 24, current_limit 25.
 fn dh(subs: &[(&str, &str)]) -> String {
-    let mut t = "name = \"two\"
+    let t = "name = \"two\"
 convention = \"standard\"
 
 [[links]]
@@ -404,11 +410,7 @@ current_limit = IMAX
         ("VMAX", "24.0"),
         ("IMAX", "5.0"),
     ];
-    for (key, default) in defaults {
-        let v = subs.iter().find(|(k, _)| *k == key).map_or(default, |(_, v)| v);
-        t = t.replace(key, v);
-    }
-    t
+    fill(t, &defaults, subs)
 }
 
 #[test]
@@ -558,7 +560,7 @@ fn bad_drives_files() {
 /// A valid scenario on the two-link planar arm (torque sources, gains given); lines:
 /// duration 5, dt 6, initial.q 9, kp 14, target 18.
 fn scenario(subs: &[(&str, &str)]) -> String {
-    let mut t = "name = \"bad\"
+    let t = "name = \"bad\"
 model = \"MODEL\"
 
 [simulation]
@@ -586,11 +588,7 @@ target = TARGET
         ("KP", "100.0"),
         ("TARGET", "[0.1, 0.2]"),
     ];
-    for (key, default) in defaults {
-        let v = subs.iter().find(|(k, _)| *k == key).map_or(default, |(_, v)| v);
-        t = t.replace(key, v);
-    }
-    t
+    fill(t, &defaults, subs)
 }
 
 #[test]
@@ -749,7 +747,7 @@ fn bad_sweep_arguments() {
 /// A valid program on the planar arm; lines: joints 2, max_velocity 7, tolerance 9, the
 /// first point's q 13, the second's 18, its dwell 19.
 fn program(subs: &[(&str, &str)]) -> String {
-    let mut t = "model = \"builtin:planar2\"
+    let t = "model = \"builtin:planar2\"
 joints = JOINTS
 
 [motion]
@@ -777,11 +775,7 @@ dwell = DWELL
         ("QB", "[0.1, 0.2]"),
         ("DWELL", "0.1"),
     ];
-    for (key, default) in defaults {
-        let v = subs.iter().find(|(k, _)| *k == key).map_or(default, |(_, v)| v);
-        t = t.replace(key, v);
-    }
-    t
+    fill(t, &defaults, subs)
 }
 
 #[test]
