@@ -6,10 +6,10 @@ use crate::output::{print, write_atomic};
 use crate::RunFailed;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
-use servolab::program::{load_program, play, PlaybackOutput, Program};
+use servolab::program::{default_scenario, load_program, play, PlaybackOutput, Program};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, Marker, Series, VLine};
-use servolab::scenario::{load_scenario, parse_scenario, Scenario};
+use servolab::scenario::load_scenario;
 use std::path::{Path, PathBuf};
 
 /// `servolab playback`
@@ -29,34 +29,6 @@ pub struct Args {
     /// Print the per-point results as a JSON list instead of the table.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The controller playback uses when no scenario is given.
-pub const DEFAULT_OMEGA: f64 = 40.0;
-
-/// A TOML basic string.
-fn quoted(s: &str) -> String {
-    serde_json::to_string(s).unwrap_or_else(|_| format!("{s:?}"))
-}
-
-/// The default scenario of a program: its model and drives, PID tuned at [`DEFAULT_OMEGA`],
-/// starting at the first point (the reference is replaced by the program's).
-fn default_scenario(program: &Program, path: &Path) -> Result<Scenario> {
-    let mut text = format!("name = {}\nmodel = {}\n", quoted(&stem(path)), quoted(&program.model));
-    if let Some(d) = &program.drives {
-        text += &format!("drives = {}\n", quoted(d));
-    }
-    let first: Vec<String> = program.points[0].q.iter().map(|x| format!("{x:?}")).collect();
-    let first = first.join(", ");
-    text += &format!(
-        "[simulation]\nduration = 1.0\n[initial]\nq = [{first}]\n[controller]\ntype = \"pid\"\n\
-         [controller.tune]\nomega = {DEFAULT_OMEGA:?}\n[reference]\ntarget = [{first}]\n"
-    );
-    let base = path.parent().unwrap_or(Path::new("."));
-    parse_scenario(&text, base).map_err(|e| match e {
-        servolab::Error::Input(e) => servolab::Error::Input(e.in_file(path)).into(),
-        other => other.into(),
-    })
 }
 
 fn stem(path: &Path) -> String {
@@ -133,7 +105,13 @@ pub fn run(a: Args) -> Result<()> {
         }
         None => {
             let (p, _) = load_program(&a.program, None)?;
-            let s = default_scenario(&p, &a.program)?;
+            let s =
+                default_scenario(&p, &stem(&a.program), a.program.parent().unwrap_or(Path::new("."))).map_err(|e| {
+                    match e {
+                        servolab::Error::Input(e) => servolab::Error::Input(e.in_file(&a.program)),
+                        other => other,
+                    }
+                })?;
             // the same model, with the scenario's drives resolution: read the points against it
             let (p, _) = load_program(&a.program, Some(&s.model))?;
             (s, p)
@@ -173,6 +151,11 @@ pub fn run(a: Args) -> Result<()> {
         .into());
     }
     Ok(())
+}
+
+/// A vertical line at each point's planned arrival, labelled with its name.
+fn arrival_lines(out: &PlaybackOutput) -> Vec<VLine> {
+    out.points.iter().map(|p| VLine { x: p.planned_arrival, label: p.name.clone() }).collect()
 }
 
 /// Joint j's trace with the points marked at their checks.
@@ -237,7 +220,7 @@ fn write_outputs(dir: &Path, program: &Program, out: &PlaybackOutput) -> Result<
         let name = file_safe(&out.run.trace.joint_names[j]);
         charts.push((format!("joint_{name}"), joint_chart(out, program, j)));
         let mut v = plot::command(&out.run.trace, j);
-        v.vlines = out.points.iter().map(|p| VLine { x: p.planned_arrival, label: p.name.clone() }).collect();
+        v.vlines = arrival_lines(out);
         charts.push((format!("voltage_{name}"), v));
     }
     for (stem, chart) in charts {

@@ -6,7 +6,7 @@
 //! the finished runs written, the others marked, exit 130.
 
 mod common;
-use common::{assert_bad_input, json_of, servolab, tmpdir, write};
+use common::{assert_bad_input, json_of, servolab, tmpdir, write, TORQUE_JOINT};
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -159,20 +159,6 @@ fn given_gains_are_refused_with_the_reason() {
     let path = write(&dir, "given.toml", &text);
     assert_bad_input(&servolab(&["compare", &path]), &["given.toml", "[controller.tune]", "given", "ζ"]);
 }
-
-/// A one-joint arm on a torque source (no drive, no limit) turning about the vertical.
-const TORQUE_JOINT: &str = r#"
-name = "torque-joint"
-convention = "standard"
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-"#;
 
 /// K_i at 20× the Routh bound: the PID diverges; the model-based laws have no integral.
 const UNSTABLE_PID: &str = "model = \"arm.toml\"\n[simulation]\nduration = 1.0\n[controller]\ntype = \"pid\"\n\

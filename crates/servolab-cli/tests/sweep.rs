@@ -4,7 +4,7 @@
 //! Ctrl-C: what finished is written and said, exit 130.
 
 mod common;
-use common::{assert_bad_input, example, servolab, tmpdir, write};
+use common::{assert_bad_input, example, servolab, tmpdir, write, TORQUE_JOINT};
 
 use serde_json::Value;
 use std::path::Path;
@@ -15,20 +15,6 @@ fn assert_no_escape_codes(out: &Output) {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains('\u{1b}') && !err.contains('\r'), "stderr is not a terminal, yet: {err:?}");
 }
-
-/// A one-joint arm on a torque source (no drive, no effort limit): a negative K_d diverges.
-const TORQUE_JOINT: &str = r#"
-name = "torque-joint"
-convention = "standard"
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-"#;
 
 #[test]
 fn sweep_writes_summary_families_and_report() {

@@ -100,3 +100,18 @@ pub fn assert_bad_input(out: &Output, needles: &[&str]) {
         assert!(err.contains(n), "stderr {err:?} does not mention {n:?}");
     }
 }
+
+/// A DH model: one link on a torque source (no drive, no effort limit) turning about the
+/// vertical, so gravity does nothing (for runs that must diverge or finish on their gains).
+pub const TORQUE_JOINT: &str = r#"
+name = "torque-joint"
+convention = "standard"
+[[links]]
+a = 0.5
+alpha = 0.0
+d = 0.0
+theta = 0.0
+mass = 2.0
+com = [-0.25, 0.0, 0.0]
+inertia = [0.01, 0.05, 0.05]
+"#;

@@ -181,6 +181,21 @@ pub(crate) fn key_path_at(text: &str, offset: usize, arrays: &[&str]) -> String 
     parts.join(".")
 }
 
+/// toml's and serde's wording in the words of a schema, on one line (the scenario and
+/// program readers).
+pub(crate) fn plain(mut e: InputError) -> InputError {
+    for (from, to) in [
+        ("expected f64", "expected a number"),
+        ("expected i64", "expected an integer"),
+        ("expected a sequence", "expected a list"),
+        ("expected a borrowed string", "expected a string"),
+    ] {
+        e.message = e.message.replace(from, to);
+    }
+    e.message = e.message.trim().replace('\n', ": ");
+    e
+}
+
 /// `name` as one segment of a dotted key path: bare when TOML allows a bare key, quoted
 /// otherwise (`drives."arm/joint.1"`).
 pub(crate) fn key_segment(name: &str) -> String {

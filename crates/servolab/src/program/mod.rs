@@ -48,7 +48,7 @@ mod raw;
 pub mod teach;
 mod write;
 
-pub use playback::{play, PlaybackOutput, PointResult};
+pub use playback::{default_scenario, play, PlaybackOutput, PointResult, DEFAULT_OMEGA};
 
 use crate::error::{Error, InputError};
 use crate::model::toml_span::toml_error;
@@ -329,18 +329,22 @@ pub fn load_program(path: &Path, model: Option<&Model>) -> Result<(Program, Mode
     Ok((program, model))
 }
 
-/// Checks `q` (model order) against the joint limits; the error names the joint.
-pub(crate) fn check_limits(model: &Model, q: &[f64]) -> Result<(), String> {
-    for (j, &x) in model.joints().iter().zip(q) {
+/// Checks `q` (model order) against the joint limits; the error is the first offending
+/// joint's index and a message naming it.
+pub(crate) fn check_limits(model: &Model, q: &[f64]) -> Result<(), (usize, String)> {
+    for (i, (j, &x)) in model.joints().iter().zip(q).enumerate() {
         let l = &j.limits;
         if !x.is_finite() {
-            return Err(format!("joint '{}': expected a finite number, found {x}", j.name));
+            return Err((i, format!("joint '{}': expected a finite number, found {x}", j.name)));
         }
         if x < l.lower || x > l.upper {
             let u = if j.kind == JointKind::Revolute { "rad" } else { "m" };
-            return Err(format!(
-                "joint '{}': expected a value within its limits [{}, {}] {u}, found {x} {u}",
-                j.name, l.lower, l.upper
+            return Err((
+                i,
+                format!(
+                    "joint '{}': expected a value within its limits [{}, {}] {u}, found {x} {u}",
+                    j.name, l.lower, l.upper
+                ),
             ));
         }
     }

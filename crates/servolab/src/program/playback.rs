@@ -1,13 +1,15 @@
 //! Playing a program back on the simulated robot: the scenario's drives and controller, the
 //! program's reference, and a per-point account of what happened.
 
+use super::write::quoted;
 use super::{MotionKind, Program, Schedule};
-use crate::error::InputError;
+use crate::error::{Error, InputError};
 use crate::kinematics::forward_kinematics;
-use crate::scenario::{ReferenceKind, ReferenceSettings, Scenario};
+use crate::scenario::{parse_scenario, ReferenceKind, ReferenceSettings, Scenario};
 use crate::sim::{RunOutput, Simulator};
 use crate::spatial::Vec3;
 use crate::Data;
+use std::path::Path;
 
 /// What happened at one point of the program.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -52,6 +54,30 @@ pub struct PlaybackOutput {
     pub tool_points: Vec<Vec3>,
     /// The tool frame (index into the model's frames).
     pub frame: usize,
+}
+
+/// The controller of [`default_scenario`]: PID tuned at this ω [rad/s] (ζ = 1).
+pub const DEFAULT_OMEGA: f64 = 40.0;
+
+/// The scenario a program plays on when none is given: its model and drives (paths relative
+/// to `base_dir`, the program's directory), PID tuned at [`DEFAULT_OMEGA`], the scenario
+/// defaults otherwise (RK4 at 0.1 ms, 1 kHz control), starting at the first point. Its
+/// reference and duration are placeholders that [`play`] replaces.
+pub fn default_scenario(program: &Program, name: &str, base_dir: &Path) -> Result<Scenario, Error> {
+    let Some(first) = program.points.first() else {
+        return Err(InputError::new("points", "expected at least one point, found none").into());
+    };
+    let mut text = format!("name = {}\nmodel = {}\n", quoted(name), quoted(&program.model));
+    if let Some(d) = &program.drives {
+        text += &format!("drives = {}\n", quoted(d));
+    }
+    let first: Vec<String> = first.q.iter().map(|x| format!("{x:?}")).collect();
+    let first = first.join(", ");
+    text += &format!(
+        "[simulation]\nduration = 1.0\n[initial]\nq = [{first}]\n[controller]\ntype = \"pid\"\n\
+         [controller.tune]\nomega = {DEFAULT_OMEGA:?}\n[reference]\ntarget = [{first}]\n"
+    );
+    parse_scenario(&text, base_dir)
 }
 
 /// The scenario `base` with the program's reference: it starts at rest at the first point

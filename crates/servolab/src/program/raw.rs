@@ -51,18 +51,13 @@ pub(super) enum PerJoint {
     Each(Vec<f64>),
 }
 
-/// toml's and serde's wording in plain words, on one line.
-pub(super) fn plain(mut e: InputError) -> InputError {
-    for (from, to) in [
-        ("expected f64", "expected a number"),
-        ("expected i64", "expected an integer"),
-        ("expected a sequence", "expected a list"),
-        ("expected a borrowed string", "expected a string"),
-        ("data did not match any variant of untagged enum PerJoint", "expected a number or a list of numbers"),
-    ] {
-        e.message = e.message.replace(from, to);
-    }
-    e.message = e.message.trim().replace('\n', ": ");
+/// toml's and serde's wording in plain words, on one line (a per-joint value that is
+/// neither a number nor a list said so).
+pub(super) fn plain(e: InputError) -> InputError {
+    let mut e = crate::model::toml_span::plain(e);
+    e.message = e
+        .message
+        .replace("data did not match any variant of untagged enum PerJoint", "expected a number or a list of numbers");
     e
 }
 
@@ -290,8 +285,8 @@ pub(super) fn resolve(raw: RawProgram, text: &str, model: &Model) -> Result<Prog
         for (j, &i) in order.iter().enumerate() {
             q[i] = given[j];
         }
-        if let Err(m) = check_limits(model, &q) {
-            let j = (0..n).find(|&j| check_limits_one(model, order[j], given[j])).unwrap_or(0);
+        if let Err((i, m)) = check_limits(model, &q) {
+            let j = order.iter().position(|&o| o == i).unwrap_or(i); // its place in the file
             return Err(cx.at(&format!("{}[{j}]", item("q")), m, qv));
         }
         let tool = match &p.tool {
@@ -364,10 +359,4 @@ pub(super) fn resolve(raw: RawProgram, text: &str, model: &Model) -> Result<Prog
     // the timing must be buildable (e.g. via segments vs the acceleration time)
     program.schedule()?;
     Ok(program)
-}
-
-/// Whether joint `i` at `x` is outside its limits.
-fn check_limits_one(model: &Model, i: usize, x: f64) -> bool {
-    let l = &model.joints()[i].limits;
-    !x.is_finite() || x < l.lower || x > l.upper
 }

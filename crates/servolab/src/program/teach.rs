@@ -159,7 +159,7 @@ impl Pendant {
         if q.len() != model.nv() {
             return Err(format!("start: expected {} joint positions (one per joint), found {}", model.nv(), q.len()));
         }
-        super::check_limits(model, &q).map_err(|e| format!("start: {e}"))?;
+        super::check_limits(model, &q).map_err(|(_, e)| format!("start: {e}"))?;
         Ok(Self {
             model: model.clone(),
             data: Data::new(model),

@@ -243,7 +243,7 @@ use crate::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
 use crate::joint::{self, JointPlant};
 use crate::model::drives::{load_drives, DrivesFile};
 use crate::model::payload::{add_payload, scale_masses};
-use crate::model::toml_span::{cut_to_unknown_key, toml_error, Source};
+use crate::model::toml_span::{cut_to_unknown_key, plain, toml_error, Source};
 use crate::model::{self, JointKind, LoadOptions, Model};
 use crate::spatial::{rot_rpy, Mat3, Vec3};
 use crate::trajectory::{PointToPoint, Profile, Sequence, Trajectory, TrajectoryError, ViaPath, ViaTiming};
@@ -918,20 +918,6 @@ fn unknown_key_path(e: InputError) -> InputError {
             e.message.truncate(e.message.len() - 2);
         }
     }
-    e
-}
-
-/// toml's and serde's wording in the words of the schema, on one line.
-fn plain(mut e: InputError) -> InputError {
-    for (from, to) in [
-        ("expected f64", "expected a number"),
-        ("expected i64", "expected an integer"),
-        ("expected a sequence", "expected a list"),
-        ("expected a borrowed string", "expected a string"),
-    ] {
-        e.message = e.message.replace(from, to);
-    }
-    e.message = e.message.trim().replace('\n', ": ");
     e
 }
 
