@@ -5,7 +5,7 @@
 #
 # Needs a nightly toolchain (`rustup toolchain install nightly`) and `cargo install cargo-fuzz`.
 # Each target starts from fuzz/corpus/TARGET/, which is filled first from the repository's
-# own files (examples/, ../shared/models/, the test data) and fuzz/seeds/TARGET/; the corpus
+# own files (examples/ including examples/urdf/, the test data) and fuzz/seeds/TARGET/; the corpus
 # grows there and is not committed. A crash, a panic, an input slower than TIMEOUT seconds
 # (a hang) or one using more than RSS_MB of memory is a failure: its input is kept under
 # fuzz/artifacts/TARGET/, reproduce it with `cargo +nightly fuzz run TARGET FILE`, minimise it
@@ -17,7 +17,6 @@ set -euo pipefail
 
 FUZZ_DIR=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(dirname "$FUZZ_DIR")
-SHARED=$(dirname "$ROOT")/shared
 SECONDS_PER_TARGET=${1:-600}
 shift || true
 ALL_TARGETS=(urdf dh scenario program dynamics)
@@ -46,7 +45,7 @@ done
 # The seed files of a target: the repository's inputs of its format.
 seeds() {
     case $1 in
-    urdf) ls "$SHARED"/models/*.urdf "$ROOT"/crates/servolab/tests/data/random/*.urdf ;;
+    urdf) ls "$ROOT"/examples/urdf/*.urdf "$ROOT"/crates/servolab/tests/data/random/*.urdf ;;
     dh) ls "$ROOT"/examples/*.toml "$ROOT"/examples/drives/*.toml "$ROOT"/crates/servolab/src/model/builtin/*.toml ;;
     scenario) ls "$ROOT"/examples/scenarios/*.toml "$ROOT"/examples/tracking.toml ;;
     program) ls "$ROOT"/examples/programs/*.toml ;;

@@ -3,7 +3,7 @@
 # mj_step (mj_step_bench.c), run alternately, three rounds per model; prints the ratios
 # servolab / MuJoCo (below 1: servolab is faster). See README.md in this folder.
 #
-#   tools/bench/compare.sh [MODEL.urdf …]     (default: the UR5 and the Panda of ../shared/models)
+#   tools/bench/compare.sh [MODEL.urdf …]     (default: the UR5 and the Panda of examples/urdf/)
 #
 # Environment: MJ_VENV (default ~/.cache/servolab-peers/mujoco/venv; created with
 # `pip install mujoco` when missing), ROUNDS (default 3), SERVOLAB (default: build
@@ -39,7 +39,7 @@ if [ -z "${SERVOLAB:-}" ]; then
 fi
 
 if [ $# -eq 0 ]; then
-  set -- "$root/../shared/models/ur5_robot.urdf" "$root/../shared/models/panda.urdf"
+  set -- "$root/examples/urdf/ur5_robot.urdf" "$root/examples/urdf/panda.urdf"
 fi
 
 echo "MuJoCo $("$py" -c 'import mujoco; print(mujoco.__version__)') ($mj/$lib); servolab $SERVOLAB"

@@ -7,7 +7,7 @@ Writes (or --out DIR):
         then     one seeded open loop L = num/den per line (descending powers of s) with
                  control.stability_margins(L) (gm, pm, wpc, wgc) and
                  control.stability_margins(L, returnall=True) (all crossings)
-                 families: THEORY.md 4-5 loops (PD with the derivative on the error,
+                 families: docs/theory.md 4-5 loops (PD with the derivative on the error,
                  PID with the derivative on the error, plain P), generic delay-free lags
                  with 0-2 integrators, and named examples
 
@@ -51,7 +51,7 @@ def loguniform(rng, lo, hi):
 # ---------------------------------------------------------------- systems
 
 def plant_and_tuning(rng):
-    """THEORY.md 3-4: J theta'' + B theta' = K V; PD tuned against s^2 + 2 zeta w s + w^2."""
+    """docs/theory.md 3-4: J theta'' + B theta' = K V; PD tuned against s^2 + 2 zeta w s + w^2."""
     while True:
         J = loguniform(rng, 1e-4, 10.0)
         B = float(rng.uniform(0.0, 1.0))

@@ -8,7 +8,7 @@ Writes (or --out DIR):
                  python-control's step_info(sys) (9 metrics), the default grid
                  (tfinal = T[-1], n = len(T)), _ideal_tfinal_and_dt, and a few
                  samples of step_response(sys, T).y
-                 families: THEORY.md §4 PD loops, §5 PID loops (derivative on
+                 families: docs/theory.md §4 PD loops, §5 PID loops (derivative on
                  the error and on the measurement), generic stable 2nd-4th
                  order TFs with zeros, first-order lags, and named examples
     crates/servolab/tests/data/analysis/default_grid.jsonl
@@ -60,7 +60,7 @@ def loguniform(rng, lo, hi):
 
 
 def plant_and_tuning(rng, zeta=None):
-    """THEORY.md §3-4: J θ'' + B θ' = K V; PD tuned against s² + 2ζω s + ω²."""
+    """docs/theory.md §3-4: J θ'' + B θ' = K V; PD tuned against s² + 2ζω s + ω²."""
     while True:
         J = loguniform(rng, 1e-4, 10.0)
         B = float(rng.uniform(0.0, 1.0))

@@ -1,6 +1,6 @@
 """Reference for `servolab tune --json`: python-control 0.10.2 on seeded random bare plants.
 
-For each plant K / (J s^2 + B s) and design (zeta, omega), the gains follow THEORY.md §4
+For each plant K / (J s^2 + B s) and design (zeta, omega), the gains follow docs/theory.md §4
 (Kp = w^2 J / K, Kd = (2 zeta w J - B) / K), the PID's Ki is the Routh bound / 10 (the
 default margin) or a given fraction of it, and python-control computes the closed loops'
 poles and `step_info`:

@@ -837,6 +837,7 @@ pub fn run(a: Args) -> Result<()> {
     let kinds = parse_controllers(&a.controllers)?;
     let speeds = parse_speeds(&a.speeds)?;
     let base = load_scenario(&a.scenario)?;
+    crate::cmd_model::print_warnings(&base.model);
     check_tuned(&base, &a.scenario.display().to_string())?;
     let n_runs = kinds.len() * (speeds.len() + usize::from(!speeds.contains(&1.0)));
     let bar = progress_bar(n_runs);

@@ -128,6 +128,7 @@ pub fn run(a: Args) -> Result<()> {
         seed: 1,
         drives: None,
         json: false,
+        check: crate::cmd_model::InertiaArg { inertia_check: Default::default() },
     })?;
     text +=
         "\n1. PD/PID design of joint 2 (the shoulder) at ζ = 1, ω = 40 rad/s — what the linear theory predicts:\n\n";

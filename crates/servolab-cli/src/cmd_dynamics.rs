@@ -14,6 +14,8 @@ use std::path::PathBuf;
 pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
+    #[command(flatten)]
+    pub check: crate::cmd_model::InertiaArg,
     /// JSON lines, one state each: {"q":[…],"qd":[…],"qdd":[…]} and optionally "tau":[…]
     /// ("tau_in" is read too, so Pinocchio reference files can be fed as they are).
     #[arg(long)]
@@ -109,7 +111,7 @@ fn evaluate(model: &Model, data: &mut Data, s: &State, drives: bool, out: &mut S
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let model = load_model(&a.model, a.gravity, a.drives.as_deref())?;
+    let model = load_model(&a.model, a.gravity, a.drives.as_deref(), a.check)?;
     if a.with_actuators && !model.joints().iter().any(|j| j.drive.is_some()) {
         bail!("{}: --with-actuators: the model has no drive data (give [links.drive] tables in the DH file, or a drives file with --drives FILE)", a.model);
     }

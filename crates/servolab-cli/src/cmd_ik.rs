@@ -14,6 +14,8 @@ use servolab::Data;
 pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
+    #[command(flatten)]
+    pub check: crate::cmd_model::InertiaArg,
     /// Target in the base frame: X,Y,Z [m] for a position, or X,Y,Z,ROLL,PITCH,YAW [rad]
     /// for a pose (URDF's R = Rz(yaw)·Ry(pitch)·Rx(roll)).
     #[arg(long, allow_hyphen_values = true)]
@@ -31,7 +33,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let model = load_model(&a.model, None, None)?;
+    let model = load_model(&a.model, None, None, a.check)?;
     let t = parse_list(&a.target).map_err(|m| anyhow::anyhow!("--target: {m}"))?;
     let target = match t.len() {
         3 => IkTarget::position(Vec3::new(t[0], t[1], t[2])),

@@ -3,7 +3,7 @@
 use crate::output::print;
 use anyhow::Result;
 use serde_json::{json, Value};
-use servolab::model::{load, LoadOptions, Model};
+use servolab::model::{load, InertiaCheck, LoadOptions, Model};
 
 /// `servolab model MODEL [--json]`
 #[derive(clap::Args)]
@@ -19,6 +19,23 @@ pub struct Args {
     /// A drives file attaching DC motors to the model's joints (see the README).
     #[arg(long)]
     pub drives: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub check: InertiaArg,
+}
+
+/// `--inertia-check`, on every command that loads a model.
+#[derive(clap::Args, Clone, Copy, Debug)]
+pub struct InertiaArg {
+    /// How link inertias are checked: `default` refuses what cannot be simulated (negative
+    /// mass, an indefinite tensor) and loads what is physically impossible but simulates
+    /// (triangle inequality broken, mass 0 with a tensor) with a warning; `strict` refuses
+    /// both, `warn` loads both with warnings, `off` loads both silently.
+    #[arg(long = "inertia-check", value_name = "POLICY", default_value = "default", value_parser = parse_inertia_check)]
+    pub inertia_check: InertiaCheck,
+}
+
+fn parse_inertia_check(s: &str) -> Result<InertiaCheck, String> {
+    InertiaCheck::parse(s).ok_or_else(|| format!("expected default, strict, warn or off, found '{s}'"))
 }
 
 /// Parses `x,y,z`.
@@ -27,16 +44,34 @@ pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
     <[f64; 3]>::try_from(v.as_slice()).map_err(|_| format!("expected three numbers x,y,z, found {}", v.len()))
 }
 
-/// Loads MODEL with the common options (gravity, a drives file).
-pub fn load_model(spec: &str, gravity: Option<[f64; 3]>, drives: Option<&std::path::Path>) -> Result<Model> {
-    let opts = LoadOptions { gravity: gravity.map(Into::into), drives: drives.map(Into::into) };
+/// Loads MODEL with the common options (gravity, a drives file, the inertia check) and
+/// says on stderr what the loader accepted with a warning.
+pub fn load_model(
+    spec: &str,
+    gravity: Option<[f64; 3]>,
+    drives: Option<&std::path::Path>,
+    inertia: InertiaArg,
+) -> Result<Model> {
+    let opts = LoadOptions {
+        gravity: gravity.map(Into::into),
+        drives: drives.map(Into::into),
+        inertia_check: inertia.inertia_check,
+    };
     let model = load(spec, &opts)?;
+    print_warnings(&model);
     for j in model.joints() {
         if let Some(note) = &j.note {
             eprintln!("note: joint '{}': {note}", j.name);
         }
     }
     Ok(model)
+}
+
+/// One stderr line per problem the model's loader accepted.
+pub fn print_warnings(model: &Model) {
+    for w in model.warnings() {
+        eprintln!("warning: {w}");
+    }
 }
 
 fn num(x: f64) -> Value {
@@ -154,6 +189,9 @@ pub fn summary_text(model: &Model) -> String {
             j.drive.as_ref().map_or("-".to_string(), |d| format!("{:.3}", d.gear_ratio)),
         );
     }
+    if model.nv() == 0 {
+        s += "     (no moving joint: every joint is fixed)\n";
+    }
     s += "\nlinks:";
     for f in model.frames().iter().filter(|f| f.kind == servolab::model::FrameKind::Link) {
         s += &format!(" {} ({:.4} kg)", f.name, f.mass);
@@ -163,7 +201,7 @@ pub fn summary_text(model: &Model) -> String {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let model = load_model(&a.model, a.gravity, a.drives.as_deref())?;
+    let model = load_model(&a.model, a.gravity, a.drives.as_deref(), a.check)?;
     if a.json {
         print(&format!("{}\n", serde_json::to_string_pretty(&summary_json(&model))?));
     } else {

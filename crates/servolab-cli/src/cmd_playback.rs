@@ -100,6 +100,7 @@ pub fn run(a: Args) -> Result<()> {
     let (scenario, program) = match &a.scenario {
         Some(sp) => {
             let s = load_scenario(sp)?;
+            crate::cmd_model::print_warnings(&s.model);
             let (p, _) = load_program(&a.program, Some(&s.model))?;
             (s, p)
         }

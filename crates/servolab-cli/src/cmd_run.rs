@@ -275,6 +275,7 @@ pub fn design_warnings(s: &Scenario) -> Vec<String> {
 
 pub fn run(a: Args) -> Result<()> {
     let s = load_scenario(&a.scenario)?;
+    crate::cmd_model::print_warnings(&s.model);
     for w in design_warnings(&s) {
         eprintln!("warning: {w}");
     }

@@ -419,6 +419,7 @@ fn progress_bar(n: usize) -> ProgressBar {
 
 pub fn run(a: Args) -> Result<()> {
     let base = load_scenario(&a.scenario)?;
+    crate::cmd_model::print_warnings(&base.model);
     let text =
         std::fs::read_to_string(&a.scenario).with_context(|| format!("{}: cannot read", a.scenario.display()))?;
     let dir_of = a.scenario.parent().map(Path::to_path_buf).unwrap_or_default();

@@ -20,6 +20,8 @@ use std::path::{Component, Path, PathBuf};
 pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
+    #[command(flatten)]
+    pub check: crate::cmd_model::InertiaArg,
     /// The program file to write; an existing program for MODEL is continued.
     #[arg(long)]
     pub out: PathBuf,
@@ -36,7 +38,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let model = load_model(&a.model, None, a.drives.as_deref())?;
+    let model = load_model(&a.model, None, a.drives.as_deref(), a.check)?;
     let frame = match &a.frame {
         Some(name) => match model.frame_index(name) {
             Some(f) => Some(f),

@@ -20,6 +20,8 @@ pub struct Args {
     /// A model (.urdf, DH .toml, builtin:NAME) to design for one of its joints; leave out
     /// for a bare plant given by --inertia, --damping and --gain.
     pub model: Option<String>,
+    #[command(flatten)]
+    pub check: crate::cmd_model::InertiaArg,
     /// The joint: its number, 1 … n in model order (as the lecture counts), or its name.
     #[arg(long)]
     pub joint: Option<String>,
@@ -106,6 +108,7 @@ impl Args {
     pub fn for_joint(model: &str, joint: usize, omega: f64) -> Self {
         Self {
             model: Some(model.to_string()),
+            check: crate::cmd_model::InertiaArg { inertia_check: Default::default() },
             joint: Some(joint.to_string()),
             inertia: None,
             damping: None,
@@ -139,6 +142,8 @@ impl Args {
 pub struct JointsArgs {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
+    #[command(flatten)]
+    pub check: crate::cmd_model::InertiaArg,
     /// Workspace samples (1 … 1000000).
     #[arg(long, default_value_t = 1000, allow_hyphen_values = true)]
     pub samples: usize,
@@ -298,7 +303,7 @@ pub fn report(a: &Args) -> Result<(String, Design)> {
 }
 
 fn joint_context(spec: &str, a: &Args) -> Result<JointContext> {
-    let model = load_model(spec, None, a.drives.as_deref())?;
+    let model = load_model(spec, None, a.drives.as_deref(), a.check)?;
     let Some(jspec) = &a.joint else { bail!("--joint N is needed with a MODEL (1 … {})", model.nv()) };
     let k = joint_index(&model, jspec)?;
     let motor = joint::dc_motor(&model, k)?;
@@ -688,7 +693,7 @@ pub fn joints(a: JointsArgs) -> Result<()> {
 /// The `joints` table (or JSON when `a.json`).
 pub fn joints_report(a: &JointsArgs) -> Result<String> {
     samples(a.samples)?;
-    let model = load_model(&a.model, None, a.drives.as_deref())?;
+    let model = load_model(&a.model, None, a.drives.as_deref(), a.check)?;
     let mut data = Data::new(&model);
     let stats = joint::inertia_stats(&model, &mut data, a.samples, a.seed);
     let motors: Vec<_> = (0..model.nv()).map(|k| joint::dc_motor(&model, k).ok()).collect();

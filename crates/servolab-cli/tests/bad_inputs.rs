@@ -48,6 +48,16 @@ impl Case {
 
 /// Runs every case; fails listing each one that did not give exit 2 with one line naming
 /// the problem, that wrote an output, or that ran into the hang limit.
+/// The cases of what is physically impossible but simulates run under `--inertia-check
+/// strict`: the default check loads them with a warning (`tests/inertia_check.rs`).
+fn strict_for_impossible_inertias(cases: &mut [Case]) {
+    for c in cases {
+        if c.label.starts_with("triangle-inequality") || c.label.starts_with("zero-mass-with-inertia") {
+            c.args.extend(["--inertia-check".to_string(), "strict".to_string()]);
+        }
+    }
+}
+
 fn check_all(format: &str, cases: Vec<Case>) {
     let mut failures = Vec::new();
     for c in &cases {
@@ -250,10 +260,20 @@ fn bad_urdf_files() {
         &[":16", "joint 'j2' <limit lower>", "finite number"],
     );
     // physics
-    add("zero-mass-with-inertia.urdf", &arm(&[("MASS", "0")]), &[":8", "link 'l2' <inertial>", "mass > 0", "found 0"]);
+    // refused under --inertia-check strict (the default loads them with a warning)
+    add(
+        "zero-mass-with-inertia.urdf",
+        &arm(&[("MASS", "0")]),
+        &[":8", "link 'l2' <inertial>", "0 kg", "non-zero inertia"],
+    );
     add(
         "not-positive-definite.urdf",
         &arm(&[("INERTIA", r#"ixx="-0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01""#)]),
+        &[":8", "<inertia>", "positive semi-definite", "--inertia-check warn"],
+    );
+    add(
+        "indefinite-by-10-percent.urdf",
+        &arm(&[("INERTIA", r#"ixx="-0.001" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01""#)]),
         &[":8", "<inertia>", "positive semi-definite"],
     );
     add(
@@ -336,6 +356,7 @@ fn bad_urdf_files() {
     let missing = dir.join("missing.urdf");
     cases.push(case("missing.urdf", &["model", &s(&missing)], &["missing.urdf", "No such file"]));
     cases.push(case("unknown-extension", &["model", &write(&dir, "robot.stl", &ok)], &["robot.stl", ".urdf"]));
+    strict_for_impossible_inertias(&mut cases);
     check_all("URDF", cases);
 }
 
@@ -436,7 +457,8 @@ fn bad_dh_tables() {
     add("mass-inf.toml", &dh(&[("MASS", "inf")]), &[":13", "links[1].mass", "finite", "inf"]);
     add("mass-1e400.toml", &dh(&[("MASS", "1e400")]), &[":13", "links[1].mass"]);
     add("mass-minus-1e308.toml", &dh(&[("MASS", "-1e308")]), &[":13", "links[1].mass", "≥ 0"]);
-    add("zero-mass-with-inertia.toml", &dh(&[("MASS", "0.0")]), &[":13", "links[1].mass", "mass > 0", "found 0"]);
+    add("zero-mass-with-inertia.toml", &dh(&[("MASS", "0.0")]), &[":13", "links[1].mass", "non-zero inertia"]);
+    add("mass-negative.toml", &dh(&[("MASS", "-1.0")]), &[":13", "links[1].mass", "≥ 0", "--inertia-check warn"]);
     add("unknown-key.toml", &dh(&[("EXTRA", "lenght = 0.3")]), &[":16", "links[1].lenght", "unknown field"]);
     add("wrong-type.toml", &dh(&[("MASS", "\"heavy\"")]), &[":13", "links[1].mass", "invalid type"]);
     add("qlim-reversed.toml", &dh(&[("QLIM", "[2.0, -2.0]")]), &[":15", "links[1].qlim", "lower ≤ upper"]);
@@ -493,6 +515,7 @@ fn bad_dh_tables() {
     let d = dir.join("dir.toml");
     std::fs::create_dir_all(&d).unwrap();
     cases.push(case("directory.toml", &["model", &s(&d)], &["dir.toml"]));
+    strict_for_impossible_inertias(&mut cases);
     check_all("DH table", cases);
 }
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{json_of, servolab, shared, tmpdir, write};
+use common::{json_of, repo, servolab, tmpdir, write};
 use serde_json::Value;
 use std::process::Output;
 
@@ -42,7 +42,7 @@ qlim = [0.5, 2.5]
 
 #[test]
 fn negative_numbers_parse_in_both_spellings() {
-    let urdf = shared("models/ur5_robot.urdf");
+    let urdf = repo("examples/urdf/ur5_robot.urdf");
     let seed = "-0.1,-1.2,1.0,-0.5,-1.5,0.0";
     for args in [
         vec!["ik", &urdf, "--target=-0.3,0.1,0.5", "--seed=-0.1,-1.2,1.0,-0.5,-1.5,0.0", "--json"],
@@ -63,7 +63,7 @@ fn negative_numbers_parse_in_both_spellings() {
 fn an_out_of_reach_target_prints_its_distance() {
     // the UR5 stays within 0.950 m of its shoulder-pan axis point (0, 0, 0.089): (5, 0, 0)
     // lies 5.001 m from it, 4.051 m beyond
-    let urdf = shared("models/ur5_robot.urdf");
+    let urdf = repo("examples/urdf/ur5_robot.urdf");
     let out = servolab(&["ik", &urdf, "--target", "5,0,0"]);
     let err = refused(&out);
     assert!(err.contains("the target is 4.051 m beyond the reach of frame 'tool0'"), "{err}");

@@ -19,16 +19,16 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 fn sim_step(c: &mut Criterion) {
-    let shared = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models");
+    let urdf_dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf"));
     let models = [
-        shared.join("ur5_robot.urdf").to_string_lossy().into_owned(),
-        shared.join("panda.urdf").to_string_lossy().into_owned(),
+        urdf_dir.join("ur5_robot.urdf").to_string_lossy().into_owned(),
+        urdf_dir.join("panda.urdf").to_string_lossy().into_owned(),
         "builtin:puma560".to_string(),
     ];
     let mut g = c.benchmark_group("sim_step");
     for spec in &models {
         for kind in [IntegratorKind::SemiImplicitEuler, IntegratorKind::Rk4] {
-            let bench = SimBench::new(spec, kind).unwrap();
+            let bench = SimBench::new(spec, kind, Default::default()).unwrap();
             let mut sim = bench.simulator();
             for _ in 0..SIM_WARMUP {
                 sim.step(SIM_DT).unwrap();

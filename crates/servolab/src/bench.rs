@@ -7,14 +7,14 @@ use crate::actuator::Actuator;
 use crate::control::tuning::{ki_bound, pd_gains, Gains, Plant};
 use crate::control::{ControlInput, Controller};
 use crate::dynamics::{aba, coriolis, crba, gravity, rnea};
-use crate::error::{Error, InputError};
+use crate::error::Error;
 use crate::joint::JointPlant;
 use crate::kinematics::{forward_kinematics, joint_jacobians};
-use crate::model::JointKind;
+use crate::model::{InertiaCheck, JointKind, LoadOptions};
 use crate::rng::SplitMix64;
 use crate::scenario::{parse_scenario, ActuatorSpec, IntegratorKind, Scenario, DEFAULTS};
 use crate::sim::simulator::controller_of;
-use crate::sim::{Failure, Simulator};
+use crate::sim::Simulator;
 use crate::{Data, Model};
 use std::hint::black_box;
 use std::path::Path;
@@ -226,7 +226,7 @@ impl SimBench {
     /// relative to the working directory) with `integrator`.
     ///
     /// Errors: the model's, and the scenario's (a drive without K_t or R_a).
-    pub fn new(spec: &str, integrator: IntegratorKind) -> Result<Self, Error> {
+    pub fn new(spec: &str, integrator: IntegratorKind, check: InertiaCheck) -> Result<Self, Error> {
         let spec = if spec.starts_with("builtin:") {
             spec.to_string()
         } else {
@@ -235,7 +235,11 @@ impl SimBench {
                 .to_string_lossy()
                 .into_owned()
         };
-        let model_line = format!("model = {}", toml::Value::String(spec.clone()));
+        let model_line = format!(
+            "model = {}\ninertia_check = {}",
+            toml::Value::String(spec.clone()),
+            toml::Value::String(check.name().to_string())
+        );
         let text_with = |kind: &str, low: &[f64], high: &[f64], gains: &[Gains]| {
             let mut t = format!(
                 "name = \"bench-sim-step\"\n{model_line}\n\n[simulation]\nduration = 1.0\ndt = {SIM_DT:?}\n\
@@ -258,7 +262,7 @@ impl SimBench {
         let base = Path::new(".");
         // first pass: the model and the actuators the scenario gives its joints
         let probe = {
-            let model = crate::model::load(&spec, &Default::default())?;
+            let model = crate::model::load(&spec, &LoadOptions { inertia_check: check, ..Default::default() })?;
             let n = model.nv();
             let mid: Vec<f64> = (0..n).map(|k| swing(&model, k).0).collect();
             parse_scenario(&text_with("pd", &mid, &mid, &vec![Gains { kp: 1.0, kd: 0.0, ki: 0.0 }; n]), base)?
@@ -302,35 +306,56 @@ impl SimBench {
     }
 }
 
-fn diverged(f: &Failure) -> Error {
-    InputError::new("sim_step", format!("the closed-loop bench scenario diverged: {f}")).into()
+/// The closed-loop figure: ns per step, and how often the experiment had to start again
+/// from rest because the loop diverged (0 on a model the fixed gains hold).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimTiming {
+    /// Median ns per [`Simulator::step`].
+    pub ns: f64,
+    /// Restarts from the initial state after a divergence, warm-up and timing together.
+    pub restarts: usize,
 }
 
 /// Median ns per [`Simulator::step`] of [`SimBench`]'s experiment, after [`SIM_WARMUP`]
 /// steps, timed as [`time_ns`] times the algorithms.
-pub fn time_sim_step(bench: &SimBench, opts: &BenchOptions) -> Result<f64, Error> {
+///
+/// The experiment's gains come from a per-joint rule, and on some models (strongly coupled
+/// random chains, light distal links) the coupled loop is unstable and diverges within a
+/// second; the step is then timed on the same loop restarted from rest at each divergence
+/// ([`Simulator::reset`], allocation-free), so a figure exists on every model. The count is
+/// [`SimTiming::restarts`].
+pub fn time_sim_step(bench: &SimBench, opts: &BenchOptions) -> SimTiming {
     let mut sim = bench.simulator();
-    for _ in 0..SIM_WARMUP {
-        sim.step(SIM_DT).map_err(|f| diverged(&f))?;
-    }
-    let mut failure = None;
-    let ns = time_ns(opts, |_| {
-        if let Err(f) = sim.step(SIM_DT) {
-            failure.get_or_insert(f);
+    let mut restarts = 0usize;
+    let mut step = |sim: &mut Simulator<'_>| {
+        if sim.step(SIM_DT).is_err() {
+            sim.reset();
+            restarts += 1;
         }
-    });
-    match failure {
-        Some(f) => Err(diverged(&f)),
-        None => Ok(ns),
+    };
+    for _ in 0..SIM_WARMUP {
+        step(&mut sim);
     }
+    let ns = time_ns(opts, |_| step(&mut sim));
+    SimTiming { ns, restarts }
 }
 
 /// `sim_step` (semi-implicit Euler) and `sim_step_rk4` (one classic RK4 step per period) on
-/// the model `spec`, see [`SimBench`].
-pub fn bench_sim(spec: &str, opts: &BenchOptions) -> Result<Vec<Timing>, Error> {
-    let mut out = Vec::new();
-    for (name, kind) in [("sim_step", IntegratorKind::SemiImplicitEuler), ("sim_step_rk4", IntegratorKind::Rk4)] {
-        out.push((name, time_sim_step(&SimBench::new(spec, kind)?, opts)?));
-    }
-    Ok(out)
+/// the model `spec` loaded with `check`, see [`SimBench`]: each figure, or why it cannot be
+/// had (a model with no movable joint, a drive without the constants a motor needs).
+pub fn bench_sim(
+    spec: &str,
+    check: InertiaCheck,
+    opts: &BenchOptions,
+) -> Vec<(&'static str, Result<SimTiming, String>)> {
+    [("sim_step", IntegratorKind::SemiImplicitEuler), ("sim_step_rk4", IntegratorKind::Rk4)]
+        .into_iter()
+        .map(|(name, kind)| {
+            let timing = SimBench::new(spec, kind, check).map(|b| time_sim_step(&b, opts)).map_err(|e| match e {
+                Error::Input(e) if !e.item.is_empty() => e.message,
+                e => e.to_string(),
+            });
+            (name, timing)
+        })
+        .collect()
 }

@@ -1,4 +1,4 @@
-//! The independent-joint model of the lecture (THEORY.md §3): each joint a motor with a
+//! The independent-joint model of the lecture (docs/theory.md §3): each joint a motor with a
 //! constant inertia, a damping and a gain, and everything else a disturbance.
 //!
 //! ```text

@@ -49,9 +49,9 @@ fn exercise(model: &Model) {
 fn dynamics_and_kinematics_allocate_nothing() {
     // the counter itself must see allocations, or the test proves nothing
     assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 64]))) > 0);
-    let shared = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models");
+    let urdf_dir = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf"));
     for file in ["ur5_robot.urdf", "panda.urdf"] {
-        exercise(&load_urdf(&shared.join(file), &UrdfOptions::default()).unwrap());
+        exercise(&load_urdf(&urdf_dir.join(file), &UrdfOptions::default()).unwrap());
     }
     exercise(&common::random_model(3, 12, true));
 }
@@ -103,15 +103,15 @@ fn simulator_step_allocates_nothing() {
     // the bench's experiments, 1.5 s of the square wave (q_b, q_a, q_b): the Puma (PID,
     // motors, friction) and URDF models without drives (PD torques on ideal torque sources),
     // semi-implicit Euler and RK4
-    let shared = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models");
+    let urdf_dir = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf"));
     let specs = [
         "builtin:puma560".to_string(),
-        shared.join("ur5_robot.urdf").to_string_lossy().into_owned(),
-        shared.join("panda.urdf").to_string_lossy().into_owned(),
+        urdf_dir.join("ur5_robot.urdf").to_string_lossy().into_owned(),
+        urdf_dir.join("panda.urdf").to_string_lossy().into_owned(),
     ];
     for spec in &specs {
         for kind in [IntegratorKind::SemiImplicitEuler, IntegratorKind::Rk4] {
-            let bench = SimBench::new(spec, kind).unwrap();
+            let bench = SimBench::new(spec, kind, Default::default()).unwrap();
             let mut sim = bench.simulator();
             let count = step_allocations(&mut sim, 1500);
             assert_eq!(count, 0, "{spec} with {}: Simulator::step allocated {count} times", kind.name());
@@ -141,7 +141,7 @@ fn simulator_step_allocates_nothing_with_the_model_based_laws() {
         }
     }
     // the UR5 without drives (torque sources) on a quintic
-    let ur5 = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf");
+    let ur5 = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf"));
     for kind in [ControllerKind::PdGravity, ControllerKind::Feedforward, ControllerKind::ComputedTorque] {
         let t = format!(
             "model = {:?}\n[simulation]\nduration = 1.0\n[initial]\nq = [0.0, -1.2, 1.0, -1.0, -1.57, 0.0]\n\

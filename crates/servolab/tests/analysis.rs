@@ -6,7 +6,7 @@
 //! `tools/reference/gen_step_info.py` (see tools/reference/README.md); the MATLAB numbers
 //! are printed on MathWorks' pages cited at each test; closed forms are the textbook step
 //! responses of first- and second-order systems (e.g. Ogata, Modern Control Engineering,
-//! 5th ed., §5-3) and THEORY.md §4–5.
+//! 5th ed., §5-3) and docs/theory.md §4–5.
 
 #[path = "common/reference.rs"]
 mod reference;
@@ -192,7 +192,7 @@ proptest! {
 
 #[test]
 fn routh_cubic_criterion() {
-    // J s³ + a2 s² + a1 s + a0 (positive coefficients) is stable iff a2 a1 > J a0 (THEORY.md §5)
+    // J s³ + a2 s² + a1 s + a0 (positive coefficients) is stable iff a2 a1 > J a0 (docs/theory.md §5)
     let mut rng = SplitMix64::new(5);
     for _ in 0..2000 {
         let j = 10f64.powf(rng.range(-4.0, 1.0));
@@ -356,7 +356,7 @@ fn bode_closed_forms() {
 #[test]
 fn root_locus_pid_crossing() {
     // J s³ + (B + K Kd) s² + K Kp s + K Ki over Ki: the dominant pair crosses the imaginary
-    // axis at Ki* = (B + K Kd) Kp / J (THEORY.md §5), where the cubic is
+    // axis at Ki* = (B + K Kd) Kp / J (docs/theory.md §5), where the cubic is
     // (J s + B + K Kd)(s² + K Kp / J)
     let mut rng = SplitMix64::new(8);
     for _ in 0..50 {
@@ -517,7 +517,7 @@ const KEYS: [&str; 9] = [
 #[test]
 fn step_info_matches_python_control() {
     // tests/data/analysis/step_info.jsonl: control.step_info(control.tf(num, den)) of
-    // python-control 0.10.2 on 258 seeded systems (THEORY.md §4–5 PD and PID loops,
+    // python-control 0.10.2 on 258 seeded systems (docs/theory.md §4–5 PD and PID loops,
     // generic 2nd–4th order TFs, named examples); the default grid and a few y samples
     let refs = references();
     assert!(refs.len() >= 200);

@@ -5,7 +5,7 @@
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use servolab::dynamics::{coriolis, crba, crba_with_drives, gravity, rnea, rnea_with_drives};
 use servolab::kinematics::frame_pose;
-use servolab::model::{builtin, dh, JointKind};
+use servolab::model::{builtin, dh, InertiaCheck, JointKind};
 use servolab::spatial::{rot_x, rot_z, Transform};
 use servolab::{Data, Error, InputError, Model};
 use std::path::{Path, PathBuf};
@@ -148,7 +148,7 @@ fn planar3_matches_the_rod_model() {
 }
 
 // ---------------------------------------------------------------------------------------
-// puma560: /work/shared/models/puma560.md (Robotics Toolbox for Python 1.5.0, Puma560.py)
+// puma560: docs/puma560.md (Robotics Toolbox for Python 1.5.0, Puma560.py)
 
 #[test]
 fn puma560_gravity_at_qn_matches_the_toolbox_figure() {
@@ -603,9 +603,20 @@ fn wrong_types_and_shapes_are_rejected() {
 
 #[test]
 fn bad_values_are_rejected() {
-    expect("[[links]]\na = 0.3\nmass = -1.0\n", "links[0].mass", Some(5), "expected ≥ 0");
-    expect("[[links]]\nmass = 1.0\ninertia = [1.0, 1.0, 3.0]\n", "links[0].inertia", Some(5), "triangle inequality");
-    expect("[[links]]\nmass = 1.0\ninertia = [1.0, 1.0, 3.0]\n", "links[0].inertia", Some(5), "inertia_check");
+    expect("[[links]]\na = 0.3\nmass = -1.0\n", "links[0].mass", Some(5), "expected a mass ≥ 0");
+    // a broken triangle inequality loads with a warning by default, and is refused when strict
+    let triangle = "convention = \"standard\"\n[[links]]\nmass = 1.0\ninertia = [1.0, 1.0, 3.0]\n";
+    let m = dh::parse_dh(triangle).unwrap();
+    assert_eq!(m.warnings().len(), 1);
+    let w = &m.warnings()[0];
+    assert_eq!((w.item.as_str(), w.line), ("links[0].inertia", Some(4)));
+    assert!(w.message.contains("triangle inequality") && w.message.contains("inertia_check"), "{w}");
+    let e = dh::parse_dh_checked(triangle, InertiaCheck::Strict).unwrap_err();
+    assert_eq!((e.item.as_str(), e.line), ("links[0].inertia", Some(4)));
+    assert!(e.message.contains("triangle inequality") && e.message.contains("inertia_check"), "{e}");
+    // which a table that lumps a rotor into the link waives
+    let lumped = format!("{triangle}inertia_check = \"semidefinite\"\n");
+    assert!(dh::parse_dh_checked(&lumped, InertiaCheck::Strict).unwrap().warnings().is_empty());
     expect(
         "[[links]]\nmass = 1.0\ninertia = [1.0, -1.0, 1.0]\n",
         "links[0].inertia",
@@ -683,7 +694,11 @@ fn load_dh_names_the_file() {
     match dh::load_dh(&path) {
         Err(Error::Input(e)) => {
             assert_eq!(e.file.as_deref(), Some(path.as_path()));
-            assert_eq!(e.to_string(), format!("{}:3: links[0].mass: expected ≥ 0, found -3", path.display()));
+            assert!(
+                e.to_string()
+                    .starts_with(&format!("{}:3: links[0].mass: expected a mass ≥ 0 kg, found -3", path.display())),
+                "{e}"
+            );
         }
         other => panic!("expected an input error, got {other:?}"),
     }

@@ -11,7 +11,7 @@ use servolab::{Data, Error, InputError, Model};
 use std::path::{Path, PathBuf};
 
 fn ur5_urdf() -> String {
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/ur5_robot.urdf").to_string()
+    concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf").to_string()
 }
 
 fn ur5_drives() -> PathBuf {
@@ -85,7 +85,7 @@ fn ur5_gets_the_example_drives_with_the_defaults_merged() {
         let want = example_drive(101.0);
         assert_eq!(j.drive.as_ref(), Some(&want), "joint {i} ({})", j.name);
         assert_eq!(file.get(&j.name), Some(&want));
-        // THEORY.md §2: the reflected rotor inertia at the joint is N² J_m
+        // docs/theory.md §2: the reflected rotor inertia at the joint is N² J_m
         assert_eq!(model.armature()[i], 101.0 * 101.0 * 1.0e-5, "armature {i}");
     }
     // nothing but the drives changed

@@ -149,7 +149,7 @@ fn drive_terms_are_added_once() {
     for i in 0..5 {
         let n: f64 = if i % 2 == 0 { 50.0 } else { -80.0 };
         let coulomb = if s.qd[i] > 0.0 { 0.1 } else { -0.2 };
-        // THEORY.md §2: N² J_m q̈ + N² B_m q̇ + |N| T_c±
+        // docs/theory.md §2: N² J_m q̈ + N² B_m q̇ + |N| T_c±
         let extra = n * n * 2e-4 * s.qdd[i] + n * n * 1e-3 * s.qd[i] + n.abs() * coulomb;
         assert!((driven[i] - rigid[i] - extra).abs() < 1e-10);
     }

@@ -102,7 +102,7 @@ fn dh_arm(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Model {
     b.build().unwrap()
 }
 
-/// Puma 560, standard DH and joint limits from /work/shared/models/puma560.md (Corke's
+/// Puma 560, standard DH and joint limits from docs/puma560.md (Corke's
 /// Robotics Toolbox `Puma560.py`; limits from Wang & Chen 1991).
 fn puma560() -> Model {
     let deg = PI / 180.0;
@@ -122,7 +122,7 @@ fn puma560() -> Model {
 /// One UR5 joint: name, origin xyz [m], origin rpy [rad], axis, symmetric limit [rad].
 type UrdfJoint = (&'static str, [f64; 3], [f64; 3], Vec3, f64);
 
-/// UR5, joint origins, axes and limits from /work/shared/models/ur5_robot.urdf
+/// UR5, joint origins, axes and limits from examples/urdf/ur5_robot.urdf
 /// (example-robot-data), tool at `ee_link`; the file's 1.57079632679, 3.14159265359 and
 /// 6.28318530718 are written as π/2, π and 2π.
 fn ur5() -> Model {
@@ -329,10 +329,10 @@ fn pose_targets_on_puma560_and_ur5() {
 }
 
 /// The library's own models, as the lead runs them: `builtin:puma560` (its default tool
-/// frame) and the shared UR5 URDF (frame `ee_link`), each with the name to report.
+/// frame) and the example UR5 URDF (frame `ee_link`), each with the name to report.
 fn library_models() -> Vec<(&'static str, Model, usize)> {
     let puma = servolab::model::builtin::load("puma560").unwrap();
-    let urdf = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf");
+    let urdf = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf"));
     let ur5 = servolab::model::urdf::load_urdf(&urdf, &Default::default()).unwrap();
     let ee = ur5.frame_index("ee_link").unwrap();
     let tool = puma.default_tool_frame();

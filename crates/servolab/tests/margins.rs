@@ -8,7 +8,7 @@
 //! K/(s(s+1)(s+2)) (GM = 6/K at ω = √2, the Routh bound K < 6 of s³ + 3s² + 2s + K; e.g. Ogata,
 //! Modern Control Engineering, 5th ed., Routh's stability criterion and the gain-margin
 //! discussion of Bode diagrams); MATLAB's `margin` reference page (tf(1,[1 2 1 0]): 6.02 dB,
-//! 21.4°); the PID Routh bound of THEORY.md §5.
+//! 21.4°); the PID Routh bound of docs/theory.md §5.
 
 #[path = "common/reference.rs"]
 mod reference;
@@ -246,7 +246,7 @@ fn gain_margin_puts_a_closed_loop_pole_at_the_phase_crossover() {
     assert!(n >= 100);
 }
 
-/// THEORY.md §5, derivative on the error: den + g·num = J s³ + (B + gKKd) s² + gKKp s + gKKi is on
+/// docs/theory.md §5, derivative on the error: den + g·num = J s³ + (B + gKKd) s² + gKKp s + gKKi is on
 /// the Routh boundary when (B + gKKd) Kp = J Ki, so GM = (J Ki/Kp − B)/(K Kd) with the pole pair at
 /// ω² = GM·K Kp/J when J Ki/Kp > B, else no phase crossover; GM > 1 ⇔ Ki < (B + K Kd) Kp / J.
 /// PD and plain P loops never reach −180° (GM infinite).

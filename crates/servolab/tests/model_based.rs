@@ -2,7 +2,7 @@
 //! model turns every joint into ë + K_d ė + K_p e = 0, so on a smooth quintic it tracks to the
 //! simulator's accuracy (the zero-order hold of the command over a step, first order in the
 //! step); with a 20 % mass error the PD's response to the unmodelled torque bounds the error;
-//! PD + gravity holds a target with zero error while plain PD leaves THEORY.md §4's
+//! PD + gravity holds a target with zero error while plain PD leaves docs/theory.md §4's
 //! e_ss = r² g / (K K_p), and a wrong payload leaves the same formula with the unmodelled
 //! gravity; feedforward + PD tracks better than PID of the same ζ, ω; bad input is named.
 //!
@@ -46,7 +46,7 @@ impl Drop for TempDir {
 /// The UR5 of example-robot-data: no drives, so every joint is an ideal torque source
 /// limited by its URDF effort (150 N·m for the first three joints, 28 N·m for the wrist).
 fn ur5_head() -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf");
+    let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf"));
     format!("model = {:?}\n", p.to_string_lossy())
 }
 
@@ -278,7 +278,7 @@ fn puma_step(head: &str, law: &str, extra: &str) -> String {
     )
 }
 
-/// e_ss = r² D / (K K_p) (THEORY.md §4) for joint k of `s` with the DC motor's r = 1/N,
+/// e_ss = r² D / (K K_p) (docs/theory.md §4) for joint k of `s` with the DC motor's r = 1/N,
 /// K = K_t / R_a and the scenario's K_p, D the load torque [N·m] the loop is left with.
 fn theory_ess(s: &Scenario, k: usize, load: f64) -> f64 {
     let ActuatorSpec::Motor(m) = &s.actuators[k] else { panic!("the Puma has motors") };

@@ -1,6 +1,7 @@
 //! Agreement with Pinocchio 4.1.0 to 1e-9 (relative to max(1, |reference|)) on every
-//! quantity of the reference files: the two shared URDFs (`shared/reference/`) and the
-//! seeded random robots of `tests/data/random/` (made by `tools/reference/gen_random_urdf.py`).
+//! quantity of the reference files: the two example URDFs of `examples/urdf/` (references in
+//! `tests/data/reference/`) and the seeded random robots of `tests/data/random/` (made by
+//! `tools/reference/gen_random_urdf.py`).
 
 use serde_json::Value;
 use servolab::dynamics::{aba, coriolis, crba, gravity, rnea};
@@ -81,13 +82,12 @@ fn check(urdf: &Path, reference: &Path) -> f64 {
 }
 
 #[test]
-fn shared_references_ur5_and_panda() {
-    let shared = manifest().join("../../../shared");
-    for (urdf, reference) in [
-        ("models/ur5_robot.urdf", "reference/ur5_robot.pinocchio.jsonl"),
-        ("models/panda.urdf", "reference/panda.pinocchio.jsonl"),
-    ] {
-        let worst = check(&shared.join(urdf), &shared.join(reference));
+fn example_references_ur5_and_panda() {
+    let urdf_dir = manifest().join("../../examples/urdf");
+    let reference_dir = manifest().join("tests/data/reference");
+    for (urdf, reference) in [("ur5_robot.urdf", "ur5_robot.pinocchio.jsonl"), ("panda.urdf", "panda.pinocchio.jsonl")]
+    {
+        let worst = check(&urdf_dir.join(urdf), &reference_dir.join(reference));
         eprintln!("{urdf}: worst relative error {worst:e}");
     }
 }

@@ -1,7 +1,7 @@
 //! `builtin:puma560` against the Robotics Toolbox for Python 1.5.0's own numbers
 //! (`tests/data/puma560.rtb.jsonl`, made by `tools/reference/gen_rtb_puma.py`), rigid and
 //! with drives. The toolbox's drive terms (ne.c `newton_euler`, Link.friction):
-//! τ = τ_rigid + G² J_m q̈ + G² B q̇ + |G| T_c±, the same as THEORY.md §2.
+//! τ = τ_rigid + G² J_m q̈ + G² B q̇ + |G| T_c±, the same as docs/theory.md §2.
 
 use serde_json::Value;
 use servolab::dynamics::*;

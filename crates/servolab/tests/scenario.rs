@@ -19,7 +19,7 @@ fn examples() -> PathBuf {
 }
 
 fn ur5_urdf() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/ur5_robot.urdf")
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf"))
 }
 
 /// A scratch directory for files the tests write, removed when dropped.

@@ -1,4 +1,4 @@
-//! PD/PID design (THEORY.md §4–5) checked against independent computations: the designed
+//! PD/PID design (docs/theory.md §4–5) checked against independent computations: the designed
 //! poles against the closed form −ζω ± ω√(ζ² − 1); e_ss against a long simulation of the
 //! loop (RK4 written here, not the library's); the Routh bound by the poles crossing the
 //! imaginary axis between 0.99 and 1.01 of it and by simulation; the peak voltage against

@@ -9,8 +9,9 @@ use servolab::{Error, InputError};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-fn shared_model(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name)
+/// A model of `examples/urdf/`.
+fn example_urdf(name: &str) -> PathBuf {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf")).join(name)
 }
 
 fn parse(xml: &str) -> Result<Model, InputError> {
@@ -121,7 +122,7 @@ fn close(a: f64, b: f64) -> bool {
 
 #[test]
 fn panda_joints_limits_and_mimic() {
-    let path = shared_model("panda.urdf");
+    let path = example_urdf("panda.urdf");
     let text = std::fs::read_to_string(&path).unwrap();
     let m = load_urdf(&path, &UrdfOptions::default()).unwrap();
     assert_eq!(m.name(), "panda");
@@ -178,7 +179,7 @@ fn panda_joints_limits_and_mimic() {
 #[test]
 #[allow(clippy::approx_constant)] // the limits as the file writes them
 fn ur5_joints_limits_and_fixed_world() {
-    let path = shared_model("ur5_robot.urdf");
+    let path = example_urdf("ur5_robot.urdf");
     let text = std::fs::read_to_string(&path).unwrap();
     let m = load_urdf(&path, &UrdfOptions::default()).unwrap();
     assert_eq!(m.name(), "ur5");
@@ -693,8 +694,16 @@ fn error_physically_impossible_inertials() {
         &["link 'skew' <inertial><inertia>", "positive semi-definite"],
     );
 
+    // physically impossible but simulable: loaded with a warning, refused when strict
     let xml = robot(&link("flat", 1.0)).replace("izz=\"0.01\"", "izz=\"0.05\"");
-    assert_error(&error(&xml), line_of(&xml, "<inertia "), &["link 'flat' <inertial><inertia>", "triangle inequality"]);
+    let m = parse(&xml).unwrap();
+    assert_eq!(m.warnings().len(), 1);
+    let w = &m.warnings()[0];
+    assert_eq!(w.line, Some(line_of(&xml, "<inertia ")));
+    assert!(w.to_string().contains("link 'flat' <inertial><inertia>: principal moments"), "{w}");
+    let strict = UrdfOptions { inertia_check: servolab::model::InertiaCheck::Strict, ..Default::default() };
+    let e = parse_urdf(&xml, &strict).unwrap_err();
+    assert_error(&e, line_of(&xml, "<inertia "), &["link 'flat' <inertial><inertia>", "triangle inequality"]);
 
     let xml = robot(&link("fat", 1.0)).replace("ixy=\"0\"", "ixy=\"0.02\"");
     assert_error(
@@ -732,10 +741,15 @@ fn error_duplicate_elements_in_a_joint() {
 }
 
 #[test]
-fn error_mimic_of_unknown_joint() {
+fn mimic_of_unknown_joint_is_an_independent_joint() {
+    // urdfdom and Pinocchio load it (example-robot-data's alex_psyonic_hands has such joints)
     let xml = robot(&format!("{}{}{}", link("a", 1.0), link("b", 1.0), joint("j", "revolute", "a", "b")))
         .replace("<axis xyz=\"0 0 1\"/>", "<mimic joint=\"leader\" multiplier=\"1\"/>");
-    assert_error(&error(&xml), line_of(&xml, "<mimic"), &["joint 'j' <mimic joint>", "'leader'"]);
+    let m = parse_urdf(&xml, &UrdfOptions::default()).unwrap();
+    assert_eq!(
+        m.joint(0).note.as_deref(),
+        Some("mimics 'leader', which the file does not define (read as an independent joint)")
+    );
     let xml = xml.replace("multiplier=\"1\"", "multiplier=\"one\"");
     assert_error(&error(&xml), line_of(&xml, "<mimic"), &["joint 'j' <mimic multiplier>", "\"one\""]);
 }
@@ -775,7 +789,7 @@ fn errors_carry_the_file_when_loaded() {
 /// Truncated and corrupted versions of a real file give errors or models, never panics.
 #[test]
 fn damaged_files_never_panic() {
-    let text = std::fs::read_to_string(shared_model("panda.urdf")).unwrap();
+    let text = std::fs::read_to_string(example_urdf("panda.urdf")).unwrap();
     let mut errors = 0;
     for cut in (0..text.len()).step_by(53).filter(|&c| text.is_char_boundary(c)) {
         errors += parse(&text[..cut]).is_err() as usize;

@@ -57,9 +57,9 @@ pub fn servolab_bounded(args: &[&str], stdin: Option<&[u8]>, limit: Duration) ->
     Output { status, stdout: stdout.join().unwrap_or_default(), stderr: stderr.join().unwrap_or_default() }
 }
 
-/// A path under `../shared` (the repository's sibling folder).
-pub fn shared(p: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared").join(p).to_string_lossy().into_owned()
+/// A path relative to the repository's root, e.g. `repo("examples/urdf/ur5_robot.urdf")`.
+pub fn repo(p: &str) -> String {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join(p).to_string_lossy().into_owned()
 }
 
 /// A scenario under `examples/scenarios`.

@@ -1,4 +1,4 @@
-//! Actuators: DC motors with gearboxes (THEORY.md §2), behind the [`Actuator`] trait.
+//! Actuators: DC motors with gearboxes (docs/theory.md §2), behind the [`Actuator`] trait.
 //!
 //! [`Drive`] is a joint's motor and gear data as files hold it (the DH table's
 //! `[links.drive]`, a drives file for URDFs): the electrical constants are optional there.

@@ -3,7 +3,7 @@
 use super::Drive;
 
 /// An actuator's linear model on its own (motor) side, the form the lecture designs with
-/// (THEORY.md §2–3):
+/// (docs/theory.md §2–3):
 ///
 /// ```text
 /// J θ̈_m + B θ̇_m = K u − r τ,      q = r θ_m,  r = 1 / N
@@ -41,7 +41,7 @@ pub trait Actuator {
     fn joint_torque(&self, u: f64, qd: f64) -> f64;
 }
 
-/// A permanent-magnet DC motor with a gearbox (THEORY.md §2), every constant known.
+/// A permanent-magnet DC motor with a gearbox (docs/theory.md §2), every constant known.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DcMotor {
     /// J_m [kg·m²], motor side.
@@ -186,7 +186,7 @@ mod tests {
 
     #[test]
     fn linear_model_is_the_lecture_reduction() {
-        // THEORY §2 with L_a = 0: B_eff = B_m + K_t K_b / R_a, K = K_t / R_a, K_b = K_t here
+        // docs/theory.md §2 with L_a = 0: B_eff = B_m + K_t K_b / R_a, K = K_t / R_a, K_b = K_t here
         let m = motor();
         let l = m.linear();
         assert_eq!(l.damping, 1e-3 + 0.2 * 0.2 / 2.0);

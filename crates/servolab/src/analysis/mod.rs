@@ -1,5 +1,5 @@
 //! Linear-systems analysis in s: real polynomials, transfer functions, Routh–Hurwitz,
-//! frequency and step responses, root loci and the step-response metrics of THEORY.md §6.
+//! frequency and step responses, root loci and the step-response metrics of docs/theory.md §6.
 //!
 //! Coefficients are in DESCENDING powers of s (MATLAB / python-control order):
 //! `Poly::new(vec![1.0, 2.0, 5.0])` is s² + 2 s + 5. Time is in seconds, frequency in rad/s.
@@ -7,7 +7,7 @@
 //! ```
 //! use servolab::analysis::{step_info, Poly, StepInfoOptions, TransferFunction};
 //!
-//! // PD loop of THEORY.md §4: K Kp / (J s² + (B + K Kd) s + K Kp), tuned for ζ = 0.5, ω = 10 rad/s
+//! // PD loop of docs/theory.md §4: K Kp / (J s² + (B + K Kd) s + K Kp), tuned for ζ = 0.5, ω = 10 rad/s
 //! let (j, b, k) = (0.01, 0.02, 0.5);
 //! let (zeta, omega) = (0.5, 10.0);
 //! let kp = omega * omega * j / k;

@@ -1,4 +1,4 @@
-//! Step-response metrics (THEORY.md §6): rise time, settling time, overshoot, undershoot,
+//! Step-response metrics (docs/theory.md §6): rise time, settling time, overshoot, undershoot,
 //! peak, with python-control's sampled rules or refined on the continuous response.
 
 use super::grid::{ideal_tfinal_and_dt, linspace, n_points};
@@ -56,7 +56,7 @@ impl Default for StepInfoOptions {
 }
 
 /// Step-response characteristics of a stable SISO system (python-control's `step_info`
-/// keys, THEORY.md §6). Times in s, values in the output's unit.
+/// keys, docs/theory.md §6). Times in s, values in the output's unit.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct StepInfo {
     /// Time from the first reach of lo·y_f to the first reach of hi·y_f (default 10 % →

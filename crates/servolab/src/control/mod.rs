@@ -5,7 +5,7 @@
 //! [`ModelBased`] the model-based laws past it (PD + gravity, feedforward, computed torque).
 //!
 //! [`tuning`] designs PD and PID gains for one joint of the independent-joint model
-//! (THEORY.md §4–5) and predicts the loop's behaviour — poles, stability bound, steady-state
+//! (docs/theory.md §4–5) and predicts the loop's behaviour — poles, stability bound, steady-state
 //! error, step metrics, voltage — before anything is simulated.
 
 pub mod model_based;

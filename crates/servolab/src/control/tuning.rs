@@ -1,4 +1,4 @@
-//! PD and PID design for one joint (THEORY.md §4–5), with the analysis that predicts what
+//! PD and PID design for one joint (docs/theory.md §4–5), with the analysis that predicts what
 //! the gains will do.
 //!
 //! The plant is the independent-joint model on the motor side, Θ(s)/V(s) = K / (J s² + B s),
@@ -125,9 +125,9 @@ fn tf(num: Vec<f64>, den: Vec<f64>) -> TransferFunction {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Derivative {
-    /// −K_d θ̇: no zeros from the derivative, no kick on a step (THEORY §4's PD).
+    /// −K_d θ̇: no zeros from the derivative, no kick on a step (docs/theory.md §4's PD).
     Measurement,
-    /// K_d ė: the lecture's PID form C(s) = K_p + K_d s + K_i / s (THEORY §5).
+    /// K_d ė: the lecture's PID form C(s) = K_p + K_d s + K_i / s (docs/theory.md §5).
     Error,
 }
 

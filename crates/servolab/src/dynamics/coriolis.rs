@@ -13,7 +13,7 @@ use crate::spatial::{skew, Motion};
 use crate::Data;
 use nalgebra::{DMatrix, Matrix3, Matrix6};
 
-/// Computes the Christoffel-symbol Coriolis matrix C(q, q̇) (THEORY.md §1), so that
+/// Computes the Christoffel-symbol Coriolis matrix C(q, q̇) (docs/theory.md §1), so that
 /// Ḋ − 2C is skew-symmetric and C q̇ = rnea(q, q̇, 0) − g(q). `q`, `qd`: len `model.nv()`.
 /// Result in `data.coriolis`. Allocation-free.
 pub fn coriolis<'a>(model: &Model, data: &'a mut Data, q: &[f64], qd: &[f64]) -> &'a DMatrix<f64> {

@@ -1,4 +1,4 @@
-//! Rigid-body dynamics D(q) q̈ + C(q, q̇) q̇ + g(q) = τ (THEORY.md §1) and the drive terms
+//! Rigid-body dynamics D(q) q̈ + C(q, q̇) q̇ + g(q) = τ (docs/theory.md §1) and the drive terms
 //! of §2, on a [`Model`] with a scratch [`Data`].
 //!
 //! Every algorithm works in world coordinates (Pinocchio 3's convention): body inertias are

@@ -13,7 +13,7 @@ pub fn rnea<'a>(model: &Model, data: &'a mut Data, q: &[f64], qd: &[f64], qdd: &
 }
 
 /// τ of [`rnea`] plus the drives' share: N² J_m q̈ + N² B_m q̇ + |N| T_c± per joint
-/// (THEORY.md §2). Joints without a drive get the rigid-body τ. Allocation-free.
+/// (docs/theory.md §2). Joints without a drive get the rigid-body τ. Allocation-free.
 pub fn rnea_with_drives<'a>(model: &Model, data: &'a mut Data, q: &[f64], qd: &[f64], qdd: &[f64]) -> &'a [f64] {
     rnea(model, data, q, qd, qdd);
     for i in 0..model.nv() {

@@ -82,6 +82,7 @@ pub struct ModelBuilder {
     joints: Vec<JointSpec>,
     inertias: Vec<PendingInertia>,
     frames: Vec<Frame>,
+    warnings: Vec<InputError>,
 }
 
 impl ModelBuilder {
@@ -94,7 +95,14 @@ impl ModelBuilder {
             joints: Vec::new(),
             inertias: Vec::new(),
             frames: Vec::new(),
+            warnings: Vec::new(),
         }
+    }
+
+    /// Records a problem the source accepted (the model's [`Model::warnings`]).
+    pub fn warn(&mut self, warning: InputError) -> &mut Self {
+        self.warnings.push(warning);
+        self
     }
 
     /// Sets gravity in the base frame [m/s²].
@@ -266,6 +274,7 @@ impl ModelBuilder {
             frames,
             base_mass,
             base_link: self.base_link,
+            warnings: self.warnings,
         })
     }
 }
@@ -319,50 +328,6 @@ fn validate_joint(j: &JointSpec) -> Result<(), InputError> {
     Ok(())
 }
 
-/// Checks that a mass [kg] and an inertia tensor about the centre of mass [kg·m²] can
-/// belong to a rigid body: finite, m ≥ 0, the tensor symmetric positive semi-definite,
-/// and its principal moments obeying the triangle inequality (I₁ + I₂ ≥ I₃).
-/// Point masses (zero tensor) are allowed, and so is a massless frame link (m = 0 and a
-/// zero tensor, as URDFs write their tool and flange links); a non-zero tensor with m = 0
-/// is not: rotational inertia needs mass.
-pub fn validate_inertia(mass: f64, inertia: &Mat3) -> Result<(), String> {
-    if !mass.is_finite() {
-        return Err(format!("mass: expected a finite number, found {mass}"));
-    }
-    if mass < 0.0 {
-        return Err(format!("mass: expected ≥ 0, found {mass}"));
-    }
-    if !inertia.iter().all(|v| v.is_finite()) {
-        return Err("inertia: expected finite numbers".to_string());
-    }
-    if mass == 0.0 && inertia.iter().any(|&v| v != 0.0) {
-        return Err(
-            "mass: expected a mass > 0 for a non-zero inertia tensor, found 0 (a massless frame link has mass 0 \
-             and a zero tensor)"
-                .to_string(),
-        );
-    }
-    let scale = inertia.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let tol = 1e-9 * scale + 1e-300;
-    if (inertia - inertia.transpose()).iter().any(|v| v.abs() > tol) {
-        return Err("inertia: expected a symmetric tensor".to_string());
-    }
-    let eig = nalgebra::SymmetricEigen::new(*inertia).eigenvalues;
-    let (a, b, c) = (eig[0], eig[1], eig[2]);
-    let tol = 1e-7 * scale;
-    if a < -tol || b < -tol || c < -tol {
-        return Err(format!(
-            "inertia: expected a positive semi-definite tensor, found principal moments {a:.6e}, {b:.6e}, {c:.6e}"
-        ));
-    }
-    if a + b < c - tol || a + c < b - tol || b + c < a - tol {
-        return Err(format!(
-            "inertia: principal moments {a:.6e}, {b:.6e}, {c:.6e} violate the triangle inequality (each ≤ sum of the other two)"
-        ));
-    }
-    Ok(())
-}
-
 /// A rotation R with R·e_z = `axis` (unit). Exact for the six coordinate axes.
 pub(crate) fn align_z(axis: &Vec3) -> Mat3 {
     let a = axis;
@@ -409,18 +374,5 @@ mod tests {
             assert!((r.transpose() * r - Mat3::identity()).norm() < 1e-14);
             assert!((r.determinant() - 1.0).abs() < 1e-14);
         }
-    }
-
-    #[test]
-    fn inertia_checks() {
-        assert!(validate_inertia(1.0, &Mat3::from_diagonal(&Vec3::new(1.0, 1.0, 1.9))).is_ok());
-        assert!(validate_inertia(1.0, &Mat3::zeros()).is_ok());
-        assert!(validate_inertia(-1.0, &Mat3::identity()).is_err());
-        assert!(validate_inertia(1.0, &Mat3::from_diagonal(&Vec3::new(1.0, 1.0, 2.5))).is_err());
-        assert!(validate_inertia(1.0, &Mat3::from_diagonal(&Vec3::new(1.0, -1.0, 0.5))).is_err());
-        assert!(validate_inertia(f64::NAN, &Mat3::identity()).is_err());
-        // a massless frame link, but no inertia without mass
-        assert!(validate_inertia(0.0, &Mat3::zeros()).is_ok());
-        assert!(validate_inertia(0.0, &Mat3::identity()).unwrap_err().contains("mass > 0"));
     }
 }

@@ -35,7 +35,8 @@
 //!                            # [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] (the Robotics Toolbox's order);
 //!                            # default 0
 //! inertia_check = "physical" # "physical" (default): a rigid-body tensor (positive
-//!                            # semi-definite, triangle inequality); "semidefinite": only
+//!                            # semi-definite, triangle inequality, mass > 0 for a tensor),
+//!                            # judged by the model's InertiaCheck; "semidefinite": only
 //!                            # positive semi-definite, for tables that lump a rotor or
 //!                            # gearbox inertia into a link (the Puma 560's link 1)
 //!
@@ -64,8 +65,9 @@
 //! link frame F_i (named after the link, with its mass), and the tool, if given.
 //! Inertias, centres of mass and the tool are given in the link frames.
 
+use super::inertia::{self, Fault, InertiaCheck, Verdict};
 use super::toml_span::{self, Source};
-use super::{validate_inertia, FrameKind, JointSpec, Limits, Model, ModelBuilder, DEFAULT_GRAVITY};
+use super::{FrameKind, JointSpec, Limits, Model, ModelBuilder, DEFAULT_GRAVITY};
 use crate::actuator::Drive;
 use crate::error::{Error, InputError};
 use crate::spatial::{rot_x, rot_z, Inertia, Mat3, Transform, Vec3};
@@ -77,14 +79,27 @@ use toml::Spanned;
 /// Reads a DH table from TOML text (schema in the module docs) and builds the model.
 /// Errors name the key and, where known, the 1-based line.
 pub fn parse_dh(text: &str) -> Result<Model, InputError> {
+    parse_dh_checked(text, InertiaCheck::Default)
+}
+
+/// [`parse_dh`] with the links' inertias judged by `check` (a link's own
+/// `inertia_check = "semidefinite"` still waives the triangle inequality for that link).
+pub fn parse_dh_checked(text: &str, check: InertiaCheck) -> Result<Model, InputError> {
     let file: DhFile = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
-    build(text, &file)
+    build(text, &file, check)
 }
 
 /// Reads the DH table file at `path` (see [`parse_dh`]); errors carry the file name.
 pub fn load_dh(path: &Path) -> Result<Model, Error> {
+    load_dh_checked(path, InertiaCheck::Default)
+}
+
+/// [`load_dh`] with the inertias judged by `check` (see [`parse_dh_checked`]).
+pub fn load_dh_checked(path: &Path, check: InertiaCheck) -> Result<Model, Error> {
     let text = crate::error::read_text(path)?;
-    parse_dh(&text).map_err(|e| Error::Input(e.in_file(path)))
+    let mut model = parse_dh_checked(&text, check).map_err(|e| Error::Input(e.in_file(path)))?;
+    model.locate_warnings(path);
+    Ok(model)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -121,11 +136,15 @@ enum DhJoint {
     Prismatic,
 }
 
+/// A link's own `inertia_check`.
 #[derive(Clone, Copy, Default, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
-enum InertiaCheck {
+enum LinkCheck {
+    /// The model's [`InertiaCheck`] decides.
     #[default]
     Physical,
+    /// The triangle inequality and the mass a tensor needs are waived (a rotor or gearbox
+    /// inertia lumped into the link).
     Semidefinite,
 }
 
@@ -179,7 +198,7 @@ struct LinkSpec {
     #[serde(default)]
     inertia: Option<Vec<f64>>,
     #[serde(default)]
-    inertia_check: InertiaCheck,
+    inertia_check: LinkCheck,
     #[serde(default)]
     drive: Option<Spanned<Drive>>,
 }
@@ -201,9 +220,11 @@ struct Checked {
     inertia: Inertia,
     mass: f64,
     drive: Option<Drive>,
+    /// What the inertia check accepted with a word.
+    warnings: Vec<InputError>,
 }
 
-fn build(text: &str, file: &DhFile) -> Result<Model, InputError> {
+fn build(text: &str, file: &DhFile, check: InertiaCheck) -> Result<Model, InputError> {
     let src = Source::new(text);
     let name = match &file.name {
         Some(n) if n.get_ref().trim().is_empty() => {
@@ -241,7 +262,7 @@ fn build(text: &str, file: &DhFile) -> Result<Model, InputError> {
         .links
         .iter()
         .enumerate()
-        .map(|(i, l)| check_link(&src, file.convention, i, l))
+        .map(|(i, l)| check_link(&src, file.convention, check, i, l))
         .collect::<Result<Vec<_>, _>>()?;
 
     // names: frames (base, links, tool) and joints must be unique
@@ -277,6 +298,9 @@ fn build(text: &str, file: &DhFile) -> Result<Model, InputError> {
     let mut parent = None;
     let mut parent_link = "base".to_string();
     for l in links {
+        for w in l.warnings {
+            b.warn(w);
+        }
         let placement = prev_post.compose(&l.pre);
         let mut spec = if l.prismatic {
             JointSpec::prismatic(&l.joint_name, parent, placement, Vec3::z())
@@ -304,6 +328,7 @@ fn build(text: &str, file: &DhFile) -> Result<Model, InputError> {
 fn check_link(
     src: &Source,
     convention: Convention,
+    check: InertiaCheck,
     i: usize,
     spanned: &Spanned<LinkSpec>,
 ) -> Result<Checked, InputError> {
@@ -351,9 +376,6 @@ fn check_link(
     if !l.mass.is_finite() {
         return Err(err("mass", format!("expected a finite number, found {}", l.mass)));
     }
-    if l.mass < 0.0 {
-        return Err(err("mass", format!("expected ≥ 0, found {}", l.mass)));
-    }
     finite3(&l.com).map_err(|m| err("com", m))?;
     let inertia = match &l.inertia {
         None => Mat3::zeros(),
@@ -377,18 +399,26 @@ fn check_link(
             }
         }
     };
-    match l.inertia_check {
-        InertiaCheck::Physical => validate_inertia(l.mass, &inertia).map_err(|m| {
-            let (field, msg) = split_field(&m, "inertia");
-            let hint = if msg.contains("triangle") {
-                "; if the table lumps a rotor or gearbox inertia into this link, \
-                 set inertia_check = \"semidefinite\""
-            } else {
-                ""
-            };
-            err(field, format!("{msg}{hint}"))
-        })?,
-        InertiaCheck::Semidefinite => check_semidefinite(&inertia).map_err(|m| err("inertia", m))?,
+    let mut warnings = Vec::new();
+    for fault in inertia::inspect(l.mass, &inertia).map_err(|m| {
+        let (field, msg) = split_field(&m, "inertia");
+        err(field, msg.to_string())
+    })? {
+        // a rotor or gearbox lumped into a link (the Puma's link 1: 0 kg, Izz 0.35 kg·m²)
+        if l.inertia_check == LinkCheck::Semidefinite && fault.can_simulate() {
+            continue;
+        }
+        // a table that lumps a rotor into a link breaks the triangle inequality on purpose
+        let lumped = if matches!(fault, Fault::Triangle(_)) {
+            "; if the table lumps a rotor or gearbox inertia into this link, set inertia_check = \"semidefinite\""
+        } else {
+            ""
+        };
+        match check.verdict(&fault) {
+            Verdict::Refuse => return Err(err(fault.field(), format!("{}{lumped}", fault.refusal(check)))),
+            Verdict::Warn => warnings.push(err(fault.field(), format!("{}{lumped}", fault.warning()))),
+            Verdict::Accept => {}
+        }
     }
 
     let drive = match &l.drive {
@@ -425,6 +455,7 @@ fn check_link(
         inertia: Inertia::from_com(l.mass, Vec3::from(l.com), inertia),
         mass: l.mass,
         drive,
+        warnings,
     })
 }
 
@@ -442,20 +473,7 @@ fn finite3(v: &[f64; 3]) -> Result<(), String> {
     }
 }
 
-/// A symmetric tensor with no negative principal moment (beyond rounding).
-fn check_semidefinite(inertia: &Mat3) -> Result<(), String> {
-    let scale = inertia.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let eig = nalgebra::SymmetricEigen::new(*inertia).eigenvalues;
-    if eig.iter().any(|&e| e < -1e-7 * scale) {
-        return Err(format!(
-            "expected a positive semi-definite tensor, found principal moments {:.6e}, {:.6e}, {:.6e}",
-            eig[0], eig[1], eig[2]
-        ));
-    }
-    Ok(())
-}
-
-/// Splits `validate_inertia`'s "field: message" into the field (`mass` or `inertia`) and
+/// Splits [`inertia::inspect`]'s "field: message" into the field (`mass` or `inertia`) and
 /// the message.
 fn split_field<'a>(m: &'a str, default: &'a str) -> (&'a str, &'a str) {
     match m.split_once(": ") {

@@ -1,7 +1,7 @@
 //! One entry point for every model source: a `.urdf` file, a DH `.toml` file, or
 //! `builtin:NAME`, optionally with a drives file ([`super::drives`]) applied on top.
 
-use super::{builtin, dh, drives, urdf, Model};
+use super::{builtin, dh, drives, urdf, InertiaCheck, Model};
 use crate::error::{Error, InputError};
 use crate::spatial::Vec3;
 use std::path::{Path, PathBuf};
@@ -15,6 +15,9 @@ pub struct LoadOptions {
     /// A drives file (TOML, schema in [`super::drives`]) whose drives replace those of the
     /// joints it names, after the model is built; `None`: the source's drives only.
     pub drives: Option<PathBuf>,
+    /// What to refuse, warn about or accept among the links' inertias (URDF and DH files;
+    /// the built-ins are sound). Warnings land in [`Model::warnings`].
+    pub inertia_check: InertiaCheck,
 }
 
 /// Loads a model from `spec`: `builtin:NAME`, a path ending in `.urdf` (or holding XML),
@@ -29,9 +32,14 @@ pub fn load(spec: &str, opts: &LoadOptions) -> Result<Model, Error> {
         let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
         match ext.as_deref() {
             Some("urdf") | Some("xml") => {
-                urdf::load_urdf(path, &urdf::UrdfOptions { gravity: opts.gravity, ..Default::default() })?
+                let urdf_opts = urdf::UrdfOptions {
+                    gravity: opts.gravity,
+                    inertia_check: opts.inertia_check,
+                    ..Default::default()
+                };
+                urdf::load_urdf(path, &urdf_opts)?
             }
-            Some("toml") => dh::load_dh(path)?,
+            Some("toml") => dh::load_dh_checked(path, opts.inertia_check)?,
             _ => {
                 return Err(InputError::new(
                     spec,

@@ -14,15 +14,18 @@ mod builder;
 pub mod builtin;
 pub mod dh;
 pub mod drives;
+pub mod inertia;
 mod load;
 pub mod payload;
 pub(crate) mod toml_span;
 pub mod urdf;
 
-pub use builder::{validate_inertia, JointSpec, ModelBuilder};
+pub use builder::{JointSpec, ModelBuilder};
+pub use inertia::{validate_inertia, InertiaCheck};
 pub use load::{load, LoadOptions};
 
 use crate::actuator::Drive;
+use crate::error::InputError;
 use crate::spatial::{Inertia, Transform, Vec3};
 use serde::Serialize;
 
@@ -151,9 +154,27 @@ pub struct Model {
     pub(crate) base_mass: f64,
     /// Name of the root link (the base).
     pub(crate) base_link: String,
+    /// What the loader accepted with a warning (see [`inertia`]), located like input errors.
+    pub(crate) warnings: Vec<InputError>,
 }
 
 impl Model {
+    /// Problems the loader accepted under its [`InertiaCheck`] (a triangle inequality broken,
+    /// a tensor without mass, …), one per link, each naming the file, line and link. A
+    /// front end shows them once.
+    pub fn warnings(&self) -> &[InputError] {
+        &self.warnings
+    }
+
+    /// Names `file` in the warnings that do not name a file yet.
+    pub(crate) fn locate_warnings(&mut self, file: &std::path::Path) {
+        for w in &mut self.warnings {
+            if w.file.is_none() {
+                w.file = Some(file.to_path_buf());
+            }
+        }
+    }
+
     /// Model name.
     pub fn name(&self) -> &str {
         &self.name
@@ -237,7 +258,8 @@ impl Model {
 
     /// Mass of the moving bodies [kg].
     pub fn moving_mass(&self) -> f64 {
-        self.inertias.iter().map(|y| y.mass).sum()
+        // a fold from +0: an empty f64 sum is −0 (a 0-DoF model would move "-0 kg")
+        self.inertias.iter().fold(0.0, |m, y| m + y.mass)
     }
 
     /// Mass of everything, base included [kg].

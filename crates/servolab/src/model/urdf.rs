@@ -14,7 +14,8 @@
 //!   revolute or prismatic joint without it has no limits; a continuous joint has no
 //!   position limits but keeps `effort` and `velocity`;
 //! - `<dynamics damping friction>` are kept on the joint (default 0), never in the
-//!   rigid-body terms; a `<mimic>` joint is read as an independent joint, with a note;
+//!   rigid-body terms; a `<mimic>` joint is read as an independent joint, with a note (its
+//!   leader need not exist: urdfdom and Pinocchio do not check it either);
 //! - `<inertial>` gives the mass and the inertia about the centre of mass in the
 //!   `<inertial><origin>` frame; a link without it is massless;
 //! - `<visual>`, `<collision>`, `<material>`, `<gazebo>`, `<transmission>` and unknown
@@ -24,7 +25,8 @@
 //! Pinocchio numbers them, or in document order ([`JointOrder`]). Everything is iterative and indexed by hash maps, so very long chains load
 //! in linear time without deep recursion.
 
-use super::{validate_inertia, FrameKind, JointKind, JointSpec, Limits, Model, ModelBuilder, DEFAULT_GRAVITY};
+use super::inertia::{self, InertiaCheck};
+use super::{FrameKind, JointKind, JointSpec, Limits, Model, ModelBuilder, DEFAULT_GRAVITY};
 use crate::error::{Error, InputError};
 use crate::spatial::{Inertia, Mat3, Transform, Vec3};
 use roxmltree::{Document, Node};
@@ -50,6 +52,8 @@ pub struct UrdfOptions {
     pub gravity: Option<Vec3>,
     /// Numbering of sibling joints; both are depth-first from the root link.
     pub joint_order: JointOrder,
+    /// What to refuse, warn about or accept among the links' inertias ([`InertiaCheck`]).
+    pub inertia_check: InertiaCheck,
 }
 
 /// Reads the URDF file at `path` (see [`parse_urdf`]).
@@ -58,7 +62,9 @@ pub struct UrdfOptions {
 /// file and line set.
 pub fn load_urdf(path: &Path, opts: &UrdfOptions) -> Result<Model, Error> {
     let text = crate::error::read_text(path)?;
-    parse_urdf(&text, opts).map_err(|e| Error::Input(e.in_file(path)))
+    let mut model = parse_urdf(&text, opts).map_err(|e| Error::Input(e.in_file(path)))?;
+    model.locate_warnings(path);
+    Ok(model)
 }
 
 /// Parses a URDF document into a [`Model`] (joints depth-first from the root link).
@@ -69,7 +75,12 @@ pub fn parse_urdf(xml: &str, opts: &UrdfOptions) -> Result<Model, InputError> {
     check_nesting(xml)?;
     let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
     let doc = Document::parse_with_options(xml, options).map_err(|e| xml_error(xml, &e))?;
-    let reader = Reader { doc: &doc, ns: doc.root_element().tag_name().namespace() };
+    let reader = Reader {
+        doc: &doc,
+        ns: doc.root_element().tag_name().namespace(),
+        check: opts.inertia_check,
+        warnings: Default::default(),
+    };
     // (XML) => (links, joints): names, numbers and references checked
     let robot = reader.read_robot()?;
     // (links, joints) => tree: root link, child joints of each link in visiting order
@@ -251,6 +262,10 @@ struct Reader<'a, 'i> {
     doc: &'a Document<'i>,
     /// Namespace of the `<robot>` element: URDF elements are those in it.
     ns: Option<&'a str>,
+    /// What to do with link inertias that are physically impossible or indefinite.
+    check: InertiaCheck,
+    /// Warnings for the model (inertias the check accepted with a word).
+    warnings: std::cell::RefCell<Vec<InputError>>,
 }
 
 /// `owner <tag1><tag2 attr>`, e.g. `link 'l2' <inertial><mass value>`.
@@ -441,13 +456,6 @@ impl<'a, 'i> Reader<'a, 'i> {
         let mass = self
             .number(mass_node, owner, &mass_tags, "value")?
             .ok_or_else(|| self.err(mass_node, item(owner, &mass_tags, None), "expected a 'value' attribute [kg]"))?;
-        if mass < 0.0 {
-            return Err(self.err(
-                mass_node,
-                item(owner, &mass_tags, Some("value")),
-                format!("expected a mass ≥ 0 kg, found {mass}"),
-            ));
-        }
         let inertia_tags = ["inertial", "inertia"];
         let inertia_node = self.single_child(node, owner, &inertia_tags)?.ok_or_else(|| {
             self.err(node, item(owner, &["inertial"], None), "expected an <inertia ixx ixy ixz iyy iyz izz> element")
@@ -464,13 +472,16 @@ impl<'a, 'i> Reader<'a, 'i> {
         }
         let [ixx, ixy, ixz, iyy, iyz, izz] = v;
         let inertia = Mat3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz);
-        validate_inertia(mass, &inertia).map_err(|m| match m.strip_prefix("mass: ") {
+        let located = |m: &str| match m.strip_prefix("mass: ") {
             Some(m) => self.err(mass_node, item(owner, &mass_tags, Some("value")), m),
             None => {
-                let m = m.strip_prefix("inertia: ").unwrap_or(&m);
+                let m = m.strip_prefix("inertia: ").unwrap_or(m);
                 self.err(inertia_node, item(owner, &inertia_tags, None), m)
             }
-        })?;
+        };
+        for fault in inertia::judge(mass, &inertia, self.check).map_err(|m| located(&m))? {
+            self.warnings.borrow_mut().push(located(&format!("{}: {}", fault.field(), fault.warning())));
+        }
         Ok(Inertial { origin, mass, inertia })
     }
 
@@ -616,15 +627,6 @@ impl<'a, 'i> Reader<'a, 'i> {
                     owner,
                     format!("expected different parent and child links, found '{}' for both", joint.child),
                 ));
-            }
-            if let Some((target, m)) = joint.mimic {
-                if !robot.joint_index.contains_key(target) {
-                    return Err(self.err(
-                        m,
-                        item(&owner, &["mimic"], Some("joint")),
-                        format!("joint '{target}' does not exist"),
-                    ));
-                }
             }
             if let Some(first) = parent_joint[c] {
                 let (fname, fline) = robot.joints.get(first).map_or(("", 0), |f| (f.name, self.line(f.node)));
@@ -782,7 +784,13 @@ impl<'a, 'i> Reader<'a, 'i> {
                         drive: None,
                         child_link: joint.child.to_string(),
                         parent_link: joint.parent.to_string(),
-                        note: joint.mimic.map(|(x, _)| format!("mimics '{x}' (read as an independent joint)")),
+                        // urdfdom does not check the leader either; the joint is independent
+                        note: joint.mimic.map(|(x, _)| match robot.joint_index.contains_key(x) {
+                            true => format!("mimics '{x}' (read as an independent joint)"),
+                            false => {
+                                format!("mimics '{x}', which the file does not define (read as an independent joint)")
+                            }
+                        }),
                     };
                     let i = b.add_joint(spec).map_err(|e| e.at_line(self.line(joint.node)))?;
                     (Some(i), Transform::identity())
@@ -790,6 +798,9 @@ impl<'a, 'i> Reader<'a, 'i> {
             };
             attach(&mut b, &robot.links[c], body[c], &pose[c]);
             stack.extend(tree.children[c].iter().rev());
+        }
+        for w in self.warnings.take() {
+            b.warn(w);
         }
         b.build()
     }

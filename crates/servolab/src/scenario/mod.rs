@@ -16,6 +16,7 @@
 //! model = "builtin:puma560"        # required: builtin:NAME, or a .urdf / DH .toml path relative to this file
 //! drives = "drives.toml"           # optional drives file (model::drives), relative to this file
 //! gravity = [0.0, 0.0, -9.81]      # optional [m/s²] in the base frame; default: the model's own
+//! inertia_check = "default"        # optional: "default" | "strict" | "warn" | "off" (model::inertia)
 //!
 //! [simulation]
 //! duration = 2.0                   # [s] > 0, required
@@ -244,7 +245,7 @@ use crate::joint::{self, JointPlant};
 use crate::model::drives::{load_drives, DrivesFile};
 use crate::model::payload::{add_payload, scale_masses};
 use crate::model::toml_span::{cut_to_unknown_key, plain, toml_error, Source};
-use crate::model::{self, JointKind, LoadOptions, Model};
+use crate::model::{self, InertiaCheck, JointKind, LoadOptions, Model};
 use crate::spatial::{rot_rpy, Mat3, Vec3};
 use crate::trajectory::{PointToPoint, Profile, Sequence, Trajectory, TrajectoryError, ViaPath, ViaTiming};
 use crate::Data;
@@ -833,14 +834,22 @@ fn resolve(
     };
     // read here too, to tell which joints' drives it gives (model::load reports its errors)
     let drives_file = drives.as_deref().map(|p| load_drives(p).unwrap_or_default());
-    let mut model = model::load(&spec, &LoadOptions { gravity, drives: drives.clone() }).map_err(|e| match e {
-        // errors inside the model's own file name that file; the rest are about the key
-        Error::Input(e) if e.file.is_none() => {
-            let what = if e.item.is_empty() { e.message } else { format!("{}: {}", e.item, e.message) };
-            Error::Input(cx.at("model", what, model_spec))
-        }
-        other => other,
-    })?;
+    let inertia_check = match &raw.inertia_check {
+        Some(c) => InertiaCheck::parse(c.get_ref()).ok_or_else(|| {
+            let names: Vec<&str> = InertiaCheck::ALL.iter().map(|(n, _)| *n).collect();
+            cx.at("inertia_check", format!("expected one of {}, found '{}'", names.join(", "), c.get_ref()), c)
+        })?,
+        None => InertiaCheck::Default,
+    };
+    let mut model =
+        model::load(&spec, &LoadOptions { gravity, drives: drives.clone(), inertia_check }).map_err(|e| match e {
+            // errors inside the model's own file name that file; the rest are about the key
+            Error::Input(e) if e.file.is_none() => {
+                let what = if e.item.is_empty() { e.message } else { format!("{}: {}", e.item, e.message) };
+                Error::Input(cx.at("model", what, model_spec))
+            }
+            other => other,
+        })?;
     let n = model.nv();
     if n == 0 {
         return Err(cx

@@ -17,6 +17,7 @@ pub(super) struct RawScenario {
     pub model: S<String>,
     pub drives: S<String>,
     pub gravity: S<Vec<f64>>,
+    pub inertia_check: S<String>,
     pub simulation: Option<RawSimulation>,
     pub initial: Option<RawInitial>,
     pub controller: Option<RawController>,

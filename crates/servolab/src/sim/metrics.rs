@@ -1,5 +1,5 @@
 //! Step metrics of a sampled response (python-control's `step_info` rules for data,
-//! THEORY.md §6), for simulated traces.
+//! docs/theory.md §6), for simulated traces.
 
 /// A sampled step response: output `y` at `time`, the step applied at `t0` from the value
 /// `start`.

@@ -1,6 +1,6 @@
 //! The interface between a simulated system and the integrators.
 
-/// A system of ODEs ẋ = f(t, x) with optional event functions (THEORY-free: the simulator's
+/// A system of ODEs ẋ = f(t, x) with optional event functions (no physics of its own: the simulator's
 /// plant implements it, and so do the integrators' tests).
 ///
 /// State layout: the first [`OdeSystem::positions`] entries are positions p, the next as many

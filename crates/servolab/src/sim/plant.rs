@@ -1,4 +1,4 @@
-//! The robot with its drives as an ODE system (THEORY.md §1–2).
+//! The robot with its drives as an ODE system (docs/theory.md §1–2 and §8).
 //!
 //! State x = [q; q̇; i], with i the armature currents of the DC motors whose inductance
 //! L_a > 0 (the others are quasi-static, i = (V − K_b θ̇_m) / R_a, the lecture's reduced

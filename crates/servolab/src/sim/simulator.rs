@@ -74,7 +74,7 @@ pub struct RunOutput {
     pub failure: Option<Failure>,
     /// Integrator steps, rejections, rhs evaluations, events.
     pub stats: StepStats,
-    /// Largest |d_k| (coupling + velocity + gravity, THEORY §3) over the recorded samples, per
+    /// Largest |d_k| (coupling + velocity + gravity, docs/theory.md §3) over the recorded samples, per
     /// joint [N·m].
     pub max_disturbance: Vec<f64>,
 }
@@ -178,6 +178,17 @@ impl<'m> Simulator<'m> {
             dx: vec![0.0; dim],
             d_buf: vec![0.0; n],
         }
+    }
+
+    /// Back to the scenario's initial state at t = 0: the controller and the integrator
+    /// forget their history. Allocation-free.
+    pub fn reset(&mut self) {
+        let s = self.scenario;
+        self.plant.initial_state(&s.initial_q, &s.initial_qd, &mut self.x);
+        self.t = 0.0;
+        self.prev_t = None;
+        self.controller.reset();
+        self.integrator.reset();
     }
 
     /// The model simulated.
@@ -481,7 +492,7 @@ pub struct JointSummary {
     /// K_i.
     pub ki: f64,
     /// Steady-state error predicted at rest at the target [rad, joint side], from the
-    /// static balance τ = g(q_target) + d (THEORY.md §4's e_ss = r D / (K K_p) with the
+    /// static balance τ = g(q_target) + d (docs/theory.md §4's e_ss = r D / (K K_p) with the
     /// load torque that is left uncompensated):
     /// - P/PD: r² (g_k + d_k) / (K K_p); PID: 0 (integral action);
     /// - PD + gravity and feedforward (both command ĝ(q_d) at rest, ĝ the controller's
