@@ -23,7 +23,7 @@ pub struct Args {
     /// Output JSON lines (default: stdout). Written atomically.
     #[arg(long)]
     pub output: Option<PathBuf>,
-    /// Add the drives' reflected rotor inertia and friction (THEORY.md §2).
+    /// Add the drives' reflected rotor inertia and friction (docs/theory.md §2).
     #[arg(long, alias = "with-drives")]
     pub with_actuators: bool,
     /// Gravity in the base frame, m/s² (default 0,0,-9.81).

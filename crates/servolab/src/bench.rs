@@ -1,6 +1,6 @@
 //! `servolab bench`: nanoseconds per call of the core algorithms, median of repeated
 //! batches, on random states (q within limits, q̇ and q̈ uniform in [−1, 1], as
-//! Pinocchio's timer in `shared/bench` draws them), and of one closed-loop simulator step
+//! Pinocchio's C++ timer draws them, see the README's Speed section), and of one closed-loop simulator step
 //! ([`bench_sim`], the experiment of [`SimBench`]).
 
 use crate::actuator::Actuator;
