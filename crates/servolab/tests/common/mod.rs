@@ -1,6 +1,8 @@
 //! Test helpers: a small seeded RNG and random kinematic trees.
 #![allow(dead_code)]
 
+pub mod pinocchio;
+
 use servolab::model::{JointSpec, Limits, ModelBuilder};
 use servolab::spatial::{Inertia, Mat3, Transform, Vec3};
 use servolab::Model;
