@@ -83,7 +83,8 @@ pub fn parse_dh(text: &str) -> Result<Model, InputError> {
 }
 
 /// [`parse_dh`] with the links' inertias judged by `check` (a link's own
-/// `inertia_check = "semidefinite"` still waives the triangle inequality for that link).
+/// `inertia_check = "semidefinite"` still waives the triangle inequality and the mass a
+/// tensor needs for that link).
 pub fn parse_dh_checked(text: &str, check: InertiaCheck) -> Result<Model, InputError> {
     let file: DhFile = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
     build(text, &file, check)
