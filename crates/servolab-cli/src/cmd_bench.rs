@@ -1,6 +1,6 @@
 //! `servolab bench MODEL [--json]`
 
-use crate::cmd_model::load_model;
+use crate::args::load_model;
 use crate::output::print;
 use anyhow::Result;
 use servolab::bench::{bench_model, bench_sim, BenchOptions};
@@ -11,7 +11,7 @@ pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
     #[command(flatten)]
-    pub check: crate::cmd_model::InertiaArg,
+    pub check: crate::args::InertiaArg,
     /// Print one JSON object: rnea_ns, crba_ns, aba_ns, gravity_ns, coriolis_ns, fk_ns,
     /// jacobians_ns, sim_step_ns (one closed-loop step: controller, drives, forward dynamics,
     /// semi-implicit Euler, 1 ms), sim_step_rk4_ns (the same with one RK4 step), nv; a

@@ -4,12 +4,12 @@
 //! each — one table of tracking metrics, the errors and voltages overlaid, the speed sweep,
 //! compare.json and report.html.
 
-use crate::cmd_run::{design_warnings, file_safe, run_json};
+use crate::cmd_run::{design_warnings, run_json};
 use crate::interrupt::Interrupted;
+use crate::output::file_safe;
 use crate::output::{print, write_atomic};
 use crate::RunFailed;
 use anyhow::{anyhow, bail, Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, HLine, Series};
@@ -17,7 +17,6 @@ use servolab::scenario::{load_scenario, load_scenario_as, parse_scenario_as, Con
 use servolab::sim::sweep::{self, format_sig};
 use servolab::sim::tracking::{run_tracked_cancellable, TrackedRun};
 use servolab::sim::Trace;
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -821,26 +820,14 @@ pub fn write_outputs(dir: &Path, c: &Comparison) -> Result<String> {
     Ok(text)
 }
 
-/// A progress bar on stderr when it is a terminal; hidden otherwise.
-fn progress_bar(n: usize) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(n as u64);
-    if let Ok(style) = ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, eta {eta}") {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
-}
-
 pub fn run(a: Args) -> Result<()> {
     let kinds = parse_controllers(&a.controllers)?;
     let speeds = parse_speeds(&a.speeds)?;
     let base = load_scenario(&a.scenario)?;
-    crate::cmd_model::print_warnings(&base.model);
+    crate::args::print_warnings(&base.model);
     check_tuned(&base, &a.scenario.display().to_string())?;
     let n_runs = kinds.len() * (speeds.len() + usize::from(!speeds.contains(&1.0)));
-    let bar = progress_bar(n_runs);
+    let bar = crate::output::progress_bar(n_runs, "runs");
     let path = a.scenario.clone();
     let cancel = crate::interrupt::flag();
     let c = compare(&|kind| Ok(load_scenario_as(&path, kind)?), &kinds, &speeds, &|| bar.inc(1), cancel)?;

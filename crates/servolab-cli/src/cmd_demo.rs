@@ -122,13 +122,13 @@ pub fn run(a: Args) -> Result<()> {
          DC-motor drives; see the README for the sources and the assumed electrical constants)\n\n",
     );
     // 1–2: the independent-joint model and the design
-    text += &crate::cmd_tune::joints_report(&crate::cmd_tune::JointsArgs {
+    text += &crate::cmd_joints::report(&crate::cmd_joints::Args {
         model: "builtin:puma560".into(),
         samples: 1000,
         seed: 1,
         drives: None,
         json: false,
-        check: crate::cmd_model::InertiaArg { inertia_check: Default::default() },
+        check: crate::args::InertiaArg { inertia_check: Default::default() },
     })?;
     text +=
         "\n1. PD/PID design of joint 2 (the shoulder) at ζ = 1, ω = 40 rad/s — what the linear theory predicts:\n\n";

@@ -1,6 +1,6 @@
 //! `servolab dynamics MODEL --input IN.jsonl [--output OUT.jsonl] [--with-actuators]`
 
-use crate::cmd_model::load_model;
+use crate::args::load_model;
 use crate::output::{print, write_atomic};
 use anyhow::{bail, Context, Result};
 use servolab::dynamics::states::{parse_state, State};
@@ -15,7 +15,7 @@ pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
     #[command(flatten)]
-    pub check: crate::cmd_model::InertiaArg,
+    pub check: crate::args::InertiaArg,
     /// JSON lines, one state each: {"q":[…],"qd":[…],"qdd":[…]} and optionally "tau":[…]
     /// ("tau_in" is read too, so Pinocchio reference files can be fed as they are).
     #[arg(long)]
@@ -27,22 +27,11 @@ pub struct Args {
     #[arg(long, alias = "with-drives")]
     pub with_actuators: bool,
     /// Gravity in the base frame, m/s² (default 0,0,-9.81).
-    #[arg(long, value_parser = crate::cmd_model::parse_vec3, allow_hyphen_values = true)]
+    #[arg(long, value_parser = crate::args::parse_vec3, allow_hyphen_values = true)]
     pub gravity: Option<[f64; 3]>,
     /// A drives file attaching DC motors to the model's joints (for --with-actuators on a URDF).
     #[arg(long)]
     pub drives: Option<std::path::PathBuf>,
-}
-
-/// Parses a comma- or space-separated list of finite numbers.
-pub fn parse_list(s: &str) -> Result<Vec<f64>, String> {
-    s.split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|t| !t.is_empty())
-        .map(|t| match t.parse::<f64>() {
-            Ok(x) if x.is_finite() => Ok(x),
-            _ => Err(format!("expected a number, found '{t}'")),
-        })
-        .collect()
 }
 
 fn push_vec(out: &mut String, key: &str, v: &[f64]) {

@@ -1,7 +1,7 @@
 //! `servolab ik MODEL --target X,Y,Z[,ROLL,PITCH,YAW] [--frame NAME] [--seed Q1,Q2,…] [--json]`
 
-use crate::cmd_dynamics::parse_list;
-use crate::cmd_model::load_model;
+use crate::args::load_model;
+use crate::args::parse_list;
 use crate::output::print;
 use crate::RunFailed;
 use anyhow::{bail, Result};
@@ -15,7 +15,7 @@ pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
     #[command(flatten)]
-    pub check: crate::cmd_model::InertiaArg,
+    pub check: crate::args::InertiaArg,
     /// Target in the base frame: X,Y,Z [m] for a position, or X,Y,Z,ROLL,PITCH,YAW [rad]
     /// for a pose (URDF's R = Rz(yaw)·Ry(pitch)·Rx(roll)).
     #[arg(long, allow_hyphen_values = true)]

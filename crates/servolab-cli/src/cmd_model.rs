@@ -1,9 +1,11 @@
 //! `servolab model` and the model-loading helpers the other commands share.
 
+use crate::args::{load_model, parse_vec3, InertiaArg};
+use crate::output::json_num as num;
 use crate::output::print;
 use anyhow::Result;
 use serde_json::{json, Value};
-use servolab::model::{load, InertiaCheck, LoadOptions, Model};
+use servolab::model::Model;
 
 /// `servolab model MODEL [--json]`
 #[derive(clap::Args)]
@@ -21,65 +23,6 @@ pub struct Args {
     pub drives: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub check: InertiaArg,
-}
-
-/// `--inertia-check`, on every command that loads a model.
-#[derive(clap::Args, Clone, Copy, Debug)]
-pub struct InertiaArg {
-    /// How link inertias are checked: `default` refuses what cannot be simulated (negative
-    /// mass, an indefinite tensor) and loads what is physically impossible but simulates
-    /// (triangle inequality broken, mass 0 with a tensor) with a warning; `strict` refuses
-    /// both, `warn` loads both with warnings, `off` loads both silently.
-    #[arg(long = "inertia-check", value_name = "POLICY", default_value = "default", value_parser = parse_inertia_check)]
-    pub inertia_check: InertiaCheck,
-}
-
-fn parse_inertia_check(s: &str) -> Result<InertiaCheck, String> {
-    InertiaCheck::parse(s).ok_or_else(|| format!("expected default, strict, warn or off, found '{s}'"))
-}
-
-/// Parses `x,y,z`.
-pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let v = crate::cmd_dynamics::parse_list(s)?;
-    <[f64; 3]>::try_from(v.as_slice()).map_err(|_| format!("expected three numbers x,y,z, found {}", v.len()))
-}
-
-/// Loads MODEL with the common options (gravity, a drives file, the inertia check) and
-/// says on stderr what the loader accepted with a warning.
-pub fn load_model(
-    spec: &str,
-    gravity: Option<[f64; 3]>,
-    drives: Option<&std::path::Path>,
-    inertia: InertiaArg,
-) -> Result<Model> {
-    let opts = LoadOptions {
-        gravity: gravity.map(Into::into),
-        drives: drives.map(Into::into),
-        inertia_check: inertia.inertia_check,
-    };
-    let model = load(spec, &opts)?;
-    print_warnings(&model);
-    for j in model.joints() {
-        if let Some(note) = &j.note {
-            eprintln!("note: joint '{}': {note}", j.name);
-        }
-    }
-    Ok(model)
-}
-
-/// One stderr line per problem the model's loader accepted.
-pub fn print_warnings(model: &Model) {
-    for w in model.warnings() {
-        eprintln!("warning: {w}");
-    }
-}
-
-fn num(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
 }
 
 /// The model summary as JSON (stable keys).

@@ -1,8 +1,7 @@
 //! `servolab playback PROGRAM.toml [--scenario S.toml] [--out DIR] [--json]`: run a taught
 //! program on the simulated robot and report every point.
 
-use crate::cmd_run::file_safe;
-use crate::output::{print, write_atomic};
+use crate::output::{file_safe, json_num as num, print, write_atomic};
 use crate::RunFailed;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
@@ -33,14 +32,6 @@ pub struct Args {
 
 fn stem(path: &Path) -> String {
     path.file_stem().map_or("program".into(), |s| s.to_string_lossy().into_owned())
-}
-
-fn num(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
 }
 
 /// The per-point results as JSON objects.
@@ -100,7 +91,7 @@ pub fn run(a: Args) -> Result<()> {
     let (scenario, program) = match &a.scenario {
         Some(sp) => {
             let s = load_scenario(sp)?;
-            crate::cmd_model::print_warnings(&s.model);
+            crate::args::print_warnings(&s.model);
             let (p, _) = load_program(&a.program, Some(&s.model))?;
             (s, p)
         }

@@ -1,7 +1,7 @@
 //! `servolab run SCENARIO.toml [--out DIR]`: simulate, print the summary table, write the
 //! trace, the summary, the plots and the report.
 
-use crate::output::{print, write_atomic};
+use crate::output::{file_safe, json_num as num, print, write_atomic};
 use crate::RunFailed;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
@@ -28,14 +28,6 @@ fn opt(x: Option<f64>) -> Value {
     match x {
         Some(v) if v.is_finite() => json!(v),
         _ => Value::Null,
-    }
-}
-
-fn num(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
     }
 }
 
@@ -151,12 +143,6 @@ fn response_chart(s: &Scenario, out: &RunOutput, j: usize) -> plot::Chart {
         c.title = c.title.replacen("Step response", &format!("Tracking a {} reference", s.reference.kind.name()), 1);
     }
     c
-}
-
-/// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for
-/// file names.
-pub fn file_safe(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
 fn report(s: &Scenario, out: &RunOutput, rows: &[JointSummary], figures: Vec<(usize, Figure)>) -> Report {
@@ -275,7 +261,7 @@ pub fn design_warnings(s: &Scenario) -> Vec<String> {
 
 pub fn run(a: Args) -> Result<()> {
     let s = load_scenario(&a.scenario)?;
-    crate::cmd_model::print_warnings(&s.model);
+    crate::args::print_warnings(&s.model);
     for w in design_warnings(&s) {
         eprintln!("warning: {w}");
     }

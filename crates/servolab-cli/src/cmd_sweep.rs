@@ -3,19 +3,18 @@
 //! the lists) simulated in parallel, a table of their metrics, one family plot per signal
 //! and joint of interest, summary.json and report.html.
 
-use crate::cmd_run::{design_warnings, file_safe, run_json};
+use crate::cmd_run::{design_warnings, run_json};
 use crate::interrupt::Interrupted;
+use crate::output::file_safe;
 use crate::output::{print, write_atomic};
 use crate::RunFailed;
 use anyhow::{anyhow, bail, Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot;
 use servolab::scenario::{load_scenario, Scenario};
 use servolab::sim::sweep::{self, format_sig, Variant, VariantResult};
 use servolab::sim::{Failure, JointSummary, RunOutput, Trace};
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -405,21 +404,9 @@ fn report(
     }
 }
 
-/// A progress bar on stderr when it is a terminal; hidden otherwise.
-fn progress_bar(n: usize) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(n as u64);
-    if let Ok(style) = ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} variants, eta {eta}") {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
-}
-
 pub fn run(a: Args) -> Result<()> {
     let base = load_scenario(&a.scenario)?;
-    crate::cmd_model::print_warnings(&base.model);
+    crate::args::print_warnings(&base.model);
     let text =
         std::fs::read_to_string(&a.scenario).with_context(|| format!("{}: cannot read", a.scenario.display()))?;
     let dir_of = a.scenario.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -433,7 +420,7 @@ pub fn run(a: Args) -> Result<()> {
     let n = variants.len();
     let plotted = sweep::thin(n, MAX_SERIES);
 
-    let bar = progress_bar(n);
+    let bar = crate::output::progress_bar(n, "variants");
     let start = Instant::now();
     let keep = |i: usize| plotted.binary_search(&i).is_ok();
     let cancel = crate::interrupt::flag();

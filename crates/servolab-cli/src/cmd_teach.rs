@@ -6,8 +6,8 @@
 //! session; a script gets `teach: line N: …` on stderr for each failed line and exit code 2
 //! at the end, the points recorded being saved all the same.
 
-use crate::cmd_dynamics::parse_list;
-use crate::cmd_model::load_model;
+use crate::args::load_model;
+use crate::args::parse_list;
 use crate::output::{print, write_atomic};
 use anyhow::{bail, Context, Result};
 use servolab::program::teach::Pendant;
@@ -21,7 +21,7 @@ pub struct Args {
     /// A .urdf file, a DH table .toml file, or builtin:NAME.
     pub model: String,
     #[command(flatten)]
-    pub check: crate::cmd_model::InertiaArg,
+    pub check: crate::args::InertiaArg,
     /// The program file to write; an existing program for MODEL is continued.
     #[arg(long)]
     pub out: PathBuf,

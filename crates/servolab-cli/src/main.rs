@@ -1,10 +1,12 @@
 //! `servolab`: parses, validates, dispatches. No numerics here (STYLE.md §10).
 
+mod args;
 mod cmd_bench;
 mod cmd_compare;
 mod cmd_demo;
 mod cmd_dynamics;
 mod cmd_ik;
+mod cmd_joints;
 mod cmd_model;
 mod cmd_playback;
 mod cmd_run;
@@ -41,7 +43,7 @@ enum Command {
     Tune(Box<cmd_tune::Args>),
     /// The independent-joint model of every joint: J_eff over the workspace, rotor share,
     /// B_eff, K.
-    Joints(cmd_tune::JointsArgs),
+    Joints(cmd_joints::Args),
     /// Simulate a scenario: summary table, trace.csv, summary.json, plots, report.html.
     Run(cmd_run::Args),
     /// Sweep gains or any numeric key of a scenario: every variant of the grid in parallel,
@@ -117,7 +119,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => cmd_bench::run(a),
         Command::Ik(a) => cmd_ik::run(a),
         Command::Tune(a) => cmd_tune::run(*a),
-        Command::Joints(a) => cmd_tune::joints(a),
+        Command::Joints(a) => cmd_joints::run(a),
         Command::Run(a) => cmd_run::run(a),
         Command::Sweep(a) => cmd_sweep::run(a),
         Command::Compare(a) => cmd_compare::run(a),

@@ -2,6 +2,9 @@
 //! panicking on a closed pipe.
 
 use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::Value;
+use std::io::IsTerminal;
 use std::io::Write;
 use std::path::Path;
 
@@ -57,4 +60,33 @@ pub fn print(text: &str) {
     if out.write_all(text.as_bytes()).and_then(|_| out.flush()).is_err() {
         std::process::exit(0);
     }
+}
+
+/// A finite number as JSON; NaN and ±∞ (which JSON cannot hold) as null.
+pub fn json_num(x: f64) -> Value {
+    if x.is_finite() {
+        Value::from(x)
+    } else {
+        Value::Null
+    }
+}
+
+/// A progress bar of `n` `items` (runs, variants) on stderr when it is a terminal; hidden
+/// otherwise.
+pub fn progress_bar(n: usize, items: &str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(n as u64);
+    let template = format!("{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {items}, eta {{eta}}");
+    if let Ok(style) = ProgressStyle::with_template(&template) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for
+/// file names.
+pub fn file_safe(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
