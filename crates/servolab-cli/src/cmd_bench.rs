@@ -3,7 +3,7 @@
 use crate::args::load_model;
 use crate::output::print;
 use anyhow::Result;
-use servolab::bench::{bench_model, bench_sim, BenchOptions};
+use servolab::study::bench::{bench_model, bench_sim, BenchOptions};
 
 /// `servolab bench`
 #[derive(clap::Args)]

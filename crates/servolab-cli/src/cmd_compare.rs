@@ -14,9 +14,9 @@ use serde_json::{json, Value};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, HLine, Series};
 use servolab::scenario::{load_scenario, load_scenario_as, parse_scenario_as, ControllerKind, Scenario};
-use servolab::sim::sweep::{self, format_sig};
-use servolab::sim::tracking::{run_tracked_cancellable, TrackedRun};
 use servolab::sim::Trace;
+use servolab::study::sweep::{self, format_sig};
+use servolab::study::tracking::{run_tracked_cancellable, TrackedRun};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -541,7 +541,7 @@ pub fn voltage_overlay(c: &Comparison, j: usize) -> Chart {
 }
 
 /// One series per controller of `f(metrics)` against the speed factor.
-fn speed_series(c: &Comparison, f: impl Fn(&servolab::sim::TrackingMetrics) -> f64) -> Vec<Series> {
+fn speed_series(c: &Comparison, f: impl Fn(&servolab::study::TrackingMetrics) -> f64) -> Vec<Series> {
     c.kinds
         .iter()
         .map(|&kind| {
@@ -616,7 +616,7 @@ fn write_chart(dir: &Path, stem: &str, chart: &Chart) -> Result<String> {
 // ---------------------------------------------------------------------------------------
 // JSON
 
-/// The keys of a [`TrackingMetrics`](servolab::sim::TrackingMetrics) object.
+/// The keys of a [`TrackingMetrics`](servolab::study::TrackingMetrics) object.
 const METRIC_KEYS: [&str; 14] = [
     "controller",
     "rms_error",
@@ -634,7 +634,7 @@ const METRIC_KEYS: [&str; 14] = [
     "completed",
 ];
 
-/// One run's object: the [`TrackingMetrics`](servolab::sim::TrackingMetrics) keys (non-finite
+/// One run's object: the [`TrackingMetrics`](servolab::study::TrackingMetrics) keys (non-finite
 /// values null) with `speed`, `move_duration`, `failure` and `error` (why it could not run).
 pub fn run_object(r: &Run) -> Value {
     let mut obj = match &r.outcome {

@@ -17,7 +17,8 @@ use serde_json::json;
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot;
 use servolab::scenario::{parse_scenario, Scenario};
-use servolab::sim::{summarize, JointSummary, RunOutput, Simulator};
+use servolab::sim::{RunOutput, Simulator};
+use servolab::study::{summarize, JointSummary};
 use std::path::PathBuf;
 
 /// `servolab demo [--out DIR]`
@@ -263,8 +264,8 @@ pub fn run(a: Args) -> Result<()> {
         ),
     ];
     for (title, text_s, key, values) in sweeps {
-        let variants = servolab::sim::sweep::grid(&[(key.to_string(), values)]);
-        let results = servolab::sim::sweep::run_sweep(&text_s, std::path::Path::new("."), &variants, &|| {});
+        let variants = servolab::study::sweep::grid(&[(key.to_string(), values)]);
+        let results = servolab::study::sweep::run_sweep(&text_s, std::path::Path::new("."), &variants, &|| {});
         let mut runs_plot = Vec::new();
         let mut rows = Vec::new();
         text += &format!(

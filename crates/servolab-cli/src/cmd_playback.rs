@@ -5,10 +5,11 @@ use crate::output::{file_safe, json_num as num, print, write_atomic};
 use crate::RunFailed;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
-use servolab::program::{default_scenario, load_program, play, PlaybackOutput, Program};
+use servolab::program::{load_program, Program};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, Marker, Series, VLine};
 use servolab::scenario::load_scenario;
+use servolab::study::playback::{default_scenario, play, PlaybackOutput};
 use std::path::{Path, PathBuf};
 
 /// `servolab playback`

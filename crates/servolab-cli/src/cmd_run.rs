@@ -8,7 +8,8 @@ use serde_json::{json, Value};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot;
 use servolab::scenario::{load_scenario, ActuatorSpec, Scenario};
-use servolab::sim::{summarize, JointSummary, RunOutput, Simulator};
+use servolab::sim::{RunOutput, Simulator};
+use servolab::study::{summarize, JointSummary};
 use std::path::{Path, PathBuf};
 
 /// `servolab run`

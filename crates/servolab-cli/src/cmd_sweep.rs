@@ -13,8 +13,9 @@ use serde_json::{json, Map, Value};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot;
 use servolab::scenario::{load_scenario, Scenario};
-use servolab::sim::sweep::{self, format_sig, Variant, VariantResult};
-use servolab::sim::{Failure, JointSummary, RunOutput, Trace};
+use servolab::sim::{Failure, RunOutput, Trace};
+use servolab::study::sweep::{self, format_sig, Variant, VariantResult};
+use servolab::study::JointSummary;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

@@ -12,9 +12,9 @@
 //!   law costs over the PID (one gravity pass or one RNEA per control step).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use servolab::bench::{SimBench, SIM_DT, SIM_WARMUP};
 use servolab::scenario::{parse_scenario, parse_scenario_as, with_override, ControllerKind, IntegratorKind};
 use servolab::sim::Simulator;
+use servolab::study::bench::{SimBench, SIM_DT, SIM_WARMUP};
 use std::path::PathBuf;
 use std::time::Duration;
 

@@ -33,7 +33,6 @@
 
 pub mod actuator;
 pub mod analysis;
-pub mod bench;
 pub mod control;
 pub mod data;
 pub mod dynamics;
@@ -48,6 +47,7 @@ pub mod rng;
 pub mod scenario;
 pub mod sim;
 pub mod spatial;
+pub mod study;
 pub mod trajectory;
 
 pub use data::Data;

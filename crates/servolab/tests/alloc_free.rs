@@ -73,9 +73,9 @@ fn step_allocations(sim: &mut servolab::sim::Simulator, steps: usize) -> usize {
 
 #[test]
 fn simulator_step_allocates_nothing() {
-    use servolab::bench::SimBench;
     use servolab::scenario::{parse_scenario, IntegratorKind};
     use servolab::sim::Simulator;
+    use servolab::study::bench::SimBench;
 
     // the Puma 560 with its DC motors and Coulomb friction, tuned PD, every integrator: 1 s of
     // the step response (joints reverse, come to rest and stick)

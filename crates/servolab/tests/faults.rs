@@ -3,13 +3,14 @@
 //! request. Each must stop at the control sample where the fault starts (within one control
 //! period), name the joint and the quantity, and keep a finite trace up to there.
 
+use servolab::control;
 use servolab::control::{ControlInput, Controller};
 use servolab::model::JointSpec;
 use servolab::scenario::{parse_scenario, Scenario};
-use servolab::sim::simulator::controller_of;
-use servolab::sim::sweep::{grid, run_sweep_cancellable, NOT_RUN};
-use servolab::sim::{summarize, Failure, RunOutput, Simulator};
+use servolab::sim::{Failure, RunOutput, Simulator};
 use servolab::spatial::{Inertia, Mat3, Transform, Vec3};
+use servolab::study::summarize;
+use servolab::study::sweep::{grid, run_sweep_cancellable, NOT_RUN};
 use servolab::trajectory::{PointToPoint, Profile, Sequence, Trajectory};
 use servolab::ModelBuilder;
 use std::path::{Path, PathBuf};
@@ -168,7 +169,11 @@ impl Controller for NanAfter {
 fn a_controller_that_returns_nan_stops_the_run_at_that_sample() {
     for (integrator, at) in [("rk4", 0.3), ("dormand-prince45", 0.4567), ("semi-implicit-euler", 0.001)] {
         let s = scenario("nan-command", integrator);
-        let controller = Box::new(NanAfter { inner: controller_of(&s), at, joint: 1 });
+        let controller = Box::new(NanAfter {
+            inner: control::build(&s.controller, &s.actuators, &s.initial_q).unwrap(),
+            at,
+            joint: 1,
+        });
         let out = Simulator::with_controller(&s, controller).run();
         let f = out.failure.clone().expect("a NaN command stops the run");
         assert!(f.time >= at && f.time < at + PERIOD + 1e-9, "{integrator}: NaN from {at} s, detected {f}");
@@ -181,7 +186,15 @@ fn a_controller_that_returns_nan_stops_the_run_at_that_sample() {
     // NaN from the first sample on: nothing is recorded (no sample has a number), and the
     // summary of the empty run still comes out
     let s = scenario("nan-command-0", "rk4");
-    let out = Simulator::with_controller(&s, Box::new(NanAfter { inner: controller_of(&s), at: 0.0, joint: 0 })).run();
+    let out = Simulator::with_controller(
+        &s,
+        Box::new(NanAfter {
+            inner: control::build(&s.controller, &s.actuators, &s.initial_q).unwrap(),
+            at: 0.0,
+            joint: 0,
+        }),
+    )
+    .run();
     let f = out.failure.clone().expect("a NaN command stops the run");
     assert_eq!((f.time, f.joint, f.quantity.as_str()), (0.0, Some(0), "command"));
     assert!(out.trace.is_empty());

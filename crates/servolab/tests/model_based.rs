@@ -8,10 +8,10 @@
 //!
 //! The measured numbers are printed (`cargo test --test model_based -- --nocapture`).
 
-use servolab::control::Law;
 use servolab::dynamics;
 use servolab::scenario::{parse_scenario, ActuatorSpec, ControllerKind, Scenario};
-use servolab::sim::{summarize, RunOutput, Simulator};
+use servolab::sim::{RunOutput, Simulator};
+use servolab::study::summarize;
 use servolab::{Data, Error, InputError};
 use std::path::{Path, PathBuf};
 
@@ -152,7 +152,7 @@ fn computed_torque_with_the_exact_model_tracks_a_quintic_to_the_simulators_accur
         let mut errors = Vec::new();
         for (rate, dt) in [("1000.0", 1e-4), ("\"continuous\"", 1e-4), ("\"continuous\"", 1e-5)] {
             let s = parse_in(&quintic(head, rate, dt, q0, target, "computed-torque", ""), dir.path());
-            assert_eq!(s.controller.kind.law(), Some(Law::ComputedTorque));
+            assert_eq!(s.controller.kind, ControllerKind::ComputedTorque);
             if robot == "ur5" {
                 let limits: Vec<Option<f64>> = s
                     .actuators

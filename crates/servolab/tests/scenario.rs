@@ -1204,7 +1204,6 @@ fn reference_limits_can_be_overridden_and_via_lists_cannot() {
 // ---------------------------------------------------------------------------------------
 // Model-based controllers: types, gains, the controller's own model, a type replaced, speed
 
-use servolab::control::Law;
 use servolab::scenario::{load_scenario_as, parse_scenario_as, ModelError};
 
 /// MINIMAL with `[controller]` keys (before its `[controller.tune]`).
@@ -1217,9 +1216,9 @@ fn the_model_based_types_take_the_designs_pd_gains_or_omega_squared() {
     assert_eq!(ControllerKind::ALL.len(), 6);
     for kind in ControllerKind::ALL {
         assert_eq!(ControllerKind::parse(kind.name()), Some(kind));
-        assert_eq!(kind.law().map(Law::name), kind.law().map(|_| kind.name()), "the law's name is the type's");
+        assert_eq!(kind.is_model_based(), ControllerKind::MODEL_BASED.contains(&kind));
     }
-    assert_eq!(ControllerKind::Pid.law(), None);
+    assert!(!ControllerKind::Pid.is_model_based());
     let m = puma();
     for (name, kind) in [("pd-gravity", ControllerKind::PdGravity), ("feedforward", ControllerKind::Feedforward)] {
         let s = parse(&minimal_controller(&format!("type = \"{name}\"")));
@@ -1369,7 +1368,7 @@ fn a_scenario_parses_as_another_controller_type_ignoring_the_keys_that_do_not_ap
     for kind in ControllerKind::ALL {
         let s = parse_scenario_as(&text, &examples(), kind).unwrap_or_else(|e| panic!("{}: {e}", kind.name()));
         assert_eq!(s.controller.kind, kind);
-        assert_eq!(s.controller.model.is_some(), kind.law().is_some());
+        assert_eq!(s.controller.model.is_some(), kind.is_model_based());
         assert_eq!(s.reference, pid.reference, "the same motion");
         let l = load_scenario_as(&path, kind).unwrap();
         assert_eq!((l.name.as_str(), l.controller.kind), ("puma-pid-step", kind));

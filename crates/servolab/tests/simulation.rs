@@ -9,7 +9,8 @@ use servolab::analysis::{step_info, StepInfoOptions, StepRule};
 use servolab::control::tuning::{closed_loop, Derivative};
 use servolab::dynamics;
 use servolab::scenario::{parse_scenario, ActuatorSpec, Scenario};
-use servolab::sim::{summarize, Simulator};
+use servolab::sim::Simulator;
+use servolab::study::summarize;
 use servolab::Data;
 use std::path::{Path, PathBuf};
 

@@ -1,10 +1,10 @@
-//! Gain sweeps (`servolab::sim::sweep`): the grid's order and labels, results in variant
+//! Gain sweeps (`servolab::study::sweep`): the grid's order and labels, results in variant
 //! order whatever the threads do, an invalid variant that does not stop the others, the
 //! lecture's K_i sweep across the Routh–Hurwitz bound, and a 200-variant sweep's time.
 
 use servolab::control::tuning::{ki_bound, Gains};
 use servolab::scenario::{load_scenario, parse_scenario};
-use servolab::sim::sweep::{grid, run_sweep, Variant};
+use servolab::study::sweep::{grid, run_sweep, Variant};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;

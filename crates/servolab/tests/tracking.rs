@@ -1,10 +1,11 @@
-//! Tracking metrics (`servolab::sim::tracking_metrics`) on hand-built traces against values
+//! Tracking metrics (`servolab::study::tracking_metrics`) on hand-built traces against values
 //! computed by hand — a constant error, a sine error, constant power, a command at its limit
 //! half the time, the tool error of a known rotation — and on a real Puma 560 run, where they
 //! must agree with `summarize`.
 
 use servolab::scenario::{parse_scenario, Scenario};
-use servolab::sim::{summarize, tracking_metrics, Failure, RunOutput, Simulator, StepStats, Trace};
+use servolab::sim::{Failure, RunOutput, Simulator, StepStats, Trace};
+use servolab::study::{summarize, tracking_metrics};
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 

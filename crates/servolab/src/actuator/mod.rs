@@ -158,3 +158,64 @@ impl Drive {
         }
     }
 }
+
+/// The actuator of one joint, as a simulation drives it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ActuatorSpec {
+    /// The joint's drive as a DC motor (command in volts).
+    Motor(DcMotor),
+    /// An ideal torque source (command in N·m), for a joint without a drive.
+    Torque(TorqueSource),
+}
+
+impl ActuatorSpec {
+    /// The actuator behind the [`Actuator`] trait.
+    pub fn actuator(&self) -> &dyn Actuator {
+        match self {
+            Self::Motor(m) => m,
+            Self::Torque(t) => t,
+        }
+    }
+
+    /// Every joint's actuator on `model`: a DC motor where the joint has a drive, an ideal
+    /// torque source limited to the joint's effort limit (none when infinite) where it has
+    /// none.
+    ///
+    /// Errors: a joint whose drive lacks the electrical constants a DC motor needs.
+    pub fn of_model(model: &crate::Model) -> Result<Vec<ActuatorSpec>, MissingConstants> {
+        model
+            .joints()
+            .iter()
+            .enumerate()
+            .map(|(k, j)| match &j.drive {
+                None => {
+                    let effort = j.limits.effort;
+                    Ok(Self::Torque(TorqueSource { limit: effort.is_finite().then_some(effort) }))
+                }
+                Some(d) => DcMotor::from_drive(d).map(Self::Motor).map_err(|missing| MissingConstants {
+                    joint: k,
+                    name: j.name.clone(),
+                    missing,
+                }),
+            })
+            .collect()
+    }
+}
+
+/// A joint whose drive cannot be simulated as a DC motor: the constants it lacks.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "joint {} '{name}': drive lacks {}; a scenario drives a joint with a DC motor (it needs K_t and R_a; K_b \
+     defaults to K_t) or, when the joint has no drive at all, with an ideal torque source: add torque_constant and \
+     resistance to the drive, or remove the drive",
+    .joint + 1,
+    .missing.join(" and ")
+)]
+pub struct MissingConstants {
+    /// The joint (0-based).
+    pub joint: usize,
+    /// Its name.
+    pub name: String,
+    /// The drive keys missing (`torque_constant`, `resistance`).
+    pub missing: Vec<&'static str>,
+}

@@ -30,6 +30,7 @@ pub mod margins;
 pub mod poly;
 mod response;
 pub mod routh;
+pub mod sampled;
 pub mod step;
 pub mod tf;
 

@@ -7,9 +7,9 @@
 //!
 //! | law | joint torque wanted τ |
 //! |---|---|
-//! | [`Law::PdGravity`] | τ_PD + g(q) |
-//! | [`Law::Feedforward`] | M(q_d) q̈_d + n(q_d, q̇_d) + F(q̇_d) + τ_PD |
-//! | [`Law::ComputedTorque`] | M(q) (q̈_d + K_d ė + K_p e) + n(q, q̇) + F(q̇) |
+//! | [`ControllerKind::PdGravity`] | τ_PD + g(q) |
+//! | [`ControllerKind::Feedforward`] | M(q_d) q̈_d + n(q_d, q̇_d) + F(q̇_d) + τ_PD |
+//! | [`ControllerKind::ComputedTorque`] | M(q) (q̈_d + K_d ė + K_p e) + n(q, q̇) + F(q̇) |
 //!
 //! and the command is that torque through the drive's inverse ([`DriveInverse`]): for a DC
 //! motor the voltage that makes it at the joint, V = R_a τ / (N K_t) + K_b N q̇ (the current
@@ -31,42 +31,13 @@
 //! needs no CRBA). Nothing allocates after [`ModelBased::new`].
 
 use super::pid::{ControlInput, Controller};
+use super::spec::ControllerKind;
 use super::tuning::Gains;
-use crate::actuator::{saturate, DcMotor, Drive};
+use crate::actuator::{saturate, ActuatorSpec, DcMotor, Drive};
 use crate::dynamics;
 use crate::error::InputError;
 use crate::model::Model;
 use crate::Data;
-
-/// Which model-based law.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Law {
-    /// τ = K_p e − K_d q̇ + g(q).
-    PdGravity,
-    /// τ = τ_ff(q_d, q̇_d, q̈_d) + K_p e + K_d ė.
-    Feedforward,
-    /// τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇) + F(q̇).
-    ComputedTorque,
-}
-
-impl Law {
-    /// Every law, in the order of [`Law::name`]s a user would list.
-    pub const ALL: [Law; 3] = [Law::PdGravity, Law::Feedforward, Law::ComputedTorque];
-
-    /// `"pd-gravity"`, `"feedforward"` or `"computed-torque"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::PdGravity => "pd-gravity",
-            Self::Feedforward => "feedforward",
-            Self::ComputedTorque => "computed-torque",
-        }
-    }
-
-    /// The law named `s` (its [`Law::name`]).
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|l| l.name() == s)
-    }
-}
 
 /// A drive seen backwards: the command that makes a joint torque.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,6 +63,15 @@ pub enum DriveInverse {
 }
 
 impl DriveInverse {
+    /// The inverse of a joint's actuator: [`DriveInverse::motor`], or the torque itself
+    /// within the source's limit.
+    pub fn of(a: &ActuatorSpec) -> Self {
+        match a {
+            ActuatorSpec::Motor(m) => Self::motor(m),
+            ActuatorSpec::Torque(t) => Self::Torque { limit: t.limit },
+        }
+    }
+
     /// The inverse of `motor`.
     pub fn motor(m: &DcMotor) -> Self {
         Self::Motor {
@@ -140,10 +120,10 @@ impl DriveInverse {
     }
 }
 
-/// A model-based controller ([`Law`]) over every joint.
+/// A model-based controller (one of [`ControllerKind::MODEL_BASED`]) over every joint.
 #[derive(Clone, Debug)]
 pub struct ModelBased {
-    law: Law,
+    law: ControllerKind,
     /// The controller's model of the robot (its drives give the rotor and friction terms).
     model: Model,
     data: Data,
@@ -157,23 +137,32 @@ pub struct ModelBased {
 }
 
 impl ModelBased {
-    /// `law` with the controller's own `model` (same joints as the plant's, possibly wrong
+    /// `law` (a model-based [`ControllerKind`]) with the controller's own `model` (same joints as the plant's, possibly wrong
     /// masses or payload), each joint's drive inverse, and per-joint gains (see the field
     /// docs for their units).
     ///
-    /// Errors: counts that differ from `model.nv()`; non-finite gains, K_p ≤ 0, K_d < 0 for
+    /// Errors: `law` not model based; counts that differ from `model.nv()`; non-finite gains, K_p ≤ 0, K_d < 0 for
     /// computed torque (the motor-side PD's K_d may be < 0, as the lecture's design gives it when
     /// the back-EMF damping exceeds 2ζωJ), or a
     /// K_i ≠ 0 (none of these laws integrates); for feedforward and computed torque a joint
     /// whose mass matrix entry M_kk is not positive at `q0` (the model lacks the inertia that
     /// joint moves: the law needs M(q)).
     pub fn new(
-        law: Law,
+        law: ControllerKind,
         model: Model,
         drives: Vec<DriveInverse>,
         gains: Vec<Gains>,
         q0: &[f64],
     ) -> Result<Self, InputError> {
+        if !law.is_model_based() {
+            return Err(InputError::new(
+                "controller",
+                format!(
+                    "'{}' is not a model-based law (expected pd-gravity, feedforward or computed-torque)",
+                    law.name()
+                ),
+            ));
+        }
         let n = model.nv();
         for (what, len) in [("drives", drives.len()), ("gains", gains.len()), ("q0", q0.len())] {
             if len != n {
@@ -187,7 +176,7 @@ impl ModelBased {
                 return Err(InputError::new(item(), format!("expected K_p finite and > 0, found {}", g.kp)));
             }
             // motor side, K_d < 0 is the PD design's (B_eff + K K_d is the damping); joint side, not
-            if !(g.kd.is_finite() && (g.kd >= 0.0 || law != Law::ComputedTorque)) {
+            if !(g.kd.is_finite() && (g.kd >= 0.0 || law != ControllerKind::ComputedTorque)) {
                 return Err(InputError::new(item(), format!("expected K_d finite and ≥ 0, found {}", g.kd)));
             }
             if g.ki != 0.0 {
@@ -195,7 +184,7 @@ impl ModelBased {
             }
         }
         let mut data = Data::new(&model);
-        if law != Law::PdGravity {
+        if law != ControllerKind::PdGravity {
             let m = dynamics::crba_with_drives(&model, &mut data, q0);
             if let Some(k) = (0..n).find(|&k| !(m[(k, k)] > 0.0 && m[(k, k)].is_finite())) {
                 return Err(InputError::new(
@@ -214,7 +203,7 @@ impl ModelBased {
     }
 
     /// The law.
-    pub fn law(&self) -> Law {
+    pub fn law(&self) -> ControllerKind {
         self.law
     }
 
@@ -254,7 +243,7 @@ impl Controller for ModelBased {
         let n = self.model.nv();
         let (q, qd, qr, qdr, qddr) = (input.q, input.qd, input.q_ref, input.qd_ref, input.qdd_ref);
         match self.law {
-            Law::PdGravity => {
+            ControllerKind::PdGravity => {
                 let g = dynamics::gravity(&self.model, &mut self.data, q);
                 for k in 0..n {
                     let (gain, drive) = (self.gains[k], &self.drives[k]);
@@ -263,7 +252,7 @@ impl Controller for ModelBased {
                     u[k] = saturate(pd + drive.static_command(g[k]), drive.limit());
                 }
             }
-            Law::Feedforward => {
+            ControllerKind::Feedforward => {
                 let tau = dynamics::rnea(&self.model, &mut self.data, qr, qdr, qddr);
                 for k in 0..n {
                     let (gain, drive) = (self.gains[k], &self.drives[k]);
@@ -274,7 +263,7 @@ impl Controller for ModelBased {
                     u[k] = saturate(drive.command(tau_ff, qdr[k]) + pd, drive.limit());
                 }
             }
-            Law::ComputedTorque => {
+            ControllerKind::ComputedTorque => {
                 for k in 0..n {
                     let g = self.gains[k];
                     self.a[k] = qddr[k] + g.kd * (qdr[k] - qd[k]) + g.kp * (qr[k] - q[k]);
@@ -288,6 +277,8 @@ impl Controller for ModelBased {
                     u[k] = saturate(drive.command(t, qd[k]), drive.limit());
                 }
             }
+            // ModelBased::new refuses the independent-joint kinds
+            ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid => unreachable!("not a model-based law"),
         }
     }
 
@@ -300,10 +291,10 @@ mod tests {
 
     #[test]
     fn names_parse_back() {
-        for l in Law::ALL {
-            assert_eq!(Law::parse(l.name()), Some(l));
+        for l in ControllerKind::ALL {
+            assert_eq!(ControllerKind::parse(l.name()), Some(l));
         }
-        assert_eq!(Law::parse("pid"), None);
+        assert_eq!(ControllerKind::parse("pid-gravity"), None);
     }
 
     #[test]

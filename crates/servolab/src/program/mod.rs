@@ -43,12 +43,9 @@
 //!   interior point is passed (near, not through) at its knot time, which is its planned
 //!   arrival and its check. Only the first and last points may dwell.
 
-mod playback;
 mod raw;
 pub mod teach;
-mod write;
-
-pub use playback::{default_scenario, play, PlaybackOutput, PointResult, DEFAULT_OMEGA};
+pub(crate) mod write;
 
 use crate::error::{Error, InputError};
 use crate::model::toml_span::toml_error;

@@ -6,7 +6,7 @@ use crate::trajectory::Profile;
 use std::fmt::Write;
 
 /// A TOML string literal (basic string, escaped).
-pub(super) fn quoted(s: &str) -> String {
+pub(crate) fn quoted(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
     for c in s.chars() {

@@ -185,7 +185,7 @@
 //!   it believes in: with a `[payload]`, `payload_mass` on the same frame and centre of mass,
 //!   its inertia × payload_mass / mass; without one, a point mass of `payload_mass` at the
 //!   origin of the default tool frame. The drives' inverses come from the actuators
-//!   ([`ActuatorSpec::inverse`]). The controller is built once
+//!   ([`DriveInverse::of`]). The controller is built once
 //!   ([`ModelBased::new`] at `initial.q`) and its error reported on `controller.type` —
 //!   e.g. a joint whose mass-matrix entry is 0 (no link mass nor rotor inertia beyond it)
 //!   under feedforward or computed torque.
@@ -236,394 +236,37 @@ mod raw;
 pub use overrides::{with_override, NumericKind, NUMERIC_KEYS};
 
 use self::raw::{NumOrStr, PerJoint, RawScenario};
-use crate::actuator::{Actuator, DcMotor, TorqueSource};
-use crate::control::model_based::{DriveInverse, Law, ModelBased};
-use crate::control::tuning::{design, Derivative, Design, DesignOptions, Gains, Plant};
+use crate::control::model_based::{DriveInverse, ModelBased};
+use crate::control::spec::{tune, Tuning};
+use crate::control::tuning::{Derivative, Design, Gains};
 use crate::error::{Error, InputError};
 use crate::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
-use crate::joint::{self, JointPlant};
+use crate::joint;
 use crate::model::drives::{load_drives, DrivesFile};
 use crate::model::payload::{add_payload, scale_masses};
 use crate::model::toml_span::{cut_to_unknown_key, plain, toml_error, Source};
 use crate::model::{self, InertiaCheck, JointKind, LoadOptions, Model};
+use crate::sim::setup::{kind_at, DEFAULT_ATOL, DEFAULT_CONTROL_RATE, DEFAULT_DT, DEFAULT_RTOL};
 use crate::spatial::{rot_rpy, Mat3, Vec3};
 use crate::trajectory::{PointToPoint, Profile, Sequence, Trajectory, TrajectoryError, ViaPath, ViaTiming};
 use crate::Data;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
-// ---------------------------------------------------------------------------------------
-// The integrator kind
-
+// What a scenario resolves to: the simulator's plain setup and its parts.
+pub use crate::actuator::ActuatorSpec;
+pub use crate::control::spec::{ControllerKind, ControllerSpec, InertiaAt, ModelError};
+pub use crate::control::AntiWindup;
+pub use crate::sim::setup::{
+    DisturbanceSettings, IkReport, PayloadSettings, ReferenceKind, ReferenceSettings, SimulationSettings,
+};
 pub use crate::sim::IntegratorKind;
 
-/// The integrator named `s`, if any (the one place that names the integrator's parser).
-fn parse_integrator(s: &str) -> Option<IntegratorKind> {
-    IntegratorKind::parse(s)
-}
+/// A scenario, resolved: the [`Setup`](crate::sim::Setup) a scenario file describes.
+pub type Scenario = crate::sim::Setup;
 
-// ---------------------------------------------------------------------------------------
-// Resolved types
-
-/// A scenario, resolved: the model with its drives and payload, and everything the
-/// simulator needs, validated. Per-joint vectors have `model.nv()` entries, in joint order.
-#[derive(Clone, Debug)]
-pub struct Scenario {
-    /// Name (the file's `name`, else the file stem).
-    pub name: String,
-    /// The scenario file, when loaded from one.
-    pub path: Option<PathBuf>,
-    /// The robot, with the drives file and the payload applied.
-    pub model: Model,
-    /// Integration and sampling.
-    pub simulation: SimulationSettings,
-    /// q(0) [rad or m], within the joint limits.
-    pub initial_q: Vec<f64>,
-    /// q̇(0) [rad/s or m/s].
-    pub initial_qd: Vec<f64>,
-    /// Each joint's actuator.
-    pub actuators: Vec<ActuatorSpec>,
-    /// The joint controllers.
-    pub controller: ControllerSettings,
-    /// The joint-space reference.
-    pub reference: ReferenceSettings,
-    /// The load torque at the joints.
-    pub disturbance: DisturbanceSettings,
-    /// The payload welded to the model, if any (already in `model`).
-    pub payload: Option<PayloadSettings>,
-}
-
-impl Scenario {
-    /// The same scenario with its reference path run `factor` times as fast
-    /// ([`Trajectory::at_speed`]: q_d(t) = q_d,1(factor · t), q̇_d × factor, q̈_d × factor²),
-    /// for a speed sweep. The motion ends at m / factor instead of m, m = when the reference
-    /// stops moving (the trajectory's duration, which counts a step's `at`; at most the run's
-    /// duration), and the hold after it is kept: `simulation.duration` = m / factor +
-    /// (duration − m), at least one step dt (and dt is cut to it if longer). A step's `at`
-    /// becomes at / factor.
-    /// The name gains " ×factor" (`"tracking ×2"`); the controller, its gains and designs and
-    /// everything else stay as they are.
-    ///
-    /// Errors: `factor` not finite and > 0 (the error names `speed`).
-    pub fn at_speed(&self, factor: f64) -> Result<Scenario, InputError> {
-        if !(factor.is_finite() && factor > 0.0) {
-            return Err(InputError::new("speed", format!("expected a finite factor > 0, found {factor}")));
-        }
-        let trajectory = self.reference.trajectory.at_speed(factor).map_err(|e| InputError::new("speed", e.0))?;
-        let sim = &self.simulation;
-        let motion_end = self.reference.trajectory.duration().min(sim.duration);
-        // at least one step, however large the factor
-        let duration = (motion_end / factor + (sim.duration - motion_end)).max(sim.dt.min(sim.duration));
-        let mut out = self.clone();
-        out.name = format!("{} ×{factor}", self.name);
-        out.simulation.duration = duration;
-        out.simulation.dt = sim.dt.min(duration);
-        out.reference.trajectory = trajectory;
-        if let ReferenceKind::Step { at } = self.reference.kind {
-            out.reference.kind = ReferenceKind::Step { at: at / factor };
-        }
-        Ok(out)
-    }
-}
-
-/// Integration and sampling settings.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SimulationSettings {
-    /// Simulated time [s] (> 0).
-    pub duration: f64,
-    /// Step [s] of a fixed-step integrator, or the largest step of an adaptive one (> 0).
-    pub dt: f64,
-    /// The integrator.
-    pub integrator: IntegratorKind,
-    /// Relative tolerance of an adaptive integrator (> 0; unused by fixed-step ones).
-    pub rtol: f64,
-    /// Absolute tolerance of an adaptive integrator (> 0; unused by fixed-step ones).
-    pub atol: f64,
-    /// Controller sample period [s]; `None`: "continuous" — sampled every `dt` (the fixed
-    /// step, or an adaptive integrator's largest) and held over it, not at every derivative call.
-    pub control_period: Option<f64>,
-    /// Trace sample period [s] (> 0).
-    pub record_period: f64,
-}
-
-/// The actuator of one joint.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ActuatorSpec {
-    /// The joint's drive as a DC motor (command in volts).
-    Motor(DcMotor),
-    /// An ideal torque source (command in N·m), for a joint without a drive.
-    Torque(TorqueSource),
-}
-
-impl ActuatorSpec {
-    /// The actuator behind the [`Actuator`] trait.
-    pub fn actuator(&self) -> &dyn Actuator {
-        match self {
-            Self::Motor(m) => m,
-            Self::Torque(t) => t,
-        }
-    }
-
-    /// The actuator seen backwards, for a model-based controller: the command that makes a
-    /// joint torque ([`DriveInverse::motor`], or the torque itself within the limit).
-    pub fn inverse(&self) -> DriveInverse {
-        match self {
-            Self::Motor(m) => DriveInverse::motor(m),
-            Self::Torque(t) => DriveInverse::Torque { limit: t.limit },
-        }
-    }
-}
-
-/// The controller type (`controller.type`): the independent-joint P, PD, PID, or one of the
-/// model-based laws of [`crate::control::model_based`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ControllerKind {
-    /// Proportional only (K_d = K_i = 0).
-    P,
-    /// Proportional–derivative (K_i = 0).
-    Pd,
-    /// Proportional–integral–derivative.
-    Pid,
-    /// PD with gravity compensation ([`Law::PdGravity`]).
-    PdGravity,
-    /// Feedforward of the reference's inverse dynamics plus PD ([`Law::Feedforward`]).
-    Feedforward,
-    /// Computed torque ([`Law::ComputedTorque`]).
-    ComputedTorque,
-}
-
-impl ControllerKind {
-    /// Every type, in the order the schema lists them.
-    pub const ALL: [ControllerKind; 6] =
-        [Self::P, Self::Pd, Self::Pid, Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
-
-    /// `"p"`, `"pd"`, `"pid"`, `"pd-gravity"`, `"feedforward"` or `"computed-torque"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::P => "p",
-            Self::Pd => "pd",
-            Self::Pid => "pid",
-            Self::PdGravity => "pd-gravity",
-            Self::Feedforward => "feedforward",
-            Self::ComputedTorque => "computed-torque",
-        }
-    }
-
-    /// The type named `s` (its [`ControllerKind::name`]).
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
-    }
-
-    /// The model-based law of this type; `None` for P, PD and PID.
-    pub fn law(self) -> Option<Law> {
-        match self {
-            Self::P | Self::Pd | Self::Pid => None,
-            Self::PdGravity => Some(Law::PdGravity),
-            Self::Feedforward => Some(Law::Feedforward),
-            Self::ComputedTorque => Some(Law::ComputedTorque),
-        }
-    }
-
-    /// Whether this is a model-based type (it has a [`ControllerKind::law`]).
-    pub fn is_model_based(self) -> bool {
-        self.law().is_some()
-    }
-}
-
-/// How the integral is kept from winding up while the command saturates (the controller's
-/// own type).
-pub use crate::control::AntiWindup;
-
-/// Which J_eff of the sampled workspace a tuned design uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum InertiaAt {
-    /// The smallest sampled J_eff.
-    Min,
-    /// The mean J_eff.
-    Mean,
-    /// The largest sampled J_eff.
-    Max,
-}
-
-/// The joint controllers, one per joint, all of one kind.
-#[derive(Clone, Debug)]
-pub struct ControllerSettings {
-    /// P, PD, PID, or a model-based law.
-    pub kind: ControllerKind,
-    /// Where the derivative acts (P/PD/PID; the model-based laws fix theirs, see
-    /// [`crate::control::model_based`]: the default is kept here).
-    pub derivative: Derivative,
-    /// Time constant [s] of the first-order derivative filter (0: none; always 0 for the
-    /// model-based types).
-    pub derivative_filter: f64,
-    /// Anti-windup of the integral (the default, without effect, for the types without one).
-    pub anti_windup: AntiWindup,
-    /// Per joint. P, PD, PID, PD + gravity, feedforward: motor side (V/rad, V·s/rad,
-    /// V/(rad·s); N·m/… for torque sources); P: K_d = K_i = 0, PD and the model-based types:
-    /// K_i = 0. Computed torque: joint-side accelerations K_p [1/s²], K_d [1/s] (tuned:
-    /// ω², 2ζω), K_i = 0.
-    pub gains: Vec<Gains>,
-    /// Per joint: the design the gains come from when tuned (its `step` is the joint's
-    /// reference step), `None` when the gains were given. For computed torque, whose gains
-    /// are ω² and 2ζω, the motor-side design of the same ζ, ω is kept for reporting (`None`
-    /// for a joint whose plant it cannot be made for).
-    pub designs: Vec<Option<Design>>,
-    /// The model-based controller's own model of the robot (with its drives): the scenario's
-    /// model before its payload, every body's mass and inertia × `model_error.mass_scale`,
-    /// plus the payload the controller believes it carries. `None` for P, PD and PID.
-    pub model: Option<Model>,
-    /// How `model` differs from the simulated robot (`[controller.model]`). For P, PD and
-    /// PID, which use no model: mass scale 1 and the scenario's payload mass.
-    pub model_error: ModelError,
-}
-
-/// The error a model-based controller's model is built with (`[controller.model]`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ModelError {
-    /// Every link's mass and inertia in the controller's model are this × the true ones
-    /// (finite, > 0; 1: exact). The drives (rotor inertia, friction, motor constants) stay
-    /// exact.
-    pub mass_scale: f64,
-    /// The payload mass [kg] the controller believes the robot carries (≥ 0; the scenario's
-    /// `[payload]` mass, or 0 without one, is exact).
-    pub payload_mass: f64,
-}
-
-/// The type of the reference (`reference.type`); the motion itself is
-/// [`ReferenceSettings::trajectory`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ReferenceKind {
-    /// q_d jumps from `start` to `target` at `at` [s].
-    Step {
-        /// Time of the step [s] (≥ 0).
-        at: f64,
-    },
-    /// Rest-to-rest cubic from `start` to `target`, starting at t = 0.
-    Cubic,
-    /// Rest-to-rest quintic from `start` to `target`, starting at t = 0.
-    Quintic,
-    /// Trapezoidal velocity (linear segment with parabolic blends) from `start` to `target`,
-    /// starting at t = 0.
-    Lspb,
-    /// A blended path from `start` through via points, the last of which is `target`,
-    /// starting at t = 0.
-    Via,
-    /// A taught program played back ([`crate::program`]): its schedule's trajectory from the
-    /// first point to the last. Not a `reference.type` of the scenario file.
-    Program,
-}
-
-impl ReferenceKind {
-    /// `"step"`, `"cubic"`, `"quintic"`, `"lspb"`, `"via"` or `"program"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Step { .. } => "step",
-            Self::Cubic => "cubic",
-            Self::Quintic => "quintic",
-            Self::Lspb => "lspb",
-            Self::Via => "via",
-            Self::Program => "program",
-        }
-    }
-}
-
-/// The joint-space reference.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ReferenceSettings {
-    /// Step, cubic, quintic, LSPB, via path (or a played-back program).
-    pub kind: ReferenceKind,
-    /// Where it starts (= the initial q) [rad or m], len `model.nv()`.
-    pub start: Vec<f64>,
-    /// Where it ends [rad or m], within the joint limits, len `model.nv()`.
-    pub target: Vec<f64>,
-    /// The motion q_d(t), q̇_d(t), q̈_d(t) from `start` to `target`, which the simulator samples:
-    /// for a step at `at`, a [`Sequence`] whose one [`Profile::Step`] piece starts at `at`.
-    pub trajectory: Trajectory,
-    /// The IK solve, when the target was Cartesian.
-    pub ik: Option<IkReport>,
-}
-
-impl ReferenceSettings {
-    /// Joint k's reference step [rad or m], the `step` of its tuned design: target − start; for
-    /// a via path, P_jk − start_k of the via point farthest from the start (the largest
-    /// magnitude, with its sign). 0 when the joint does not move.
-    pub fn step(&self, k: usize) -> f64 {
-        let s = self.start[k];
-        match &self.trajectory {
-            Trajectory::Via(v) => {
-                v.points().iter().map(|p| p[k] - s).fold(0.0, |a, d| if d.abs() > a.abs() { d } else { a })
-            }
-            _ => self.target[k] - s,
-        }
-    }
-
-    /// When the motion starts [s]: `at` for a step, 0 for the others.
-    pub fn motion_start(&self) -> f64 {
-        kind_at(self.kind)
-    }
-}
-
-/// How a Cartesian target was solved.
-#[derive(Clone, Debug, PartialEq)]
-pub struct IkReport {
-    /// The frame that reaches the target.
-    pub frame: String,
-    /// |Δp| at the solution [m].
-    pub position_error: f64,
-    /// Orientation error angle at the solution [rad] (0 for a position-only target).
-    pub orientation_error: f64,
-    /// IK iterations over all starts.
-    pub iterations: usize,
-}
-
-/// A load torque d at each joint, entering as D q̈ + C q̇ + g + d = τ:
-/// d_k(t) = 0 before `start`, then torque_k + a_k sin(2π f (t − start)).
-#[derive(Clone, Debug, PartialEq)]
-pub struct DisturbanceSettings {
-    /// Constant part per joint [N·m or N].
-    pub torque: Vec<f64>,
-    /// When it starts [s].
-    pub start: f64,
-    /// Sinusoid amplitude per joint [N·m or N].
-    pub sine_amplitude: Vec<f64>,
-    /// Sinusoid frequency [Hz] (0 when no amplitude is non-zero and none was given).
-    pub sine_frequency: f64,
-}
-
-impl DisturbanceSettings {
-    /// None at all, for `n` joints.
-    pub fn zero(n: usize) -> Self {
-        Self { torque: vec![0.0; n], start: 0.0, sine_amplitude: vec![0.0; n], sine_frequency: 0.0 }
-    }
-
-    /// d_k(t) [N·m or N] (allocation-free).
-    #[inline]
-    pub fn at(&self, t: f64, joint: usize) -> f64 {
-        if t < self.start {
-            return 0.0;
-        }
-        let a = self.sine_amplitude[joint];
-        let sine =
-            if a != 0.0 { a * (std::f64::consts::TAU * self.sine_frequency * (t - self.start)).sin() } else { 0.0 };
-        self.torque[joint] + sine
-    }
-
-    /// Whether d is zero at all times.
-    pub fn is_zero(&self) -> bool {
-        self.torque.iter().chain(&self.sine_amplitude).all(|&x| x == 0.0)
-    }
-}
-
-/// The payload the scenario welded to its model.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PayloadSettings {
-    /// The frame it is welded to.
-    pub frame: String,
-    /// Mass [kg].
-    pub mass: f64,
-    /// Centre of mass in the frame [m].
-    pub com: [f64; 3],
-}
+/// The controller settings of a scenario (the [`ControllerSpec`] of its `[controller]`).
+pub type ControllerSettings = ControllerSpec;
 
 // ---------------------------------------------------------------------------------------
 // Defaults
@@ -692,20 +335,20 @@ pub const MAX_TRACE_BYTES: f64 = 1073741824.0;
 /// The defaults of the schema.
 pub const DEFAULTS: Defaults = Defaults {
     name: "scenario",
-    dt: 1e-4,
+    dt: DEFAULT_DT,
     integrator: IntegratorKind::Rk4,
-    rtol: 1e-6,
-    atol: 1e-9,
-    control_rate: 1000.0,
+    rtol: DEFAULT_RTOL,
+    atol: DEFAULT_ATOL,
+    control_rate: DEFAULT_CONTROL_RATE,
     controller: ControllerKind::Pid,
     derivative: Derivative::Measurement,
     derivative_filter: 0.0,
     anti_windup: AntiWindup::Clamp,
     zeta: 1.0,
     inertia_at: InertiaAt::Mean,
-    ki_margin: 10.0,
-    samples: 1000,
-    seed: 1,
+    ki_margin: Tuning::DEFAULT_KI_MARGIN,
+    samples: Tuning::DEFAULT_SAMPLES,
+    seed: Tuning::DEFAULT_SEED,
     mass_scale: 1.0,
     reference: ReferenceKind::Step { at: 0.0 },
     blend_fraction: 1.0 / 3.0,
@@ -1088,7 +731,7 @@ fn simulation(cx: &Ctx, raw: Option<&raw::RawSimulation>, n: usize) -> Result<Si
         None => DEFAULTS.dt.min(duration),
     };
     let integrator = match &s.integrator {
-        Some(v) => parse_integrator(v.get_ref()).ok_or_else(|| {
+        Some(v) => IntegratorKind::parse(v.get_ref()).ok_or_else(|| {
             cx.at(
                 "simulation.integrator",
                 format!(
@@ -1267,38 +910,14 @@ fn actuators(
     model_key: &Spanned<String>,
     drives_key: Option<(&Spanned<String>, &DrivesFile)>,
 ) -> Result<Vec<ActuatorSpec>, InputError> {
-    let mut out = Vec::with_capacity(model.nv());
-    for (k, j) in model.joints().iter().enumerate() {
-        match &j.drive {
-            None => {
-                let effort = j.limits.effort;
-                out.push(ActuatorSpec::Torque(TorqueSource { limit: effort.is_finite().then_some(effort) }));
-            }
-            Some(d) => match DcMotor::from_drive(d) {
-                Ok(m) => out.push(ActuatorSpec::Motor(m)),
-                Err(missing) => {
-                    // the drive came from the drives file when that names the joint
-                    let (key, v) = match drives_key {
-                        Some((dk, file)) if file.get(&j.name).is_some() => ("drives", dk),
-                        _ => ("model", model_key),
-                    };
-                    return Err(cx.at(
-                        key,
-                        format!(
-                            "joint {} '{}': drive lacks {}; a scenario drives a joint with a DC motor (it needs K_t \
-                             and R_a; K_b defaults to K_t) or, when the joint has no drive at all, with an ideal \
-                             torque source: add torque_constant and resistance to the drive, or remove the drive",
-                            k + 1,
-                            j.name,
-                            missing.join(" and ")
-                        ),
-                        v,
-                    ));
-                }
-            },
-        }
-    }
-    Ok(out)
+    ActuatorSpec::of_model(model).map_err(|e| {
+        // the drive came from the drives file when that names the joint
+        let (key, v) = match drives_key {
+            Some((dk, file)) if file.get(&e.name).is_some() => ("drives", dk),
+            _ => ("model", model_key),
+        };
+        cx.at(key, e.to_string(), v)
+    })
 }
 
 /// The `[reference]` keys that apply to some types only: the key, the types it applies to
@@ -1475,14 +1094,6 @@ fn reference(
     };
     let trajectory = built.map_err(|e| trajectory_error(cx, r, e))?;
     Ok(ReferenceSettings { kind, start: start.to_vec(), target, trajectory, ik })
-}
-
-/// The step time of a step reference (0 for the others).
-fn kind_at(kind: ReferenceKind) -> f64 {
-    match kind {
-        ReferenceKind::Step { at } => at,
-        _ => 0.0,
-    }
 }
 
 /// A per-joint limit (`reference.max_velocity`, `reference.max_acceleration`): `n` values > 0.
@@ -1973,12 +1584,12 @@ fn controller(
     }
 
     // a model-based law: its own model, and the controller built once to check it
-    let (controller_model, model_error) = match kind.law() {
-        None => (None, ModelError { mass_scale: 1.0, payload_mass: robot.payload.map_or(0.0, |p| p.mass) }),
-        Some(law) => {
+    let (controller_model, model_error) = match kind.is_model_based() {
+        false => (None, ModelError { mass_scale: 1.0, payload_mass: robot.payload.map_or(0.0, |p| p.mass) }),
+        true => {
             let (m, error) = controller_model(cx, robot, c.model.as_ref())?;
-            let drives = robot.actuators.iter().map(ActuatorSpec::inverse).collect();
-            ModelBased::new(law, m.clone(), drives, gains.clone(), robot.initial_q).map_err(|e| {
+            let drives = robot.actuators.iter().map(DriveInverse::of).collect();
+            ModelBased::new(kind, m.clone(), drives, gains.clone(), robot.initial_q).map_err(|e| {
                 let msg = format!("{}: {}", e.item, e.message);
                 match &c.kind {
                     Some(v) => cx.at("controller.type", msg, v),
@@ -1988,7 +1599,7 @@ fn controller(
             (Some(m), error)
         }
     };
-    Ok(ControllerSettings {
+    Ok(ControllerSpec {
         kind,
         derivative,
         derivative_filter,
@@ -2082,13 +1693,15 @@ fn given_gains(cx: &Ctx, c: &raw::RawController, kind: ControllerKind, n: usize)
         match (v, used) {
             (Some(v), false) => Err(cx.at(
                 &full,
-                match kind.law() {
-                    Some(_) => format!(
+                match kind.is_model_based() {
+                    true => format!(
                         "type = \"{}\" has no {key} (no integral action: a model-based law holds the error with \
                          kp and kd); use type = \"pid\", or remove {key}",
                         kind.name()
                     ),
-                    None => format!("type = \"{}\" has no {key}; use a type that has it, or remove {key}", kind.name()),
+                    false => {
+                        format!("type = \"{}\" has no {key}; use a type that has it, or remove {key}", kind.name())
+                    }
                 },
                 v,
             )),
@@ -2182,57 +1795,9 @@ fn tuned_gains(
         None => DEFAULTS.seed,
     };
 
-    let mut data = Data::new(model);
-    let stats = joint::inertia_stats(model, &mut data, samples, seed);
-    let mut gains = Vec::with_capacity(n);
-    let mut designs = Vec::with_capacity(n);
-    for k in 0..n {
-        let s = &stats[k];
-        let d_kk = match inertia_at {
-            InertiaAt::Min => s.link_min,
-            InertiaAt::Mean => s.link_mean,
-            InertiaAt::Max => s.link_max,
-        };
-        let plant = Plant::from_joint(&JointPlant::new(model, k, actuators[k].actuator(), d_kk));
-        let step = reference.step(k);
-        let mut opts = DesignOptions::new(omega[k]);
-        opts.zeta = zeta[k];
-        opts.ki_margin = ki_margin;
-        opts.step = if step != 0.0 { step } else { 1.0 };
-        opts.pid_derivative = derivative;
-        let designed = design(&plant, &opts);
-        if kind == ControllerKind::ComputedTorque {
-            // the error dynamics ë + 2ζω ė + ω² e = 0; the design is kept for reporting only
-            gains.push(Gains { kp: omega[k] * omega[k], kd: 2.0 * zeta[k] * omega[k], ki: 0.0 });
-            designs.push(designed.ok());
-            continue;
-        }
-        let d = designed.map_err(|e| {
-            let j = model.joint(k);
-            cx.at_table(
-                table,
-                format!(
-                    "joint {} '{}': cannot design for its plant (J = {:.4e}, B = {:.4e}, K = {:.4e}): {}: {}",
-                    k + 1,
-                    j.name,
-                    plant.inertia,
-                    plant.damping,
-                    plant.gain,
-                    e.item,
-                    e.message
-                ),
-                table,
-            )
-        })?;
-        gains.push(match kind {
-            ControllerKind::P => Gains { kp: d.pd.gains.kp, kd: 0.0, ki: 0.0 },
-            ControllerKind::Pid => d.pid.gains,
-            // PD, and the PD part of PD + gravity and feedforward
-            _ => d.pd.gains,
-        });
-        designs.push(Some(d));
-    }
-    Ok((gains, designs))
+    let tuning = Tuning { omega, zeta, inertia_at, ki_margin, samples, seed };
+    let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
+    tune(kind, model, actuators, &tuning, derivative, &steps).map_err(|e| cx.at_table(table, e.to_string(), table))
 }
 
 fn disturbance(cx: &Ctx, raw: Option<&raw::RawDisturbance>, n: usize) -> Result<DisturbanceSettings, InputError> {

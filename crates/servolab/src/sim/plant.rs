@@ -19,10 +19,11 @@
 //! the torque breaks it away. An event-locating integrator stops exactly where a velocity
 //! crosses zero or a stuck joint breaks away, so friction neither stalls it nor blurs it.
 
+use super::setup::DisturbanceSettings;
+use crate::actuator::ActuatorSpec;
 use crate::actuator::{saturate, Actuator};
 use crate::dynamics;
 use crate::model::Model;
-use crate::scenario::{ActuatorSpec, DisturbanceSettings};
 use crate::sim::OdeSystem;
 use crate::Data;
 

@@ -2,18 +2,15 @@
 //! plant integrated between samples, the trace recorded, faults detected where they occur.
 
 use super::integrator::{new_integrator, Integrator, IntegratorError, IntegratorOptions, StepStats};
-use super::metrics::{step_metrics, SampledStep};
 use super::plant::{PlantFault, RobotPlant};
+use super::setup::Setup;
 use super::trace::Trace;
 use super::OdeSystem;
-use crate::control::Law;
-use crate::control::{ControlInput, Controller, IndependentPid, JointPid, ModelBased};
-use crate::dynamics;
+use crate::control::{self, ControlInput, Controller};
+use crate::error::InputError;
 use crate::joint;
 use crate::model::Model;
-use crate::scenario::{ControllerKind, ReferenceKind, Scenario};
 use crate::Data;
-use nalgebra::DMatrix;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Why a run stopped early.
@@ -84,12 +81,12 @@ pub const SPEED_LIMIT: f64 = 1.0e3;
 /// How far past a bounded joint limit a run may go before it counts as diverged [rad or m].
 pub const LIMIT_MARGIN: f64 = 1.0;
 
-/// A scenario ready to run.
+/// A setup ready to run.
 pub struct Simulator<'m> {
     plant: RobotPlant<'m>,
     controller: Box<dyn Controller>,
     integrator: Box<dyn Integrator>,
-    scenario: &'m Scenario,
+    setup: &'m Setup,
     x: Vec<f64>,
     t: f64,
     prev_t: Option<f64>,
@@ -100,62 +97,28 @@ pub struct Simulator<'m> {
     d_buf: Vec<f64>,
 }
 
-/// The controller of a scenario: its independent-joint P/PD/PID ([`pid_of`]) or its
-/// model-based law ([`ModelBased`]) with the controller's own model
-/// ([`ControllerSettings::model`](crate::scenario::ControllerSettings::model)), the drives'
-/// inverses ([`ActuatorSpec::inverse`](crate::scenario::ActuatorSpec::inverse)) and the
-/// gains, at the initial q.
-///
-/// Panics when a model-based controller's settings were changed after parsing into ones
-/// [`ModelBased::new`] rejects (the scenario parser builds the controller once to check
-/// them).
-pub fn controller_of(s: &Scenario) -> Box<dyn Controller> {
-    let c = &s.controller;
-    match (c.kind.law(), &c.model) {
-        (Some(law), Some(model)) => {
-            let drives = s.actuators.iter().map(|a| a.inverse()).collect();
-            match ModelBased::new(law, model.clone(), drives, c.gains.clone(), &s.initial_q) {
-                Ok(m) => Box::new(m),
-                Err(e) => {
-                    panic!("scenario '{}': {}: {} (checked when parsed; changed since?)", s.name, e.item, e.message)
-                }
-            }
-        }
-        (Some(law), None) => {
-            panic!("scenario '{}': controller '{}' without its model (ControllerSettings::model)", s.name, law.name())
-        }
-        (None, _) => Box::new(pid_of(s)),
-    }
-}
-
-/// The independent-joint P/PD/PID of a scenario (for a model-based type, the same PD
-/// structure with its gains: K_i = 0, the default derivative and anti-windup).
-pub fn pid_of(s: &Scenario) -> IndependentPid {
-    let c = &s.controller;
-    let name = c.kind.name();
-    let joints = s
-        .actuators
-        .iter()
-        .zip(&c.gains)
-        .map(|(a, g)| {
-            let lin = a.actuator().linear();
-            let mut pid = JointPid::new(*g, lin.gear_ratio, c.derivative, lin.command_limit);
-            pid.filter = c.derivative_filter;
-            pid.anti_windup = c.anti_windup;
-            pid
-        })
-        .collect();
-    IndependentPid::new(name, joints)
-}
-
 impl<'m> Simulator<'m> {
-    /// The scenario's plant, controller and integrator, at the initial state.
-    pub fn new(s: &'m Scenario) -> Self {
-        Self::with_controller(s, controller_of(s))
+    /// The setup's plant, controller ([`control::build`]) and integrator, at the initial
+    /// state.
+    ///
+    /// Panics when the setup does not fit together ([`Setup::check`]) or its controller
+    /// cannot be built — never for a setup the scenario reader made (it checks both); a
+    /// setup built in code is better started with [`Simulator::try_new`].
+    pub fn new(s: &'m Setup) -> Self {
+        Self::try_new(s).unwrap_or_else(|e| panic!("setup '{}': {e}", s.name))
     }
 
-    /// The same with another controller.
-    pub fn with_controller(s: &'m Scenario, controller: Box<dyn Controller>) -> Self {
+    /// [`Simulator::new`], with the reason as an error when the setup cannot run.
+    ///
+    /// Errors: [`Setup::check`]'s, and [`control::build`]'s for the controller.
+    pub fn try_new(s: &'m Setup) -> Result<Self, InputError> {
+        s.check()?;
+        let controller = control::build(&s.controller, &s.actuators, &s.initial_q)?;
+        Ok(Self::with_controller(s, controller))
+    }
+
+    /// The setup with another controller (the setup's own controller spec unused).
+    pub fn with_controller(s: &'m Setup, controller: Box<dyn Controller>) -> Self {
         let n = s.model.nv();
         let mut plant = RobotPlant::new(&s.model, s.actuators.clone(), s.disturbance.clone());
         let sim = &s.simulation;
@@ -168,7 +131,7 @@ impl<'m> Simulator<'m> {
             plant,
             controller,
             integrator,
-            scenario: s,
+            setup: s,
             x,
             t: 0.0,
             prev_t: None,
@@ -180,10 +143,10 @@ impl<'m> Simulator<'m> {
         }
     }
 
-    /// Back to the scenario's initial state at t = 0: the controller and the integrator
+    /// Back to the setup's initial state at t = 0: the controller and the integrator
     /// forget their history. Allocation-free.
     pub fn reset(&mut self) {
-        let s = self.scenario;
+        let s = self.setup;
         self.plant.initial_state(&s.initial_q, &s.initial_qd, &mut self.x);
         self.t = 0.0;
         self.prev_t = None;
@@ -208,7 +171,7 @@ impl<'m> Simulator<'m> {
 
     /// The reference trajectory at time `t` into the reference buffers (allocation-free).
     fn sample_reference(&mut self, t: f64) {
-        let s: &'m Scenario = self.scenario;
+        let s: &'m Setup = self.setup;
         s.reference.trajectory.sample(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref);
     }
 
@@ -263,8 +226,20 @@ impl<'m> Simulator<'m> {
     /// plant time. On a failure, [`Simulator::time`] and [`Simulator::state`] are those of the
     /// last good state. Allocation-free.
     pub fn step(&mut self, span: f64) -> Result<(), Failure> {
-        self.control()?;
-        self.integrate(span)
+        self.step_recording(span, None).map_err(StepFailure::into_inner)
+    }
+
+    /// [`Simulator::step`], the sample recorded into `rec` (when given) with the state the
+    /// controller saw and the command it chose, before the plant moves on.
+    fn step_recording(&mut self, span: f64, rec: Option<&mut Recorder>) -> Result<(), StepFailure> {
+        // (t) => q_ref, q̇_ref, q̈_ref; (t, q, q̇, ref) => u, held over the period
+        self.control().map_err(StepFailure::Sample)?;
+        // (t, x, ref, u) => one trace sample, max |d_k|
+        if let Some(r) = rec {
+            self.record(r);
+        }
+        // (x(t), u held) => x(t + span), checked for divergence
+        self.integrate(span).map_err(StepFailure::Plant)
     }
 
     /// Integrates the plant over `span` with the held commands; on an integrator error, the
@@ -380,9 +355,11 @@ impl<'m> Simulator<'m> {
         Ok(())
     }
 
-    /// Appends the current sample to `trace` and the disturbance magnitudes to `max_d`.
-    fn record(&mut self, trace: &mut Trace, data: &mut Data, max_d: &mut [f64]) {
-        let model: &'m Model = &self.scenario.model;
+    /// Appends the current sample to the recorder's trace, the disturbance magnitudes to its
+    /// maxima.
+    fn record(&mut self, rec: &mut Recorder) {
+        let Recorder { trace, data, max_d } = rec;
+        let model: &'m Model = &self.setup.model;
         let n = model.nv();
         self.sample_reference(self.t);
         trace.time.push(self.t);
@@ -405,7 +382,7 @@ impl<'m> Simulator<'m> {
         }
     }
 
-    /// Runs the scenario to its end (or to a failure), recording at the record rate.
+    /// Runs the setup to its end (or to a failure), recording at the record rate.
     pub fn run(&mut self) -> RunOutput {
         self.run_cancellable(&AtomicBool::new(false))
     }
@@ -413,7 +390,7 @@ impl<'m> Simulator<'m> {
     /// [`Simulator::run`], stopping early — with the failure [`Failure::interrupted`], the
     /// trace up to then kept — at the first control sample after `cancel` becomes true.
     pub fn run_cancellable(&mut self, cancel: &AtomicBool) -> RunOutput {
-        let s = self.scenario;
+        let s = self.setup;
         let sim = &s.simulation;
         let n = s.model.nv();
         let period = sim.control_period.unwrap_or(sim.dt);
@@ -425,8 +402,7 @@ impl<'m> Simulator<'m> {
             trace.command_unit[k] = lin.command_unit.to_string();
             trace.command_limit[k] = lin.command_limit;
         }
-        let mut data = Data::new(&s.model);
-        let mut max_d = vec![0.0; n];
+        let mut rec = Recorder { trace, data: Data::new(&s.model), max_d: vec![0.0; n] };
         let mut failure = None;
         // whether the failure came from a sample (its reference or command had no number)
         let mut at_sample = false;
@@ -439,23 +415,23 @@ impl<'m> Simulator<'m> {
                 failure = Some(Failure::interrupted(self.t));
                 break;
             }
-            // the sample: the controller's command, recorded with the state it saw
-            if let Err(f) = self.control() {
-                (failure, at_sample) = (Some(f), true);
-                break;
-            }
-            if i % every == 0 {
-                self.record(&mut trace, &mut data, &mut max_d);
-            }
-            if let Err(f) = self.integrate(span) {
-                failure = Some(f);
-                break;
+            // the sample, recorded every `every` periods with the state the controller saw
+            match self.step_recording(span, (i % every == 0).then_some(&mut rec)) {
+                Ok(()) => {}
+                Err(StepFailure::Sample(f)) => {
+                    (failure, at_sample) = (Some(f), true);
+                    break;
+                }
+                Err(StepFailure::Plant(f)) => {
+                    failure = Some(f);
+                    break;
+                }
             }
         }
         // the last state, unless recorded already or not a number: at the end (or where the
         // run was interrupted) a sample like the others; where the plant failed, with the
         // command it held
-        let fresh = !trace.time.last().is_some_and(|&t| t >= self.t);
+        let fresh = !rec.trace.time.last().is_some_and(|&t| t >= self.t);
         if fresh && !at_sample && self.x.iter().all(|v| v.is_finite()) {
             let sampled = match &failure {
                 None => match self.control() {
@@ -469,144 +445,31 @@ impl<'m> Simulator<'m> {
                 Some(_) => true,
             };
             if sampled {
-                self.record(&mut trace, &mut data, &mut max_d);
+                self.record(&mut rec);
             }
         }
-        RunOutput { trace, failure, stats: self.integrator.stats(), max_disturbance: max_d }
+        RunOutput { trace: rec.trace, failure, stats: self.integrator.stats(), max_disturbance: rec.max_d }
     }
 }
 
-/// Per-joint results of a run, with the linear design's predictions beside them.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct JointSummary {
-    /// Joint name.
-    pub joint: String,
-    /// The controller type: `p`, `pd`, `pid`, `pd-gravity`, `feedforward` or
-    /// `computed-torque`.
-    pub controller: String,
-    /// K_p: motor side in command units (V/rad, N·m/rad for a torque source); for computed
-    /// torque the joint-side acceleration gain [1/s²] (and K_d [1/s]).
-    pub kp: f64,
-    /// K_d.
-    pub kd: f64,
-    /// K_i.
-    pub ki: f64,
-    /// Steady-state error predicted at rest at the target [rad, joint side], from the
-    /// static balance τ = g(q_target) + d (docs/theory.md §4's e_ss = r D / (K K_p) with the
-    /// load torque that is left uncompensated):
-    /// - P/PD: r² (g_k + d_k) / (K K_p); PID: 0 (integral action);
-    /// - PD + gravity and feedforward (both command ĝ(q_d) at rest, ĝ the controller's
-    ///   model's gravity): r² (g_k − ĝ_k + d_k) / (K K_p) — 0 when the model is exact and
-    ///   there is no disturbance;
-    /// - computed torque (it commands M̂(q) K_p e + ĝ at rest): e = K_p⁻¹ M̂⁻¹ (g − ĝ + d),
-    ///   M̂ the controller's mass matrix with the rotors at q_target, joint k's entry — also
-    ///   0 when exact (NaN when M̂ is singular there). A linear prediction: M̂, g and ĝ are
-    ///   taken at the target, not where the arm rests.
-    ///
-    /// r = 1/N, K = K_t/R_a for a DC motor (r = K = 1 for a torque source); g, d at the
-    /// target and the run's end.
-    pub ess_predicted: f64,
-    /// How far static (Coulomb) friction can hold the loop from that prediction, either way
-    /// [rad]: r² c_k / (K K_p) with c_k = |N| max(T_c+, |T_c−|) for P/PD, PD + gravity and
-    /// feedforward (their friction compensation follows q̇_d, 0 at rest); Σ_j |(K_p⁻¹ M̂⁻¹)_kj| c_j
-    /// for computed torque; 0 with integral action or no friction. The linear design does
-    /// not see friction; a joint at rest may stop anywhere in this band.
-    pub ess_friction_bound: f64,
-    /// The simulated final error q_d − q [rad].
-    pub ess_simulated: f64,
-    /// Overshoot of the simulated step [%] (python-control's data rules), measured from the
-    /// start of the motion towards the target. This and the times below are `None` when the
-    /// joint does not move, and for a via path (which passes beyond its target on purpose).
-    pub overshoot: Option<f64>,
-    /// 10–90 % rise time [s].
-    pub rise_time: Option<f64>,
-    /// 2 % settling time [s] (None: never settled within the run).
-    pub settling_time: Option<f64>,
-    /// Largest |command| [V or N·m].
-    pub peak_voltage: f64,
-    /// Share of samples at the command limit (0 … 1).
-    pub saturated_fraction: f64,
-    /// Largest |d_k| along the run [N·m].
-    pub max_disturbance: f64,
+/// What the run loop records into: the trace, the workspace for d_k, the running max |d_k|.
+struct Recorder {
+    trace: Trace,
+    data: Data,
+    max_d: Vec<f64>,
 }
 
-/// The summary rows of a run.
-pub fn summarize(s: &Scenario, out: &RunOutput) -> Vec<JointSummary> {
-    let n = s.model.nv();
-    let mut data = Data::new(&s.model);
-    let g_target = dynamics::gravity(&s.model, &mut data, &s.reference.target).to_vec();
-    let tr = &out.trace;
-    let t_end = tr.time.last().copied().unwrap_or(0.0);
-    // the response to the final target, from when the motion starts
-    let step_at = s.reference.motion_start();
-    // the static load left uncompensated at the target: g − ĝ + d
-    let c = &s.controller;
-    let compensated = match (c.kind.law(), &c.model) {
-        (Some(_), Some(m)) => dynamics::gravity(m, &mut Data::new(m), &s.reference.target).to_vec(),
-        _ => vec![0.0; n],
-    };
-    let load: Vec<f64> = (0..n).map(|k| g_target[k] - compensated[k] + s.disturbance.at(t_end, k)).collect();
-    let coulomb: Vec<f64> = (0..n)
-        .map(|k| {
-            s.model.joint(k).drive.as_ref().map_or(0.0, |d| d.gear_ratio.abs() * d.coulomb_pos.max(-d.coulomb_neg))
-        })
-        .collect();
-    // computed torque: e = K_p⁻¹ M̂⁻¹ (g − ĝ + d), and the friction band through the same map
-    let ct = match (c.kind.law(), &c.model) {
-        (Some(Law::ComputedTorque), Some(m)) => {
-            let mass = dynamics::crba_with_drives(m, &mut Data::new(m), &s.reference.target).clone();
-            mass.try_inverse().map(|inv| {
-                let map = DMatrix::from_fn(n, n, |k, j| inv[(k, j)] / c.gains[k].kp);
-                let e: Vec<f64> = (0..n).map(|k| (0..n).map(|j| map[(k, j)] * load[j]).sum()).collect();
-                let band: Vec<f64> = (0..n).map(|k| (0..n).map(|j| map[(k, j)].abs() * coulomb[j]).sum()).collect();
-                (e, band)
-            })
+/// Where a control period failed: at its sample (the reference or the command had no
+/// number; nothing was integrated) or in the plant.
+enum StepFailure {
+    Sample(Failure),
+    Plant(Failure),
+}
+
+impl StepFailure {
+    fn into_inner(self) -> Failure {
+        match self {
+            Self::Sample(f) | Self::Plant(f) => f,
         }
-        _ => None,
-    };
-    (0..n)
-        .map(|k| {
-            let g = c.gains[k];
-            let lin = s.actuators[k].actuator().linear();
-            let r = 1.0 / lin.gear_ratio;
-            let (ess_predicted, ess_friction_bound) = match (&ct, c.kind) {
-                (Some((e, band)), _) => (e[k], band[k]),
-                (None, ControllerKind::ComputedTorque) => (f64::NAN, f64::NAN),
-                _ if g.ki != 0.0 => (0.0, 0.0),
-                _ => (r * r * load[k] / (lin.gain * g.kp), r * r * coulomb[k] / (lin.gain * g.kp)),
-            };
-            let ess_simulated = tr.error[k].last().copied().unwrap_or(f64::NAN);
-            let start = s.reference.start[k];
-            let target = s.reference.target[k];
-            let m = if (target - start).abs() > 0.0 && s.reference.kind != ReferenceKind::Via {
-                step_metrics(&SampledStep { time: &tr.time, y: &tr.q[k], start, t0: step_at }, 0.02, (0.1, 0.9))
-            } else {
-                None
-            };
-            let cmd = &tr.command[k];
-            let peak = cmd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            let saturated = match lin.command_limit {
-                Some(l) if !cmd.is_empty() => {
-                    cmd.iter().filter(|v| v.abs() >= l * (1.0 - 1e-9)).count() as f64 / cmd.len() as f64
-                }
-                _ => 0.0,
-            };
-            JointSummary {
-                joint: s.model.joint(k).name.clone(),
-                controller: s.controller.kind.name().into(),
-                kp: g.kp,
-                kd: g.kd,
-                ki: g.ki,
-                ess_predicted,
-                ess_friction_bound,
-                ess_simulated,
-                overshoot: m.as_ref().map(|m| m.overshoot),
-                rise_time: m.as_ref().and_then(|m| m.rise_time),
-                settling_time: m.as_ref().and_then(|m| m.settling_time),
-                peak_voltage: peak,
-                saturated_fraction: saturated,
-                max_disturbance: out.max_disturbance.get(k).copied().unwrap_or(0.0),
-            }
-        })
-        .collect()
+    }
 }

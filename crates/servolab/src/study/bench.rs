@@ -4,6 +4,8 @@
 //! ([`bench_sim`], the experiment of [`SimBench`]).
 
 use crate::actuator::Actuator;
+use crate::actuator::ActuatorSpec;
+use crate::control;
 use crate::control::tuning::{ki_bound, pd_gains, Gains, Plant};
 use crate::control::{ControlInput, Controller};
 use crate::dynamics::{aba, coriolis, crba, gravity, rnea};
@@ -12,9 +14,8 @@ use crate::joint::JointPlant;
 use crate::kinematics::{forward_kinematics, joint_jacobians};
 use crate::model::{InertiaCheck, JointKind, LoadOptions};
 use crate::rng::SplitMix64;
-use crate::scenario::{parse_scenario, ActuatorSpec, IntegratorKind, Scenario, DEFAULTS};
-use crate::sim::simulator::controller_of;
-use crate::sim::Simulator;
+use crate::scenario::{parse_scenario, Scenario, DEFAULTS};
+use crate::sim::{IntegratorKind, Simulator};
 use crate::{Data, Model};
 use std::hint::black_box;
 use std::path::Path;
@@ -161,7 +162,7 @@ pub const SIM_WARMUP: usize = 2000;
 /// - the reference a square wave between q_b and q_a, [`SIM_HALF_PERIOD`] samples each,
 ///   starting at q_b, so the arm keeps moving (a step reference would let it settle, and a
 ///   resting arm with Coulomb friction takes other code paths): [`SimBench::simulator`]
-///   wraps the scenario's own controller ([`controller_of`]) and hands it that reference.
+///   wraps the scenario's own controller ([`control::build`]) and hands it that reference.
 #[derive(Clone, Debug)]
 pub struct SimBench {
     /// The scenario text that was parsed.
@@ -297,7 +298,8 @@ impl SimBench {
     /// A simulator of the scenario at its initial state, its controller fed the square wave.
     pub fn simulator(&self) -> Simulator<'_> {
         let wave = SquareWave {
-            inner: controller_of(&self.scenario),
+            inner: control::build(&self.scenario.controller, &self.scenario.actuators, &self.scenario.initial_q)
+                .expect("the scenario reader built this controller once"),
             low: self.low.clone(),
             high: self.high.clone(),
             samples: 0,

@@ -1,7 +1,7 @@
 //! Tracking metrics of a finished run: how far the robot stayed from its reference, in joint
 //! space and at the tool, and what it cost in voltage, energy and time at the limit.
 //!
-//! Everything is computed from the recorded [`Trace`](super::Trace) (samples at the record
+//! Everything is computed from the recorded [`Trace`](crate::sim::Trace) (samples at the record
 //! rate), the tool position by forward kinematics of the scenario's model, so controllers
 //! run on the same scenario are compared on the same samples.
 //!
@@ -15,9 +15,9 @@
 //! [`run_tracked`] runs several scenarios (one robot and path under different controllers or
 //! speeds) in parallel and measures each, for a comparison.
 
-use super::{summarize, JointSummary, RunOutput, Simulator, Trace};
+use super::{summarize, JointSummary};
 use crate::kinematics::forward_kinematics;
-use crate::scenario::Scenario;
+use crate::sim::{RunOutput, Setup as Scenario, Simulator, Trace};
 use crate::spatial::Vec3;
 use crate::Data;
 use rayon::prelude::*;

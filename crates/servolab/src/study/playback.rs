@@ -1,10 +1,10 @@
 //! Playing a program back on the simulated robot: the scenario's drives and controller, the
 //! program's reference, and a per-point account of what happened.
 
-use super::write::quoted;
-use super::{MotionKind, Program, Schedule};
 use crate::error::{Error, InputError};
 use crate::kinematics::forward_kinematics;
+use crate::program::write::quoted;
+use crate::program::{MotionKind, Program, Schedule};
 use crate::scenario::{parse_scenario, ReferenceKind, ReferenceSettings, Scenario};
 use crate::sim::{RunOutput, Simulator};
 use crate::spatial::Vec3;

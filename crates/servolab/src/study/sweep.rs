@@ -9,12 +9,12 @@
 //! A variant that cannot run (its text does not resolve: a negative `simulation.dt`, a gain
 //! the design rejects, …) carries its error and does not stop the others; a variant that
 //! diverges is a result like any other, its [`RunOutput`] holding the trace up to the
-//! failure and the [`Failure`](super::Failure). [`run_sweep_cancellable`] stops on a flag
+//! failure and the [`Failure`](crate::sim::Failure). [`run_sweep_cancellable`] stops on a flag
 //! (Ctrl-C): the variants finished by then are complete, the rest are marked
 //! [`VariantResult::interrupted`].
 //!
 //! ```
-//! use servolab::sim::sweep::{grid, parse_values};
+//! use servolab::study::sweep::{grid, parse_values};
 //!
 //! let kd = parse_values("0.1,0.2").unwrap();
 //! let ki = parse_values("1:100:3:log").unwrap(); // 1, 10, 100
@@ -23,9 +23,10 @@
 //! assert_eq!(variants[1].label, "controller.kd = 0.1, controller.ki = 10");
 //! ```
 
-use super::{summarize, JointSummary, RunOutput, Simulator, Trace};
+use super::{summarize, JointSummary};
 use crate::error::InputError;
 use crate::scenario::{parse_scenario, with_override, Scenario, NUMERIC_KEYS};
+use crate::sim::{RunOutput, Simulator, Trace};
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};

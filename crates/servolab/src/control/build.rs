@@ -1,0 +1,55 @@
+//! The running controller from its spec: the independent-joint P/PD/PID, or a model-based
+//! law with its own model and the drives seen backwards. The one place that maps a
+//! [`ControllerKind`] to a [`Controller`]: a new controller is a new kind, its spec and an
+//! arm here; the simulator does not change.
+
+use super::model_based::{DriveInverse, ModelBased};
+use super::pid::{Controller, IndependentPid, JointPid};
+use super::spec::ControllerSpec;
+use crate::actuator::ActuatorSpec;
+use crate::error::InputError;
+
+/// The controller `spec` describes, driving `actuators` (one per joint), starting at `q0`.
+///
+/// Errors: a count that differs from the number of joints; a model-based kind without its
+/// model, or with gains or a model [`ModelBased::new`] rejects (it names the joint).
+pub fn build(spec: &ControllerSpec, actuators: &[ActuatorSpec], q0: &[f64]) -> Result<Box<dyn Controller>, InputError> {
+    let n = actuators.len();
+    if spec.gains.len() != n {
+        return Err(InputError::new(
+            "controller.gains",
+            format!("expected {n} entries (one per joint), found {}", spec.gains.len()),
+        ));
+    }
+    if spec.kind.is_independent() {
+        return Ok(Box::new(independent_pid(spec, actuators)));
+    }
+    let Some(model) = &spec.model else {
+        return Err(InputError::new(
+            "controller.model",
+            format!(
+                "controller '{}' needs its own model of the robot (ControllerSpec::model), found none",
+                spec.kind.name()
+            ),
+        ));
+    };
+    let drives = actuators.iter().map(DriveInverse::of).collect();
+    Ok(Box::new(ModelBased::new(spec.kind, model.clone(), drives, spec.gains.clone(), q0)?))
+}
+
+/// The independent-joint P/PD/PID of `spec` on `actuators` (for a model-based kind, the same
+/// PD structure with its gains: K_i = 0, the default derivative and anti-windup).
+pub fn independent_pid(spec: &ControllerSpec, actuators: &[ActuatorSpec]) -> IndependentPid {
+    let joints = actuators
+        .iter()
+        .zip(&spec.gains)
+        .map(|(a, g)| {
+            let lin = a.actuator().linear();
+            let mut pid = JointPid::new(*g, lin.gear_ratio, spec.derivative, lin.command_limit);
+            pid.filter = spec.derivative_filter;
+            pid.anti_windup = spec.anti_windup;
+            pid
+        })
+        .collect();
+    IndependentPid::new(spec.kind.name(), joints)
+}

@@ -1,0 +1,281 @@
+//! What a controller is, as data: its kind, gains (given or tuned from ζ and ω), derivative,
+//! anti-windup and, for a model-based law, the model it computes with. [`super::build`] makes
+//! the running [`Controller`](super::Controller) from it; the scenario reader
+//! ([`crate::scenario`]) fills it from `[controller]`, and code fills it directly
+//! ([`ControllerSpec::given`], [`ControllerSpec::tuned`]).
+
+use super::pid::AntiWindup;
+use super::tuning::{design, Derivative, Design, DesignOptions, Gains, Plant};
+use crate::actuator::ActuatorSpec;
+use crate::error::InputError;
+use crate::joint::{self, JointPlant};
+use crate::model::Model;
+use crate::Data;
+
+/// The controller type (`controller.type`): the independent-joint P, PD, PID, or one of the
+/// model-based laws of [`crate::control::model_based`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// Proportional only (K_d = K_i = 0).
+    P,
+    /// Proportional–derivative (K_i = 0).
+    Pd,
+    /// Proportional–integral–derivative.
+    Pid,
+    /// PD with gravity compensation: τ = K_p e − K_d q̇ + g(q).
+    PdGravity,
+    /// Feedforward of the reference's inverse dynamics plus PD: τ = τ_ff(q_d, q̇_d, q̈_d) + K_p e + K_d ė.
+    Feedforward,
+    /// Computed torque: τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇) + F(q̇).
+    ComputedTorque,
+}
+
+impl ControllerKind {
+    /// Every type, in the order the schema lists them.
+    pub const ALL: [ControllerKind; 6] =
+        [Self::P, Self::Pd, Self::Pid, Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
+
+    /// The model-based laws of [`crate::control::model_based`].
+    pub const MODEL_BASED: [ControllerKind; 3] = [Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
+
+    /// `"p"`, `"pd"`, `"pid"`, `"pd-gravity"`, `"feedforward"` or `"computed-torque"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::P => "p",
+            Self::Pd => "pd",
+            Self::Pid => "pid",
+            Self::PdGravity => "pd-gravity",
+            Self::Feedforward => "feedforward",
+            Self::ComputedTorque => "computed-torque",
+        }
+    }
+
+    /// The type named `s` (its [`ControllerKind::name`]).
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// Whether this is a model-based type (one of [`ControllerKind::MODEL_BASED`]).
+    pub fn is_model_based(self) -> bool {
+        Self::MODEL_BASED.contains(&self)
+    }
+
+    /// Whether this is the independent-joint P, PD or PID.
+    pub fn is_independent(self) -> bool {
+        !self.is_model_based()
+    }
+}
+
+/// Which J_eff of the sampled workspace a tuned design uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InertiaAt {
+    /// The smallest sampled J_eff.
+    Min,
+    /// The mean J_eff.
+    Mean,
+    /// The largest sampled J_eff.
+    Max,
+}
+
+/// The joint controllers, one per joint, all of one kind.
+#[derive(Clone, Debug)]
+pub struct ControllerSpec {
+    /// P, PD, PID, or a model-based law.
+    pub kind: ControllerKind,
+    /// Where the derivative acts (P/PD/PID; the model-based laws fix theirs, see
+    /// [`crate::control::model_based`]: the default is kept here).
+    pub derivative: Derivative,
+    /// Time constant [s] of the first-order derivative filter (0: none; always 0 for the
+    /// model-based types).
+    pub derivative_filter: f64,
+    /// Anti-windup of the integral (the default, without effect, for the types without one).
+    pub anti_windup: AntiWindup,
+    /// Per joint. P, PD, PID, PD + gravity, feedforward: motor side (V/rad, V·s/rad,
+    /// V/(rad·s); N·m/… for torque sources); P: K_d = K_i = 0, PD and the model-based types:
+    /// K_i = 0. Computed torque: joint-side accelerations K_p [1/s²], K_d [1/s] (tuned:
+    /// ω², 2ζω), K_i = 0.
+    pub gains: Vec<Gains>,
+    /// Per joint: the design the gains come from when tuned (its `step` is the joint's
+    /// reference step), `None` when the gains were given. For computed torque, whose gains
+    /// are ω² and 2ζω, the motor-side design of the same ζ, ω is kept for reporting (`None`
+    /// for a joint whose plant it cannot be made for).
+    pub designs: Vec<Option<Design>>,
+    /// The model-based controller's own model of the robot (with its drives): the scenario's
+    /// model before its payload, every body's mass and inertia × `model_error.mass_scale`,
+    /// plus the payload the controller believes it carries. `None` for P, PD and PID.
+    pub model: Option<Model>,
+    /// How `model` differs from the simulated robot (`[controller.model]`). For P, PD and
+    /// PID, which use no model: mass scale 1 and the scenario's payload mass.
+    pub model_error: ModelError,
+}
+
+/// The error a model-based controller's model is built with (`[controller.model]`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelError {
+    /// Every link's mass and inertia in the controller's model are this × the true ones
+    /// (finite, > 0; 1: exact). The drives (rotor inertia, friction, motor constants) stay
+    /// exact.
+    pub mass_scale: f64,
+    /// The payload mass [kg] the controller believes the robot carries (≥ 0; the scenario's
+    /// `[payload]` mass, or 0 without one, is exact).
+    pub payload_mass: f64,
+}
+
+impl ControllerSpec {
+    /// A controller of `kind` with `gains` given (one per joint; units in the field docs),
+    /// the default derivative (on the measurement), no filter, clamping anti-windup, no
+    /// designs and no model. A model-based kind needs its model too ([`ControllerSpec::with_model`]).
+    pub fn given(kind: ControllerKind, gains: Vec<Gains>) -> Self {
+        let n = gains.len();
+        Self {
+            kind,
+            derivative: Derivative::Measurement,
+            derivative_filter: 0.0,
+            anti_windup: AntiWindup::Clamp,
+            gains,
+            designs: vec![None; n],
+            model: None,
+            model_error: ModelError::EXACT,
+        }
+    }
+
+    /// A controller of `kind` with gains tuned from ζ and ω on `model`'s independent-joint
+    /// plants ([`tune`]); `steps` is each joint's reference step (its design's voltage check).
+    /// A model-based kind gets `model` itself, exact, as its model.
+    ///
+    /// Errors: as [`tune`].
+    pub fn tuned(
+        kind: ControllerKind,
+        model: &Model,
+        actuators: &[ActuatorSpec],
+        tuning: &Tuning,
+        steps: &[f64],
+    ) -> Result<Self, TuneError> {
+        let (gains, designs) = tune(kind, model, actuators, tuning, Derivative::Measurement, steps)?;
+        let spec = Self { designs, ..Self::given(kind, gains) };
+        Ok(if kind.is_model_based() { spec.with_model(model.clone(), ModelError::EXACT) } else { spec })
+    }
+
+    /// The same with the model a model-based law computes with, and how it differs from the
+    /// simulated robot.
+    pub fn with_model(mut self, model: Model, error: ModelError) -> Self {
+        self.model = Some(model);
+        self.model_error = error;
+        self
+    }
+}
+
+impl ModelError {
+    /// An exact model: mass scale 1, no payload.
+    pub const EXACT: ModelError = ModelError { mass_scale: 1.0, payload_mass: 0.0 };
+}
+
+/// How gains are tuned (`[controller.tune]`): per joint ω and ζ, which J_eff of the sampled
+/// workspace, the K_i margin below the Routh–Hurwitz bound, and the workspace sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tuning {
+    /// Closed-loop natural frequency ω per joint [rad/s] (> 0).
+    pub omega: Vec<f64>,
+    /// Damping ratio ζ per joint (> 0).
+    pub zeta: Vec<f64>,
+    /// Which J_eff the design uses.
+    pub inertia_at: InertiaAt,
+    /// K_i = Routh–Hurwitz bound / ki_margin (> 0).
+    pub ki_margin: f64,
+    /// Workspace samples for J_eff (1 … [`joint::MAX_SAMPLES`]).
+    pub samples: usize,
+    /// Seed of the workspace sampler.
+    pub seed: u64,
+}
+
+impl Tuning {
+    /// The default K_i margin: K_i a tenth of the Routh–Hurwitz bound.
+    pub const DEFAULT_KI_MARGIN: f64 = 10.0;
+    /// The default workspace sample size.
+    pub const DEFAULT_SAMPLES: usize = 1000;
+    /// The default seed of the workspace sampler.
+    pub const DEFAULT_SEED: u64 = 1;
+
+    /// ω and ζ for every one of `n` joints, the defaults for the rest: J_eff at the mean over
+    /// [`Tuning::DEFAULT_SAMPLES`] workspace samples (seed [`Tuning::DEFAULT_SEED`]), K_i the
+    /// Routh–Hurwitz bound / [`Tuning::DEFAULT_KI_MARGIN`].
+    pub fn new(n: usize, omega: f64, zeta: f64) -> Self {
+        Self {
+            omega: vec![omega; n],
+            zeta: vec![zeta; n],
+            inertia_at: InertiaAt::Mean,
+            ki_margin: Self::DEFAULT_KI_MARGIN,
+            samples: Self::DEFAULT_SAMPLES,
+            seed: Self::DEFAULT_SEED,
+        }
+    }
+}
+
+/// A joint whose plant no PD/PID can be designed for.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("joint {} '{name}': cannot design for its plant (J = {:.4e}, B = {:.4e}, K = {:.4e}): {}: {}", .joint + 1, .plant.inertia, .plant.damping, .plant.gain, .cause.item, .cause.message)]
+pub struct TuneError {
+    /// The joint (0-based).
+    pub joint: usize,
+    /// Its name.
+    pub name: String,
+    /// Its independent-joint plant.
+    pub plant: Plant,
+    /// Why the design failed.
+    pub cause: InputError,
+}
+
+/// Gains per joint tuned from `tuning` on `model`'s independent-joint plants (docs/theory.md
+/// §4–5): J_eff at `tuning.inertia_at` over the sampled workspace, B_eff and K of each
+/// actuator, the PID's derivative at `derivative`, each design's voltage check at `steps[k]`
+/// (1 where a joint does not move). P takes the PD design's K_p, PD and the PD part of PD +
+/// gravity and feedforward its K_p and K_d, PID the PID design; computed torque the
+/// joint-side K_p = ω², K_d = 2ζω of ë + 2ζω ė + ω² e = 0, the motor-side design kept for
+/// reporting (`None` where it cannot be made).
+///
+/// Errors: a joint whose plant cannot be designed for (not for computed torque).
+pub fn tune(
+    kind: ControllerKind,
+    model: &Model,
+    actuators: &[ActuatorSpec],
+    tuning: &Tuning,
+    derivative: Derivative,
+    steps: &[f64],
+) -> Result<(Vec<Gains>, Vec<Option<Design>>), TuneError> {
+    let n = model.nv();
+    let mut data = Data::new(model);
+    let stats = joint::inertia_stats(model, &mut data, tuning.samples, tuning.seed);
+    let mut gains = Vec::with_capacity(n);
+    let mut designs = Vec::with_capacity(n);
+    for k in 0..n {
+        let s = &stats[k];
+        let d_kk = match tuning.inertia_at {
+            InertiaAt::Min => s.link_min,
+            InertiaAt::Mean => s.link_mean,
+            InertiaAt::Max => s.link_max,
+        };
+        let plant = Plant::from_joint(&JointPlant::new(model, k, actuators[k].actuator(), d_kk));
+        let (omega, zeta) = (tuning.omega[k], tuning.zeta[k]);
+        let mut opts = DesignOptions::new(omega);
+        opts.zeta = zeta;
+        opts.ki_margin = tuning.ki_margin;
+        opts.step = if steps[k] != 0.0 { steps[k] } else { 1.0 };
+        opts.pid_derivative = derivative;
+        let designed = design(&plant, &opts);
+        if kind == ControllerKind::ComputedTorque {
+            // the error dynamics ë + 2ζω ė + ω² e = 0; the design is kept for reporting only
+            gains.push(Gains { kp: omega * omega, kd: 2.0 * zeta * omega, ki: 0.0 });
+            designs.push(designed.ok());
+            continue;
+        }
+        let d = designed.map_err(|cause| TuneError { joint: k, name: model.joint(k).name.clone(), plant, cause })?;
+        gains.push(match kind {
+            ControllerKind::P => Gains { kp: d.pd.gains.kp, kd: 0.0, ki: 0.0 },
+            ControllerKind::Pid => d.pid.gains,
+            // PD, and the PD part of PD + gravity and feedforward
+            _ => d.pd.gains,
+        });
+        designs.push(Some(d));
+    }
+    Ok((gains, designs))
+}

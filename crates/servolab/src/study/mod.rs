@@ -1,0 +1,17 @@
+//! Studies: many runs of the simulator, judged against what the linear design predicts.
+//!
+//! [`summary`] judges one run against its design; [`sweep`] runs a grid of variants of one
+//! scenario in parallel; [`tracking`] measures how well runs followed their path (and runs
+//! several side by side); [`playback`] plays a taught program on the simulated drives;
+//! [`bench`] times the core algorithms and one closed-loop step. Each takes a
+//! [`Setup`](crate::sim::Setup) (or scenario text, for a sweep's overrides) and returns
+//! plain results that the report builders and the front ends present.
+
+pub mod bench;
+pub mod playback;
+pub mod summary;
+pub mod sweep;
+pub mod tracking;
+
+pub use summary::{summarize, JointSummary};
+pub use tracking::{tracking_metrics, TrackingMetrics};
