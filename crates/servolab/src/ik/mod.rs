@@ -1,0 +1,102 @@
+//! Inverse kinematics: joint positions that put a frame at a target position or pose.
+//!
+//! [`solve_ik`] minimises E(q) = ½ eᵀe, e = (Δp / ℓ; log(R_target R(q)ᵀ)) — the position
+//! error in units of a length ℓ of the arm (a third of its reach) and the world-frame
+//! rotation vector of the orientation error — by damped least squares (Levenberg–Marquardt):
+//!
+//! ```text
+//! (J̃ J̃ᵀ + λ I) y = e,   δq = J̃ᵀ y,   λ = μ (E + b)
+//! ```
+//!
+//! with J̃ the frame Jacobian scaled like e. The damping follows T. Sugihara, "Solvability-
+//! unconcerned inverse kinematics by the Levenberg–Marquardt method", IEEE T-RO 27(5), 2011:
+//! λ grows with the residual E, so steps stay short far from the target and near
+//! singularities, plus a small bias b; the factor μ is the usual LM trust update (Nielsen's
+//! gain ratio), so a step that would raise E is refused and retried with more damping.
+//! Joint limits hold at every step: a joint at a limit whose step points outward leaves the
+//! least-squares problem (a small active set), and every step is clamped into
+//! [lower, upper] — except that a revolute joint whose range spans a full turn (the UR5's
+//! ±2π) continues the other way round, q ∓ 2π, when that stays within its limits.
+//! Unbounded joints are never clamped or wrapped.
+//!
+//! An attempt ends when it converges, when E stalls (5 accepted steps in a row that each
+//! gain less than 1 %) or when every step is refused; then the solver restarts from seeded
+//! random configurations within the limits and keeps the best (smallest E).
+//! [`IkSolution::reached`] is true only when the returned `q` is within both tolerances;
+//! otherwise the best residual is returned.
+//!
+//! [`explain_miss`] says why a target was missed: beyond a proven bound on the reach, reached
+//! only with some joints outside their limits (named, with the value they would need), or
+//! an orientation the arm cannot make there.
+
+use crate::spatial::{Mat3, Transform, Vec3};
+
+mod miss;
+mod reach;
+mod solver;
+
+pub use miss::{explain_miss, IkMiss, IkMissKind, LimitBlock};
+pub(crate) use reach::reach_ball;
+#[allow(unused_imports)] // keeps `crate::ik::ReachBall`, the type `reach_ball` returns, nameable as before
+pub(crate) use reach::ReachBall;
+pub(crate) use solver::log_so3;
+pub use solver::solve_ik;
+
+/// What the frame should reach, in world (base) coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkTarget {
+    /// Target position of the frame origin [m].
+    pub position: Vec3,
+    /// Target orientation of the frame (rotation frame → world); `None`: position only.
+    pub orientation: Option<Mat3>,
+}
+
+impl IkTarget {
+    /// A position-only target [m].
+    pub fn position(position: Vec3) -> Self {
+        Self { position, orientation: None }
+    }
+
+    /// A full pose target: the frame's pose in world.
+    pub fn pose(pose: &Transform) -> Self {
+        Self { position: pose.trans, orientation: Some(pose.rot) }
+    }
+}
+
+/// Settings of [`solve_ik`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkOptions {
+    /// Levenberg–Marquardt iterations per start (the seed and each restart).
+    pub max_iterations: usize,
+    /// Position tolerance on |p_target − p(q)| [m].
+    pub position_tolerance: f64,
+    /// Orientation tolerance on the angle of R_target R(q)ᵀ [rad].
+    pub orientation_tolerance: f64,
+    /// Random restarts within the joint limits after the seed fails.
+    pub restarts: usize,
+    /// Seed of the restart generator (same seed, same answer).
+    pub seed: u64,
+}
+
+impl Default for IkOptions {
+    /// 100 iterations, 1e-10 m and rad, 50 restarts (on 5,000 random reachable Puma 560
+    /// poses 20 restarts left 8 unreached, 50 none; an unreachable target then costs ~0.5 ms).
+    fn default() -> Self {
+        Self { max_iterations: 100, position_tolerance: 1e-10, orientation_tolerance: 1e-10, restarts: 50, seed: 0 }
+    }
+}
+
+/// Result of [`solve_ik`]: the best configuration found and its residual.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkSolution {
+    /// Joint positions (len `model.nv()`), within the joint limits [rad or m].
+    pub q: Vec<f64>,
+    /// Whether both errors are within the tolerances. Never true for a wrong answer.
+    pub reached: bool,
+    /// |p_target − p(q)| [m].
+    pub position_error: f64,
+    /// Angle of R_target R(q)ᵀ [rad]; 0 for a position-only target.
+    pub orientation_error: f64,
+    /// Iterations over all starts.
+    pub iterations: usize,
+}
