@@ -37,8 +37,6 @@ mod solver;
 
 pub use miss::{explain_miss, IkMiss, IkMissKind, LimitBlock};
 pub(crate) use reach::reach_ball;
-#[allow(unused_imports)] // keeps `crate::ik::ReachBall`, the type `reach_ball` returns, nameable as before
-pub(crate) use reach::ReachBall;
 pub(crate) use solver::log_so3;
 pub use solver::solve_ik;
 
