@@ -3,7 +3,6 @@
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde_json::Value;
 use std::io::IsTerminal;
 use std::io::Write;
 use std::path::Path;
@@ -62,14 +61,7 @@ pub fn print(text: &str) {
     }
 }
 
-/// A finite number as JSON; NaN and ±∞ (which JSON cannot hold) as null.
-pub fn json_num(x: f64) -> Value {
-    if x.is_finite() {
-        Value::from(x)
-    } else {
-        Value::Null
-    }
-}
+pub use servolab::format::json_num;
 
 /// A progress bar of `n` `items` (runs, variants) on stderr when it is a terminal; hidden
 /// otherwise.

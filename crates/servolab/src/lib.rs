@@ -37,6 +37,7 @@ pub mod control;
 pub mod data;
 pub mod dynamics;
 pub mod error;
+pub mod format;
 pub mod ik;
 pub mod joint;
 pub mod kinematics;

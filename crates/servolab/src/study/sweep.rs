@@ -25,6 +25,7 @@
 
 use super::{summarize, JointSummary};
 use crate::error::InputError;
+pub use crate::format::format_sig;
 use crate::scenario::{parse_scenario, with_override, Scenario, NUMERIC_KEYS};
 use crate::sim::{RunOutput, Simulator, Trace};
 use rayon::prelude::*;
@@ -256,36 +257,6 @@ fn value_labels(values: &[f64]) -> Vec<String> {
         }
     }
     labels
-}
-
-/// `v` with `sig` significant digits, trailing zeros dropped: plain between 1e-3 and 1e6,
-/// scientific (`1.5e-5`) outside.
-pub fn format_sig(v: f64, sig: usize) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return if v == 0.0 { "0".to_string() } else { v.to_string() };
-    }
-    let sig = sig.clamp(1, 17);
-    let e = v.abs().log10().floor() as i32;
-    if (-3..6).contains(&e) {
-        let decimals = (sig as i32 - 1 - e).max(0) as usize;
-        let s = format!("{v:.decimals$}");
-        trim_zeros(&s).to_string()
-    } else {
-        let s = format!("{v:.prec$e}", prec = sig - 1);
-        match s.split_once('e') {
-            Some((m, x)) => format!("{}e{x}", trim_zeros(m)),
-            None => s,
-        }
-    }
-}
-
-/// "1.500" → "1.5", "2.000" → "2" (numbers without a point are kept).
-fn trim_zeros(s: &str) -> &str {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        s
-    }
 }
 
 /// The scenario text of `variant`: `text` with each of its keys set.

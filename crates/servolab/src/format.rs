@@ -1,0 +1,94 @@
+//! Numbers as text, once: significant digits for tables and labels, a dash for a number
+//! that is not there, JSON numbers that stay valid JSON (null for NaN and ±∞).
+
+use serde_json::Value;
+
+/// `v` with `sig` significant digits, trailing zeros dropped: plain between 1e-3 and 1e6,
+/// scientific (`1.5e-5`) outside.
+pub fn format_sig(v: f64, sig: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v == 0.0 { "0".to_string() } else { v.to_string() };
+    }
+    let sig = sig.clamp(1, 17);
+    let e = v.abs().log10().floor() as i32;
+    if (-3..6).contains(&e) {
+        let decimals = (sig as i32 - 1 - e).max(0) as usize;
+        let s = format!("{v:.decimals$}");
+        trim_zeros(&s).to_string()
+    } else {
+        let s = format!("{v:.prec$e}", prec = sig - 1);
+        match s.split_once('e') {
+            Some((m, x)) => format!("{}e{x}", trim_zeros(m)),
+            None => s,
+        }
+    }
+}
+
+/// "1.500" → "1.5", "2.000" → "2" (numbers without a point are kept).
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+/// [`format_sig`] with 4 significant digits, or `-` for NaN and ±∞.
+pub fn sig_or_dash(v: f64) -> String {
+    if v.is_finite() {
+        format_sig(v, 4)
+    } else {
+        "-".into()
+    }
+}
+
+/// `v` in scientific notation with 3 decimals (`1.234e-3`), or `-` for NaN and ±∞.
+pub fn sci_or_dash(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.3e}")
+    } else {
+        "-".into()
+    }
+}
+
+/// `v` with `decimals` decimals, or `-` for NaN and ±∞.
+pub fn fixed_or_dash(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.decimals$}")
+    } else {
+        "-".into()
+    }
+}
+
+/// `x` as a JSON number; null when it is NaN or ±∞ (JSON has no such numbers).
+pub fn json_num(x: f64) -> Value {
+    if x.is_finite() {
+        Value::from(x)
+    } else {
+        Value::Null
+    }
+}
+
+/// `x` as a JSON number; null when absent, NaN or ±∞.
+pub fn json_opt(x: Option<f64>) -> Value {
+    x.map_or(Value::Null, json_num)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_digits_plain_and_scientific() {
+        assert_eq!(format_sig(1.5, 4), "1.5");
+        assert_eq!(format_sig(1234.5678, 4), "1235");
+        assert_eq!(format_sig(1.5e-5, 3), "1.5e-5");
+        assert_eq!(format_sig(0.0, 3), "0");
+        assert_eq!(sig_or_dash(f64::NAN), "-");
+        assert_eq!(sci_or_dash(1234.0), "1.234e3");
+        assert_eq!(fixed_or_dash(f64::INFINITY, 2), "-");
+        assert_eq!(json_num(f64::NAN), Value::Null);
+        assert_eq!(json_opt(Some(2.0)), Value::from(2.0));
+        assert_eq!(json_opt(None), Value::Null);
+    }
+}
