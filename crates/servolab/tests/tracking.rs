@@ -163,7 +163,12 @@ fn tool_error_is_zero_on_the_reference_and_the_chord_of_a_rotation() {
 fn a_failed_run_is_not_completed_and_an_empty_trace_is_nan() {
     let s = planar2();
     let mut out = output(zero_trace(2, 3, 1.0));
-    out.failure = Some(Failure { time: 1.0, joint: Some(0), quantity: "velocity".into(), cause: "test".into() });
+    out.failure = Some(Failure {
+        time: 1.0,
+        joint: Some(0),
+        quantity: servolab::sim::FailureKind::Velocity,
+        cause: "test".into(),
+    });
     assert!(!tracking_metrics(&s, &out, "x").completed);
     let empty = output(Trace::new(vec!["a".into(), "b".into()], 0));
     let m = tracking_metrics(&s, &empty, "empty");

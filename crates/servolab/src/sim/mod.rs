@@ -18,5 +18,5 @@ pub mod trace;
 pub use integrator::{Integrator, IntegratorKind, StepStats};
 pub use ode::OdeSystem;
 pub use setup::{DisturbanceSettings, ReferenceKind, ReferenceSettings, Setup, SimulationSettings};
-pub use simulator::{Failure, RunOutput, Simulator};
+pub use simulator::{Failure, FailureKind, RunOutput, Simulator};
 pub use trace::Trace;

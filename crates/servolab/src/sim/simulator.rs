@@ -22,32 +22,91 @@ pub struct Failure {
     pub time: f64,
     /// The joint (0-based), when one is to blame.
     pub joint: Option<usize>,
-    /// The quantity: `position`, `velocity`, `acceleration`, `current`, `torque`,
-    /// `reference`, `command`, `step size`, `integrator`; or [`Failure::INTERRUPTED`] for a
-    /// run stopped on request.
-    pub quantity: String,
+    /// What failed (its name in JSON and text: `position`, `velocity`, …, or `interrupted`
+    /// for a run stopped on request).
+    pub quantity: FailureKind,
     /// What happened.
     pub cause: String,
 }
 
-impl Failure {
-    /// The quantity of a run stopped on request ([`Simulator::run_cancellable`]) — not a
-    /// fault of the system.
-    pub const INTERRUPTED: &'static str = "interrupted";
+/// What a run's failure was about: the quantity that left its bounds or had no number, or
+/// a stop on request.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum FailureKind {
+    /// A joint position: not a number, or far past its limits.
+    Position,
+    /// A joint velocity: not a number, or above [`SPEED_LIMIT`].
+    Velocity,
+    /// A joint acceleration: not a number (a singular mass matrix, an overflow).
+    Acceleration,
+    /// A motor current: not a number.
+    Current,
+    /// A joint torque: not a number (the actuator or the disturbance).
+    Torque,
+    /// The reference trajectory gave no number.
+    Reference,
+    /// The controller's command was not a number.
+    Command,
+    /// The adaptive step fell too small, or one period took too many steps.
+    StepSize,
+    /// Another integrator error.
+    Integrator,
+    /// Stopped on request ([`Simulator::run_cancellable`]): not a fault of the system.
+    Interrupted,
+}
 
+impl FailureKind {
+    /// Its name: `position`, `velocity`, `acceleration`, `current`, `torque`, `reference`,
+    /// `command`, `step size`, `integrator` or `interrupted`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Position => "position",
+            Self::Velocity => "velocity",
+            Self::Acceleration => "acceleration",
+            Self::Current => "current",
+            Self::Torque => "torque",
+            Self::Reference => "reference",
+            Self::Command => "command",
+            Self::StepSize => "step size",
+            Self::Integrator => "integrator",
+            Self::Interrupted => "interrupted",
+        }
+    }
+}
+
+impl std::fmt::Display for FailureKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl PartialEq<&str> for FailureKind {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_str() == *other
+    }
+}
+
+impl serde::Serialize for FailureKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl Failure {
     /// A run stopped on request at time `time` [s].
     pub fn interrupted(time: f64) -> Self {
         Self {
             time,
             joint: None,
-            quantity: Self::INTERRUPTED.into(),
+            quantity: FailureKind::Interrupted,
             cause: "stopped on request (Ctrl-C) before its end".into(),
         }
     }
 
     /// Whether the run was stopped on request rather than by a fault.
     pub fn is_interruption(&self) -> bool {
-        self.quantity == Self::INTERRUPTED
+        self.quantity == FailureKind::Interrupted
     }
 }
 
@@ -186,7 +245,7 @@ impl<'m> Simulator<'m> {
                 return Err(Failure {
                     time: self.t,
                     joint: Some(k),
-                    quantity: "reference".into(),
+                    quantity: FailureKind::Reference,
                     cause: format!(
                         "not finite ({what} = {}) — the reference trajectory gives no number here (a move too long or \
                          too fast to represent)",
@@ -211,7 +270,7 @@ impl<'m> Simulator<'m> {
             return Err(Failure {
                 time: self.t,
                 joint: Some(k),
-                quantity: "command".into(),
+                quantity: FailureKind::Command,
                 cause: format!(
                     "not finite (u = {}) — the controller '{}' returned no number",
                     self.plant.u[k],
@@ -271,47 +330,51 @@ impl<'m> Simulator<'m> {
                 let (joint, quantity, cause) = match self.plant.take_fault() {
                     Some(PlantFault::Singular { joint }) => (
                         Some(joint),
-                        "acceleration",
+                        FailureKind::Acceleration,
                         "not finite — the mass matrix is singular (the links this joint moves have no mass or \
                          inertia)"
                             .to_string(),
                     ),
                     Some(PlantFault::Torque { joint }) => (
                         Some(joint),
-                        "torque",
+                        FailureKind::Torque,
                         "not finite — the actuator or the disturbance gave no number".to_string(),
                     ),
                     Some(PlantFault::Acceleration { joint }) => (
                         Some(joint),
-                        "acceleration",
+                        FailureKind::Acceleration,
                         "not finite — q̈ overflowed (the system is blowing up)".to_string(),
                     ),
                     Some(PlantFault::Current { joint }) => {
-                        (Some(joint), "current", "not finite — di/dt overflowed".to_string())
+                        (Some(joint), FailureKind::Current, "not finite — di/dt overflowed".to_string())
                     }
-                    None if index < n => {
-                        (Some(index), "position", "not a finite number (NaN or ∞) within the step".to_string())
-                    }
-                    None if index < 2 * n => {
-                        (Some(index - n), "velocity", "not a finite number (NaN or ∞) within the step".to_string())
-                    }
-                    None => (None, "current", "not a finite number (NaN or ∞) within the step".to_string()),
+                    None if index < n => (
+                        Some(index),
+                        FailureKind::Position,
+                        "not a finite number (NaN or ∞) within the step".to_string(),
+                    ),
+                    None if index < 2 * n => (
+                        Some(index - n),
+                        FailureKind::Velocity,
+                        "not a finite number (NaN or ∞) within the step".to_string(),
+                    ),
+                    None => (None, FailureKind::Current, "not a finite number (NaN or ∞) within the step".to_string()),
                 };
-                Failure { time: t, joint, quantity: quantity.into(), cause }
+                Failure { time: t, joint, quantity: quantity, cause }
             }
             IntegratorError::StepTooSmall { t, h } => Failure {
                 time: t,
                 joint: None,
-                quantity: "step size".into(),
+                quantity: FailureKind::StepSize,
                 cause: format!("the adaptive step fell to {h:.3e} s (the system is stiff or blowing up)"),
             },
             IntegratorError::TooManySteps { t } => Failure {
                 time: t,
                 joint: None,
-                quantity: "step size".into(),
+                quantity: FailureKind::StepSize,
                 cause: "too many integrator steps in one control period".into(),
             },
-            e => Failure { time: t0, joint: None, quantity: "integrator".into(), cause: e.to_string() },
+            e => Failure { time: t0, joint: None, quantity: FailureKind::Integrator, cause: e.to_string() },
         }
     }
 
@@ -323,19 +386,14 @@ impl<'m> Simulator<'m> {
         for k in 0..n {
             let (q, qd) = (self.x[k], self.x[n + k]);
             if !(q.is_finite() && qd.is_finite()) {
-                let quantity = if q.is_finite() { "velocity" } else { "position" };
-                return Err(Failure {
-                    time: self.t,
-                    joint: Some(k),
-                    quantity: quantity.into(),
-                    cause: "not finite".into(),
-                });
+                let quantity = if q.is_finite() { FailureKind::Velocity } else { FailureKind::Position };
+                return Err(Failure { time: self.t, joint: Some(k), quantity: quantity, cause: "not finite".into() });
             }
             if qd.abs() > SPEED_LIMIT {
                 return Err(Failure {
                     time: self.t,
                     joint: Some(k),
-                    quantity: "velocity".into(),
+                    quantity: FailureKind::Velocity,
                     cause: format!("|q̇| = {:.4e} exceeds {SPEED_LIMIT} (diverging)", qd.abs()),
                 });
             }
@@ -344,7 +402,7 @@ impl<'m> Simulator<'m> {
                 return Err(Failure {
                     time: self.t,
                     joint: Some(k),
-                    quantity: "position".into(),
+                    quantity: FailureKind::Position,
                     cause: format!(
                         "q = {q:.4} is more than {LIMIT_MARGIN} past the joint limits [{:.4}, {:.4}]",
                         l.lower, l.upper

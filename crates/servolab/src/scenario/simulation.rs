@@ -1,0 +1,133 @@
+//! `[simulation]`: duration, step, integrator and tolerances, controller and record rates —
+//! and the limits on the work they ask for.
+
+use super::check::{positive, Ctx};
+use super::defaults::{DEFAULTS, MAX_STEPS, MAX_STEPS_PER_PERIOD, MAX_TRACE_BYTES};
+use super::raw::NumOrStr;
+use super::{raw, IntegratorKind, SimulationSettings};
+use crate::error::InputError;
+use toml::Spanned;
+
+/// `[simulation]` for a model of `n` joints.
+pub(super) fn simulation(
+    cx: &Ctx,
+    raw: Option<&raw::RawSimulation>,
+    n: usize,
+) -> Result<SimulationSettings, InputError> {
+    let Some(s) = raw else {
+        return Err(InputError::new(
+            "simulation.duration",
+            "expected a [simulation] table with duration = … [s] > 0, found none",
+        )
+        .at_line(1));
+    };
+    let Some(duration) = &s.duration else {
+        return Err(cx.at_table(
+            "simulation.duration",
+            "expected duration = … [s] > 0 in [simulation], found none",
+            "simulation",
+        ));
+    };
+    let duration_span = duration.span();
+    let duration = positive(cx, "simulation.duration", " [s]", duration)?;
+    let dt = match &s.dt {
+        Some(v) => {
+            let dt = positive(cx, "simulation.dt", " [s]", v)?;
+            if dt > duration {
+                return Err(cx.at("simulation.dt", format!("expected dt ≤ duration = {duration} s, found {dt} s"), v));
+            }
+            dt
+        }
+        None => DEFAULTS.dt.min(duration),
+    };
+    let integrator = match &s.integrator {
+        Some(v) => IntegratorKind::parse(v.get_ref()).ok_or_else(|| {
+            cx.at(
+                "simulation.integrator",
+                format!(
+                    "expected one of \"semi-implicit-euler\", \"rk4\", \"dormand-prince45\" (aliases \"euler\", \
+                     \"dopri5\", \"dp45\"), found \"{}\"",
+                    v.get_ref()
+                ),
+                v,
+            )
+        })?,
+        None => DEFAULTS.integrator,
+    };
+    let tol = |key: &str, v: &Option<Spanned<f64>>, default: f64| -> Result<f64, InputError> {
+        match v {
+            None => Ok(default),
+            Some(v) if !integrator.is_adaptive() => Err(cx.at(
+                &format!("simulation.{key}"),
+                format!(
+                    "{key} applies to the adaptive integrator (\"dormand-prince45\") only, found integrator \"{}\"",
+                    integrator.name()
+                ),
+                v,
+            )),
+            Some(v) => positive(cx, &format!("simulation.{key}"), "", v),
+        }
+    };
+    let rtol = tol("rtol", &s.rtol, DEFAULTS.rtol)?;
+    let atol = tol("atol", &s.atol, DEFAULTS.atol)?;
+    let control_period = match &s.control_rate {
+        None => Some(1.0 / DEFAULTS.control_rate),
+        Some(v) => match v.get_ref() {
+            NumOrStr::Str(s) if s == "continuous" => None,
+            NumOrStr::Num(hz) if hz.is_finite() && *hz > 0.0 => Some(1.0 / hz),
+            other => {
+                let found = match other {
+                    NumOrStr::Num(x) => format!("{x}"),
+                    NumOrStr::Str(s) => format!("\"{s}\""),
+                };
+                return Err(cx.at(
+                    "simulation.control_rate",
+                    format!("expected a rate [Hz] > 0 or \"continuous\", found {found}"),
+                    v,
+                ));
+            }
+        },
+    };
+    let record_period = match &s.record_rate {
+        Some(v) => 1.0 / positive(cx, "simulation.record_rate", " [Hz]", v)?,
+        None => control_period.unwrap_or(1.0 / DEFAULTS.control_rate),
+    };
+    // a run that could never finish, or whose trace would not fit in memory, is refused here
+    let span = |v: &Option<Spanned<f64>>| v.as_ref().map_or(duration_span.clone(), |v| v.span());
+    let per_period = control_period.map_or(1.0, |p| p / dt);
+    if per_period > MAX_STEPS_PER_PERIOD {
+        let (key, at) = match (&s.dt, &s.control_rate) {
+            (None, Some(rate)) => ("simulation.control_rate", rate.span()),
+            _ => ("simulation.dt", span(&s.dt)),
+        };
+        let msg = format!(
+            "expected at most {MAX_STEPS_PER_PERIOD:e} integrator steps per control period (1 / control_rate ÷ dt), \
+             found {per_period:.3e}; raise dt or the control rate"
+        );
+        return Err(cx.src.err_at(key, msg, at));
+    }
+    let values = 1 + 7 * n;
+    let samples = (duration / record_period).ceil() + 2.0;
+    let bytes = samples * values as f64 * 8.0;
+    if bytes > MAX_TRACE_BYTES {
+        let (key, at) = match &s.record_rate {
+            Some(rate) if record_period < 1.0 / DEFAULTS.control_rate => ("simulation.record_rate", rate.span()),
+            _ => ("simulation.duration", duration_span.clone()),
+        };
+        let msg = format!(
+            "expected a trace of at most 1 GiB, found {samples:.3e} samples (duration × record_rate) of {values} \
+             numbers = {:.3e} GiB; shorten the duration or lower the record rate",
+            bytes / MAX_TRACE_BYTES
+        );
+        return Err(cx.src.err_at(key, msg, at));
+    }
+    let steps = duration / dt;
+    if steps > MAX_STEPS {
+        let msg = format!(
+            "expected at most {MAX_STEPS:e} integrator steps (duration ÷ dt), found {steps:.3e}; shorten the \
+             duration or raise dt"
+        );
+        return Err(cx.src.err_at("simulation.duration", msg, duration_span));
+    }
+    Ok(SimulationSettings { duration, dt, integrator, rtol, atol, control_period, record_period })
+}
