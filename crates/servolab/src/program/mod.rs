@@ -43,9 +43,14 @@
 //!   interior point is passed (near, not through) at its knot time, which is its planned
 //!   arrival and its check. Only the first and last points may dwell.
 
+pub mod pendant;
 mod raw;
-pub mod teach;
 pub(crate) mod write;
+
+/// The teach pendant under its earlier path: [`pendant`], re-exported.
+pub mod teach {
+    pub use super::pendant::*;
+}
 
 use crate::error::{Error, InputError};
 use crate::model::toml_span::toml_error;
