@@ -9,7 +9,7 @@ use servolab::program::{load_program, Program};
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot::{self, Chart, Marker, Series, VLine};
 use servolab::scenario::load_scenario;
-use servolab::study::playback::{default_scenario, play, PlaybackOutput};
+use servolab::study::playback::{default_setup, play, PlaybackOutput};
 use std::path::{Path, PathBuf};
 
 /// `servolab playback`
@@ -97,16 +97,8 @@ pub fn run(a: Args) -> Result<()> {
             (s, p)
         }
         None => {
-            let (p, _) = load_program(&a.program, None)?;
-            let s =
-                default_scenario(&p, &stem(&a.program), a.program.parent().unwrap_or(Path::new("."))).map_err(|e| {
-                    match e {
-                        servolab::Error::Input(e) => servolab::Error::Input(e.in_file(&a.program)),
-                        other => other,
-                    }
-                })?;
-            // the same model, with the scenario's drives resolution: read the points against it
-            let (p, _) = load_program(&a.program, Some(&s.model))?;
+            let (p, model) = load_program(&a.program, None)?;
+            let s = default_setup(&p, model, &stem(&a.program)).map_err(|e| e.in_file(&a.program))?;
             (s, p)
         }
     };

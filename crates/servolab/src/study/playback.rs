@@ -1,15 +1,16 @@
 //! Playing a program back on the simulated robot: the scenario's drives and controller, the
 //! program's reference, and a per-point account of what happened.
 
-use crate::error::{Error, InputError};
+use crate::actuator::ActuatorSpec;
+use crate::control::{ControllerKind, ControllerSpec, Tuning};
+use crate::error::InputError;
 use crate::kinematics::forward_kinematics;
-use crate::program::write::quoted;
+use crate::model::Model;
 use crate::program::{MotionKind, Program, Schedule};
-use crate::scenario::{parse_scenario, ReferenceKind, ReferenceSettings, Scenario};
-use crate::sim::{RunOutput, Simulator};
+use crate::sim::{ReferenceKind, ReferenceSettings, RunOutput, Setup, SimulationSettings, Simulator};
 use crate::spatial::Vec3;
+use crate::trajectory::Profile;
 use crate::Data;
-use std::path::Path;
 
 /// What happened at one point of the program.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -40,8 +41,8 @@ pub struct PointResult {
 /// A playback: the run, the timing and the per-point results.
 #[derive(Clone, Debug)]
 pub struct PlaybackOutput {
-    /// The scenario actually run (the program's reference and duration in it).
-    pub scenario: Scenario,
+    /// The setup actually run (the program's reference and duration in it).
+    pub scenario: Setup,
     /// The program's timing.
     pub schedule: Schedule,
     /// The simulation.
@@ -56,34 +57,40 @@ pub struct PlaybackOutput {
     pub frame: usize,
 }
 
-/// The controller of [`default_scenario`]: PID tuned at this ω [rad/s] (ζ = 1).
+/// The controller of [`default_setup`]: PID tuned at this ω [rad/s] (ζ = 1).
 pub const DEFAULT_OMEGA: f64 = 40.0;
 
-/// The scenario a program plays on when none is given: its model and drives (paths relative
-/// to `base_dir`, the program's directory), PID tuned at [`DEFAULT_OMEGA`], the scenario
-/// defaults otherwise (RK4 at 0.1 ms, 1 kHz control), starting at the first point. Its
-/// reference and duration are placeholders that [`play`] replaces.
-pub fn default_scenario(program: &Program, name: &str, base_dir: &Path) -> Result<Scenario, Error> {
+/// The setup a program plays on when none is given: `model` (the program's, with its drives,
+/// as [`load_program`](crate::program::load_program) loads it), each joint's drive as a DC
+/// motor (an ideal torque source where there is none), PID tuned at [`DEFAULT_OMEGA`] with
+/// ζ = 1 (J_eff at the workspace mean), RK4 at 0.1 ms with 1 kHz control, starting at rest at
+/// the first point. Its reference and duration are placeholders that [`play`] replaces.
+///
+/// Errors: a program without points, a model without movable joints, a drive without the
+/// constants of a DC motor, a joint whose plant cannot be designed for.
+pub fn default_setup(program: &Program, model: Model, name: &str) -> Result<Setup, InputError> {
     let Some(first) = program.points.first() else {
-        return Err(InputError::new("points", "expected at least one point, found none").into());
+        return Err(InputError::new("points", "expected at least one point, found none"));
     };
-    let mut text = format!("name = {}\nmodel = {}\n", quoted(name), quoted(&program.model));
-    if let Some(d) = &program.drives {
-        text += &format!("drives = {}\n", quoted(d));
+    let n = model.nv();
+    if n == 0 {
+        return Err(InputError::new("model", format!("model '{}' has no movable joint to control", model.name())));
     }
-    let first: Vec<String> = first.q.iter().map(|x| format!("{x:?}")).collect();
-    let first = first.join(", ");
-    text += &format!(
-        "[simulation]\nduration = 1.0\n[initial]\nq = [{first}]\n[controller]\ntype = \"pid\"\n\
-         [controller.tune]\nomega = {DEFAULT_OMEGA:?}\n[reference]\ntarget = [{first}]\n"
-    );
-    parse_scenario(&text, base_dir)
+    let key = if program.drives.is_some() { "drives" } else { "model" };
+    let actuators = ActuatorSpec::of_model(&model).map_err(|e| InputError::new(key, e.to_string()))?;
+    let tuning = Tuning::new(n, DEFAULT_OMEGA, 1.0);
+    let controller = ControllerSpec::tuned(ControllerKind::Pid, &model, &actuators, &tuning, &vec![0.0; n])
+        .map_err(|e| InputError::new("controller.tune", e.to_string()))?;
+    let reference = ReferenceSettings::point_to_point(Profile::Step, &first.q, &first.q, 0.0)?;
+    let mut setup = Setup::new(model, actuators, controller, reference, SimulationSettings::new(1.0));
+    setup.name = name.to_string();
+    Ok(setup)
 }
 
-/// The scenario `base` with the program's reference: it starts at rest at the first point
+/// The setup `base` with the program's reference: it starts at rest at the first point
 /// and runs until the last point's check. `base`'s model must be the one `program` was
 /// resolved against (same joints).
-pub fn program_scenario(base: &Scenario, program: &Program, schedule: &Schedule) -> Result<Scenario, InputError> {
+pub fn program_setup(base: &Setup, program: &Program, schedule: &Schedule) -> Result<Setup, InputError> {
     let n = base.model.nv();
     if program.joints.len() != n || program.joints.iter().zip(base.model.joints()).any(|(a, j)| a != &j.name) {
         return Err(InputError::new(
@@ -109,14 +116,14 @@ pub fn program_scenario(base: &Scenario, program: &Program, schedule: &Schedule)
 
 /// Runs `program` on `base` (its drives, controller, integrator and disturbance) and judges
 /// every point.
-pub fn play(base: &Scenario, program: &Program) -> Result<PlaybackOutput, InputError> {
+pub fn play(base: &Setup, program: &Program) -> Result<PlaybackOutput, InputError> {
     let schedule = program.schedule()?;
-    let scenario = program_scenario(base, program, &schedule)?;
-    let model = &scenario.model;
+    let setup = program_setup(base, program, &schedule)?;
+    let model = &setup.model;
     let frame = model
         .frame_index(&program.frame)
         .ok_or_else(|| InputError::new("frame", format!("no frame '{}' in the scenario's model", program.frame)))?;
-    let run = Simulator::new(&scenario).run();
+    let run = Simulator::new(&setup).run();
     let n = model.nv();
     let tr = &run.trace;
     let mut data = Data::new(model);
@@ -195,5 +202,5 @@ pub fn play(base: &Scenario, program: &Program) -> Result<PlaybackOutput, InputE
             reached,
         });
     }
-    Ok(PlaybackOutput { scenario, schedule, run, points, tool_path, tool_points, frame })
+    Ok(PlaybackOutput { scenario: setup, schedule, run, points, tool_path, tool_points, frame })
 }
