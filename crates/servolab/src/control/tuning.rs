@@ -329,10 +329,51 @@ impl LoopReport {
 /// A design choice that breaks a limit: which, and by how much.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Warning {
-    /// `"stability"`, `"voltage"` or `"damping"`.
-    pub limit: &'static str,
+    /// Which limit the design meets.
+    pub limit: WarningKind,
     /// One sentence: the value, the limit, the excess and what to change.
     pub message: String,
+}
+
+/// The limit a design warning is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum WarningKind {
+    /// The PID's K_i at or past the Routh–Hurwitz bound.
+    Stability,
+    /// The step asks for more than the command limit.
+    Voltage,
+    /// The PD's K_d < 0: the plant's own damping exceeds 2ζωJ.
+    Damping,
+}
+
+impl WarningKind {
+    /// `"stability"`, `"voltage"` or `"damping"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Stability => "stability",
+            Self::Voltage => "voltage",
+            Self::Damping => "damping",
+        }
+    }
+}
+
+impl std::fmt::Display for WarningKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl PartialEq<&str> for WarningKind {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_str() == *other
+    }
+}
+
+impl serde::Serialize for WarningKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
 }
 
 /// A PD and a PID design with everything the analysis predicts.
@@ -407,7 +448,7 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
     let mut warnings = Vec::new();
     if pd_g.kd < 0.0 {
         warnings.push(Warning {
-            limit: "damping",
+            limit: WarningKind::Damping,
             message: format!(
                 "K_d = {:.4e} < 0: the plant's damping B = {:.4e} exceeds 2ζωJ = {:.4e}; the loop is as designed \
                  but needs positive velocity feedback; raise ω above B/(2ζJ) = {:.4e} rad/s or accept more damping",
@@ -420,7 +461,7 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
     }
     if ki > 0.0 && ki >= ki_max {
         warnings.push(Warning {
-            limit: "stability",
+            limit: WarningKind::Stability,
             message: format!(
                 "K_i = {ki:.6e} is {:.1} % above the Routh–Hurwitz bound (B + K K_d) K_p / J = {ki_max:.6e}: \
                  the PID loop is unstable; lower K_i below the bound",
@@ -449,7 +490,7 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
                     if let (Some(w), "PD") = (omega_max, name) {
                         message.push_str(&format!(", or lower ω to {w:.4} rad/s"));
                     }
-                    warnings.push(Warning { limit: "voltage", message });
+                    warnings.push(Warning { limit: WarningKind::Voltage, message });
                 }
             }
         }

@@ -1,6 +1,6 @@
 //! What a simulation is, as plain data: [`Setup`] — the robot with its actuators, the
 //! controller's spec, the reference, the disturbance and the integration settings. The
-//! scenario reader ([`crate::scenario`]) makes one from a TOML file; code makes one with
+//! scenario reader (`servolab::scenario`) makes one from a TOML file; code makes one with
 //! [`Setup::new`] and the constructors of its parts, and [`Simulator`](super::Simulator)
 //! runs it. Nothing here reads a file.
 
@@ -24,7 +24,7 @@ pub const DEFAULT_CONTROL_RATE: f64 = 1000.0;
 /// Everything a simulation needs: the model with its drives and payload, each joint's
 /// actuator, the controller, the reference, the disturbance and the integration settings.
 /// Per-joint vectors have `model.nv()` entries, in joint order. A scenario file resolves to
-/// one ([`crate::scenario`]); code fills one in directly ([`Setup::new`]).
+/// one (`servolab::scenario`); code fills one in directly ([`Setup::new`]).
 #[derive(Clone, Debug)]
 pub struct Setup {
     /// Name (the file's `name`, else the file stem).
