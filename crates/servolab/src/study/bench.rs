@@ -8,17 +8,18 @@ use crate::actuator::ActuatorSpec;
 use crate::control;
 use crate::control::tuning::{ki_bound, pd_gains, Gains, Plant};
 use crate::control::{ControlInput, Controller};
+use crate::control::{ControllerKind, ControllerSpec, Tuning};
 use crate::dynamics::{aba, coriolis, crba, gravity, rnea};
 use crate::error::Error;
+use crate::error::InputError;
 use crate::joint::JointPlant;
 use crate::kinematics::{forward_kinematics, joint_jacobians};
 use crate::model::{InertiaCheck, JointKind, LoadOptions};
 use crate::rng::SplitMix64;
-use crate::scenario::{parse_scenario, Scenario, DEFAULTS};
-use crate::sim::{IntegratorKind, Simulator};
+use crate::sim::{IntegratorKind, ReferenceSettings, Setup, SimulationSettings, Simulator};
+use crate::trajectory::Profile;
 use crate::{Data, Model};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::{Duration, Instant};
 
 /// How long and how often to measure.
@@ -147,7 +148,7 @@ pub const SIM_WARMUP: usize = 2000;
 /// The experiment behind `sim_step_ns`, the same as `tools/bench/mj_step_bench.c` runs in
 /// MuJoCo:
 ///
-/// - the scenario, from TOML text: the model as given (a path made absolute), no drives
+/// - the setup, built directly: the model as given (a path made absolute), no drives
 ///   file; the integrator (`"semi-implicit-euler"` for `sim_step`), dt = control period =
 ///   1 ms; initial state q_a at rest;
 /// - per joint, the middle q_mid of its limits (of the range [`SplitMix64::configuration`]
@@ -165,10 +166,8 @@ pub const SIM_WARMUP: usize = 2000;
 ///   wraps the scenario's own controller ([`control::build`]) and hands it that reference.
 #[derive(Clone, Debug)]
 pub struct SimBench {
-    /// The scenario text that was parsed.
-    pub text: String,
-    /// The scenario, resolved.
-    pub scenario: Scenario,
+    /// The setup.
+    pub scenario: Setup,
     /// q_a: the initial pose and the reference's low level.
     pub low: Vec<f64>,
     /// q_b: the reference's high level.
@@ -198,12 +197,6 @@ impl Controller for SquareWave {
         self.inner.reset();
         self.samples = 0;
     }
-}
-
-/// TOML list of numbers, round-trip exact.
-fn toml_list(v: &[f64]) -> String {
-    let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
-    format!("[{}]", items.join(", "))
 }
 
 /// Middle and half-swing of joint `k`'s reference.
@@ -236,63 +229,46 @@ impl SimBench {
                 .to_string_lossy()
                 .into_owned()
         };
-        let model_line = format!(
-            "model = {}\ninertia_check = {}",
-            toml::Value::String(spec.clone()),
-            toml::Value::String(check.name().to_string())
-        );
-        let text_with = |kind: &str, low: &[f64], high: &[f64], gains: &[Gains]| {
-            let mut t = format!(
-                "name = \"bench-sim-step\"\n{model_line}\n\n[simulation]\nduration = 1.0\ndt = {SIM_DT:?}\n\
-                 integrator = \"{}\"\ncontrol_rate = {:?}\n\n[initial]\nq = {}\nqd = 0.0\n\n[controller]\n\
-                 type = \"{kind}\"\nderivative = \"measurement\"\n",
-                integrator.name(),
-                1.0 / SIM_DT,
-                toml_list(low)
-            );
-            let kp: Vec<f64> = gains.iter().map(|g| g.kp).collect();
-            let kd: Vec<f64> = gains.iter().map(|g| g.kd).collect();
-            t += &format!("kp = {}\nkd = {}\n", toml_list(&kp), toml_list(&kd));
-            if kind == "pid" {
-                let ki: Vec<f64> = gains.iter().map(|g| g.ki).collect();
-                t += &format!("ki = {}\n", toml_list(&ki));
-            }
-            t += &format!("\n[reference]\ntype = \"step\"\ntarget = {}\n", toml_list(high));
-            t
-        };
-        let base = Path::new(".");
-        // first pass: the model and the actuators the scenario gives its joints
-        let probe = {
-            let model = crate::model::load(&spec, &LoadOptions { inertia_check: check, ..Default::default() })?;
-            let n = model.nv();
-            let mid: Vec<f64> = (0..n).map(|k| swing(&model, k).0).collect();
-            parse_scenario(&text_with("pd", &mid, &mid, &vec![Gains { kp: 1.0, kd: 0.0, ki: 0.0 }; n]), base)?
-        };
-        let model = &probe.model;
+        let model = crate::model::load(&spec, &LoadOptions { inertia_check: check, ..Default::default() })?;
         let n = model.nv();
-        let (mid, amp): (Vec<f64>, Vec<f64>) = (0..n).map(|k| swing(model, k)).unzip();
+        if n == 0 {
+            return Err(
+                InputError::new("model", format!("model '{}' has no movable joint to control", model.name())).into()
+            );
+        }
+        let actuators = ActuatorSpec::of_model(&model).map_err(|e| InputError::new("model", e.to_string()))?;
+        let (mid, amp): (Vec<f64>, Vec<f64>) = (0..n).map(|k| swing(&model, k)).unzip();
         let low: Vec<f64> = mid.iter().zip(&amp).map(|(m, a)| m - a).collect();
         let high: Vec<f64> = mid.iter().zip(&amp).map(|(m, a)| m + a).collect();
-        let mut data = Data::new(model);
-        let mass = crba(model, &mut data, &mid);
-        let pid = probe.actuators.iter().all(|a| matches!(a, ActuatorSpec::Motor(_)));
-        let gains: Vec<Gains> = probe
-            .actuators
+        let mut data = Data::new(&model);
+        let mass = crba(&model, &mut data, &mid);
+        let pid = actuators.iter().all(|a| matches!(a, ActuatorSpec::Motor(_)));
+        let gains: Vec<Gains> = actuators
             .iter()
             .enumerate()
             .map(|(k, a)| {
                 let act: &dyn Actuator = a.actuator();
-                let plant = Plant::from_joint(&JointPlant::new(model, k, act, mass[(k, k)]));
+                let plant = Plant::from_joint(&JointPlant::new(&model, k, act, mass[(k, k)]));
                 let mut g = pd_gains(&plant, SIM_ZETA, SIM_OMEGA);
                 if pid {
-                    g.ki = ki_bound(&plant, &g) / DEFAULTS.ki_margin;
+                    g.ki = ki_bound(&plant, &g) / Tuning::DEFAULT_KI_MARGIN;
                 }
                 g
             })
             .collect();
-        let text = text_with(if pid { "pid" } else { "pd" }, &low, &high, &gains);
-        let scenario = parse_scenario(&text, base)?;
-        Ok(Self { text, scenario, low, high })
+        let kind = if pid { ControllerKind::Pid } else { ControllerKind::Pd };
+        let reference = ReferenceSettings::point_to_point(Profile::Step, &low, &high, 0.0)?;
+        let simulation = SimulationSettings {
+            dt: SIM_DT,
+            integrator,
+            control_period: Some(SIM_DT),
+            record_period: SIM_DT,
+            ..SimulationSettings::new(1.0)
+        };
+        let mut scenario = Setup::new(model, actuators, ControllerSpec::given(kind, gains), reference, simulation);
+        scenario.name = "bench-sim-step".into();
+        scenario.initial_q = low.clone();
+        Ok(Self { scenario, low, high })
     }
 
     /// A simulator of the scenario at its initial state, its controller fed the square wave.
