@@ -1,6 +1,8 @@
 //! Step metrics of a sampled response (python-control's `step_info` rules for data,
 //! docs/theory.md §6), for simulated traces.
 
+use super::step::sampled_info;
+
 /// A sampled step response: output `y` at `time`, the step applied at `t0` from the value
 /// `start`.
 #[derive(Clone, Copy, Debug)]
@@ -40,30 +42,29 @@ pub struct StepMetrics {
 /// or the response does not move.
 pub fn step_metrics(s: &SampledStep, threshold: f64, rise: (f64, f64)) -> Option<StepMetrics> {
     let first = s.time.iter().position(|&t| t >= s.t0 - 1e-12)?;
-    let t = &s.time[first..];
+    // times from the step, values from the start: python-control's rules on what is left
+    let t: Vec<f64> = s.time[first..].iter().map(|t| t - s.t0).collect();
     let y: Vec<f64> = s.y[first..].iter().map(|v| v - s.start).collect();
     let yf = *y.last()?;
     if yf == 0.0 || !yf.is_finite() {
         return None;
     }
-    let sgn = yf.signum();
-    let idx = |level: f64| y.iter().position(|&v| sgn * (v - level * yf) >= 0.0);
-    let rise_time = match (idx(rise.0), idx(rise.1)) {
-        (Some(a), Some(b)) => Some(t[b] - t[a]),
+    let info = sampled_info(&t, &y, yf, threshold, rise.0, rise.1);
+    // never outside the band: settled from the step; still outside in the last tenth of the
+    // run: not settled (with the last sample as the final value, a sustained oscillation would
+    // otherwise "settle" at the end)
+    let horizon = t[t.len() - 1];
+    let settling_time = match info.settling_time {
+        Some(ts) if ts == t[0] => Some(0.0),
+        Some(ts) if ts <= 0.9 * horizon => Some(ts),
         _ => None,
     };
-    let outside = y.iter().rposition(|&v| (v / yf - 1.0).abs() >= threshold);
-    // a response still outside the band in the last tenth of the run has not settled: with the
-    // last sample as the final value, a sustained oscillation would otherwise "settle" at the end
-    let horizon = t[t.len() - 1] - s.t0;
-    let settling_time = match outside {
-        None => Some(0.0),
-        Some(i) if i + 1 < t.len() && t[i + 1] - s.t0 <= 0.9 * horizon => Some(t[i + 1] - s.t0),
-        Some(_) => None,
-    };
-    let y_os = y.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(sgn * v));
-    let overshoot = (100.0 * (y_os - yf.abs()) / yf.abs()).max(0.0);
-    let (pi, peak) =
-        y.iter().enumerate().fold((0, 0.0f64), |(bi, b), (i, &v)| if v.abs() > b { (i, v.abs()) } else { (bi, b) });
-    Some(StepMetrics { rise_time, settling_time, overshoot, peak, peak_time: t[pi] - s.t0, final_value: yf })
+    Some(StepMetrics {
+        rise_time: info.rise_time,
+        settling_time,
+        overshoot: info.overshoot,
+        peak: info.peak,
+        peak_time: info.peak_time,
+        final_value: yf,
+    })
 }

@@ -142,8 +142,8 @@ pub fn step_info(tf: &TransferFunction, opts: &StepInfoOptions) -> Result<StepIn
     })
 }
 
-/// python-control's discrete rules on samples y at times t.
-fn sampled_info(t: &[f64], y: &[f64], yf: f64, thr: f64, lo: f64, hi: f64) -> StepInfo {
+/// python-control's discrete rules on samples y at times t, y_f the final value.
+pub(crate) fn sampled_info(t: &[f64], y: &[f64], yf: f64, thr: f64, lo: f64, hi: f64) -> StepInfo {
     let n = t.len();
     let sgn = yf.signum();
     let first_reach = |level: f64| (0..n).find(|&i| sgn * (y[i] - level * yf) >= 0.0);
