@@ -218,3 +218,33 @@ pub(super) fn table_line(text: &str, path: &str) -> usize {
     }
     1
 }
+
+/// The keys of `table` that apply to some types only, checked against the type in use:
+/// `keys` lists each key with the types it applies to and what it is for, `spans` where each
+/// is written (`None`: not written), `applies` whether a key's types include the one in use.
+/// The first misplaced key in the text is the error: "KEY applies to type = … only (WHAT),
+/// found type "NAME"" at its line, the types listed by `list`.
+pub(super) fn misplaced_key<K>(
+    cx: &Ctx,
+    table: &str,
+    keys: &[(&str, &[K], &str)],
+    spans: &[Option<std::ops::Range<usize>>],
+    applies: impl Fn(&[K]) -> bool,
+    list: impl Fn(&[K]) -> String,
+    name: &str,
+) -> Result<(), InputError> {
+    let misplaced = keys
+        .iter()
+        .zip(spans)
+        .filter_map(|(entry, span)| span.clone().map(|span| (entry, span)))
+        .filter(|((_, kinds, _), _)| !applies(kinds))
+        .min_by_key(|(_, span)| span.start);
+    match misplaced {
+        Some(((key, kinds, what), span)) => Err(cx.src.err_at(
+            &format!("{table}.{key}"),
+            format!("{key} applies to type = {} only ({what}), found type \"{name}\"", list(kinds)),
+            span,
+        )),
+        None => Ok(()),
+    }
+}

@@ -1,7 +1,7 @@
 //! `[controller]`: the type, given or tuned gains (`[controller.tune]`), derivative and
 //! anti-windup, and a model-based law's own model (`[controller.model]`).
 
-use super::check::{choice, integer, non_negative, or_list, per_joint, positive, table_line, Ctx};
+use super::check::{choice, integer, misplaced_key, non_negative, or_list, per_joint, positive, table_line, Ctx};
 use super::defaults::DEFAULTS;
 use super::payload::Welded;
 use super::raw::PerJoint;
@@ -152,22 +152,7 @@ pub(super) fn controller(
             c.anti_windup.as_ref().map(Spanned::span),
             c.tracking_time.as_ref().map(Spanned::span),
         ];
-        let misplaced = PID_KEYS
-            .iter()
-            .zip(spans)
-            .filter_map(|(entry, span)| span.map(|s| (entry, s)))
-            .min_by_key(|(_, s)| s.start);
-        if let Some(((key, kinds, what), span)) = misplaced {
-            return Err(cx.src.err_at(
-                &format!("controller.{key}"),
-                format!(
-                    "{key} applies to type = {} only ({what}), found type \"{}\"",
-                    controller_list(kinds),
-                    kind.name()
-                ),
-                span,
-            ));
-        }
+        misplaced_key(cx, "controller", PID_KEYS, &spans, |kinds| kinds.contains(&kind), controller_list, kind.name())?;
     } else if c.model.is_some() {
         let table = "controller.model";
         return Err(cx.at_table(

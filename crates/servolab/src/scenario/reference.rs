@@ -1,7 +1,9 @@
 //! `[reference]`: a step, a point-to-point move (cubic, quintic, LSPB) to a joint or
 //! Cartesian target (solved by IK), or a via path; the trajectory the simulator samples.
 
-use super::check::{choice, non_negative, or_list, per_joint, positive, table_line, vec3, within_limits, Ctx};
+use super::check::{
+    choice, misplaced_key, non_negative, or_list, per_joint, positive, table_line, vec3, within_limits, Ctx,
+};
 use super::defaults::DEFAULTS;
 use super::payload::frame_index;
 use super::raw::PerJoint;
@@ -98,19 +100,8 @@ pub(super) fn reference(
         r.segment_times.as_ref().map(Spanned::span),
         r.acceleration_time.as_ref().map(Spanned::span),
     ];
-    let misplaced = TYPE_KEYS
-        .iter()
-        .zip(spans)
-        .filter_map(|(entry, span)| span.map(|span| (entry, span)))
-        .filter(|((_, kinds, _), _)| !kinds.iter().any(|k| type_of(*k) == type_of(kind)))
-        .min_by_key(|(_, span)| span.start);
-    if let Some(((key, kinds, what), span)) = misplaced {
-        return Err(cx.src.err_at(
-            &format!("reference.{key}"),
-            format!("{key} applies to type = {} only ({what}), found type \"{}\"", type_list(kinds), kind.name()),
-            span,
-        ));
-    }
+    let applies = |kinds: &[ReferenceKind]| kinds.iter().any(|k| type_of(*k) == type_of(kind));
+    misplaced_key(cx, "reference", TYPE_KEYS, &spans, applies, type_list, kind.name())?;
 
     let profile = match kind {
         ReferenceKind::Step { .. } => Profile::Step,
