@@ -253,13 +253,25 @@ impl PointToPoint {
                 let tb = self.blend;
                 let v = 1.0 / (tt - tb); // cruise ṡ
                 let a = 1.0 / (tb * (tt - tb)); // blend s̈ = v / t_b
+                                                // ½ a t² from its bounded ratios when a overflows (a move too short to
+                                                // represent 1 / (t_b (T − t_b))): s stays in [0, 1] whatever the timing
+                let half_a_sq = |t: f64| {
+                    let s = 0.5 * a * t * t;
+                    if s.is_finite() {
+                        s
+                    } else {
+                        0.5 * (t / tb) * (t / (tt - tb))
+                    }
+                };
                 if t < tb {
-                    (0.5 * a * t * t, a * t, a)
+                    (half_a_sq(t), a * t, a)
                 } else if t <= tt - tb {
-                    (v * (t - 0.5 * tb), v, 0.0) // ½ a t_b² = v t_b / 2
+                    // ½ a t_b² = v t_b / 2; v (t − t_b/2) as a ratio when v overflows
+                    let s = v * (t - 0.5 * tb);
+                    (if s.is_finite() { s } else { (t - 0.5 * tb) / (tt - tb) }, v, 0.0)
                 } else {
                     let r = tt - t;
-                    (1.0 - 0.5 * a * r * r, a * r, -a)
+                    (1.0 - half_a_sq(r), a * r, -a)
                 }
             }
         }
