@@ -95,7 +95,7 @@ fn max_abs_error(out: &RunOutput, k: usize) -> f64 {
 
 /// The finding of section 8: each controller's largest error at speed 1, how many times
 /// PID's is computed torque's, and what the faster runs do.
-fn tracking_lesson(c: &crate::cmd_compare::Comparison) -> String {
+fn tracking_lesson(c: &servolab::study::compare::Comparison) -> String {
     use servolab::scenario::ControllerKind;
     let max_error = |kind, speed| {
         c.get(kind, speed).and_then(|r| r.outcome.as_ref().ok()).map_or(f64::NAN, |t| t.metrics.max_error)
@@ -106,7 +106,7 @@ fn tracking_lesson(c: &crate::cmd_compare::Comparison) -> String {
         max_error(ControllerKind::Feedforward, 1.0),
         max_error(ControllerKind::ComputedTorque, 1.0),
     );
-    let faster: Vec<String> = TRACKING_SPEEDS.iter().map(|&v| crate::cmd_compare::speed_finding(c, v)).collect();
+    let faster: Vec<String> = TRACKING_SPEEDS.iter().map(|&v| servolab::study::compare::speed_finding(c, v)).collect();
     format!(
         "Model-based control tracks the fast move: PID's largest error {pid:.2e} rad, PD + gravity {pdg:.2e}, \
          feedforward {ff:.2e}, computed torque {ct:.2e} — {:.0}× smaller than PID's; {}.",
@@ -324,13 +324,14 @@ pub fn run(a: Args) -> Result<()> {
 
     // 8: tracking a fast move, PID against the model-based laws
     let tracking_title = "8. Tracking a fast move: PID vs model-based control";
-    let kinds = crate::cmd_compare::parse_controllers(crate::cmd_compare::DEFAULT_CONTROLLERS)?;
-    let tracking = crate::cmd_compare::compare_text(TRACKING, std::path::Path::new("."), &kinds, &TRACKING_SPEEDS)
-        .context("demo tracking comparison")?;
-    let tracking_table = crate::cmd_compare::metrics_table(&tracking);
+    let kinds = servolab::study::compare::parse_controllers(servolab::study::compare::DEFAULT_CONTROLLERS)?;
+    let tracking =
+        servolab::study::compare::compare_text(TRACKING, std::path::Path::new("."), &kinds, &TRACKING_SPEEDS)
+            .context("demo tracking comparison")?;
+    let tracking_table = servolab::report::compare::metrics_table(&tracking);
     text += &format!("\n{tracking_title} (examples/tracking.toml, at speed 1)\n");
-    text += &crate::cmd_compare::table_text(&tracking_table);
-    let tracking_chart = crate::cmd_compare::error_overlay(&tracking, j2_index());
+    text += &servolab::report::compare::table_text(&tracking_table);
+    let tracking_chart = servolab::report::compare::error_overlay(&tracking, j2_index());
     let svg = tracking_chart.svg().map_err(|e| anyhow::anyhow!("plot: {e}"))?;
     write_atomic(&dir.join("tracking_error_joint2.svg"), svg.as_bytes())?;
     write_atomic(
@@ -338,7 +339,7 @@ pub fn run(a: Args) -> Result<()> {
         &tracking_chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot: {e}"))?,
     )?;
     let tracking_speeds: Vec<String> =
-        TRACKING_SPEEDS.iter().map(|&v| crate::cmd_compare::speed_finding(&tracking, v)).collect();
+        TRACKING_SPEEDS.iter().map(|&v| servolab::study::compare::speed_finding(&tracking, v)).collect();
     sections.push(Section {
         heading: unnumbered(tracking_title).to_string(),
         paragraphs: vec![
@@ -346,10 +347,10 @@ pub fn run(a: Args) -> Result<()> {
              and the three model-based laws, every one tuned from the same ζ and ω; then the same path 2× and 4× \
              as fast (servolab compare runs the full sweep)."
                 .into(),
-            crate::cmd_compare::error_finding(&tracking),
+            servolab::study::compare::error_finding(&tracking),
             format!("{}.", tracking_speeds.join("; ")),
         ],
-        tables: vec![tracking_table, crate::cmd_compare::sweep_table(&tracking)],
+        tables: vec![tracking_table, servolab::report::compare::sweep_table(&tracking)],
         figures: vec![Figure { caption: format!("{tracking_title} — joint 2 tracking error"), svg }],
     });
 
@@ -400,7 +401,8 @@ pub fn run(a: Args) -> Result<()> {
         sections,
     };
     write_atomic(&dir.join("report.html"), report.render().as_bytes())?;
-    let tracking_runs: Vec<serde_json::Value> = tracking.runs.iter().map(crate::cmd_compare::run_object).collect();
+    let tracking_runs: Vec<serde_json::Value> =
+        tracking.runs.iter().map(servolab::report::compare::run_object).collect();
     let summary = json!({"scenario": "demo", "runs": runs, "tracking": tracking_runs});
     write_atomic(&dir.join("summary.json"), format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes())?;
     text += &format!("\nreport: {}\n", dir.join("report.html").display());

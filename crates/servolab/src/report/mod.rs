@@ -39,6 +39,7 @@
 //! assert!(report.render().contains("Overshoot &lt; 5 %."));
 //! ```
 
+pub mod compare;
 mod decimate;
 mod font;
 pub mod html;

@@ -8,6 +8,7 @@
 //! plain results that the report builders and the front ends present.
 
 pub mod bench;
+pub mod compare;
 pub mod playback;
 pub mod summary;
 pub mod sweep;
