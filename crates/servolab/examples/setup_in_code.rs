@@ -12,6 +12,7 @@ use servolab::model::builtin;
 use servolab::sim::{ReferenceSettings, Setup, SimulationSettings, Simulator};
 use servolab::study::summarize;
 use servolab::trajectory::Profile;
+use std::f64::consts::{FRAC_PI_4, PI};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // the robot: the built-in Puma 560, its DC motors and gearboxes included
@@ -20,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let actuators = ActuatorSpec::of_model(&model)?;
 
     // the reference: 1 s quintic from the lecture's start pose, shoulder and elbow 0.3 rad
-    let start = [0.0, 0.785, -3.14, 0.0, 0.785, 0.0];
+    let start = [0.0, FRAC_PI_4, -PI, 0.0, FRAC_PI_4, 0.0];
     let mut target = start;
     target[1] += 0.3;
     target[2] += 0.3;

@@ -10,8 +10,11 @@ use servolab::study::summarize;
 use servolab::trajectory::Profile;
 use std::path::Path;
 
-const START: [f64; 6] = [0.0, 0.785, -3.14, 0.0, 0.785, 0.0];
-const TARGET: [f64; 6] = [0.0, 1.085, -2.84, 0.0, 0.785, 0.0];
+use std::f64::consts::{FRAC_PI_4, PI};
+
+/// The lecture's start pose, and a move of 0.3 rad of the shoulder and the elbow.
+const START: [f64; 6] = [0.0, FRAC_PI_4, -PI, 0.0, FRAC_PI_4, 0.0];
+const TARGET: [f64; 6] = [0.0, FRAC_PI_4 + 0.3, 0.3 - PI, 0.0, FRAC_PI_4, 0.0];
 
 fn in_code(kind: ControllerKind) -> Setup {
     let model = builtin::load("puma560").unwrap();

@@ -220,9 +220,9 @@ pub struct TuneError {
     /// Its name.
     pub name: String,
     /// Its independent-joint plant.
-    pub plant: Plant,
+    pub plant: Box<Plant>,
     /// Why the design failed.
-    pub cause: InputError,
+    pub cause: Box<InputError>,
 }
 
 /// Gains per joint tuned from `tuning` on `model`'s independent-joint plants (docs/theory.md
@@ -268,7 +268,12 @@ pub fn tune(
             designs.push(designed.ok());
             continue;
         }
-        let d = designed.map_err(|cause| TuneError { joint: k, name: model.joint(k).name.clone(), plant, cause })?;
+        let d = designed.map_err(|cause| TuneError {
+            joint: k,
+            name: model.joint(k).name.clone(),
+            plant: Box::new(plant),
+            cause: Box::new(cause),
+        })?;
         gains.push(match kind {
             ControllerKind::P => Gains { kp: d.pd.gains.kp, kd: 0.0, ki: 0.0 },
             ControllerKind::Pid => d.pid.gains,

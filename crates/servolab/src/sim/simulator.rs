@@ -360,7 +360,7 @@ impl<'m> Simulator<'m> {
                     ),
                     None => (None, FailureKind::Current, "not a finite number (NaN or ∞) within the step".to_string()),
                 };
-                Failure { time: t, joint, quantity: quantity, cause }
+                Failure { time: t, joint, quantity, cause }
             }
             IntegratorError::StepTooSmall { t, h } => Failure {
                 time: t,
@@ -387,7 +387,7 @@ impl<'m> Simulator<'m> {
             let (q, qd) = (self.x[k], self.x[n + k]);
             if !(q.is_finite() && qd.is_finite()) {
                 let quantity = if q.is_finite() { FailureKind::Velocity } else { FailureKind::Position };
-                return Err(Failure { time: self.t, joint: Some(k), quantity: quantity, cause: "not finite".into() });
+                return Err(Failure { time: self.t, joint: Some(k), quantity, cause: "not finite".into() });
             }
             if qd.abs() > SPEED_LIMIT {
                 return Err(Failure {
