@@ -3,6 +3,7 @@
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
+use servolab::report::plot::NamedChart;
 use std::io::IsTerminal;
 use std::io::Write;
 use std::path::Path;
@@ -61,7 +62,7 @@ pub fn print(text: &str) {
     }
 }
 
-pub use servolab::format::json_num;
+pub use servolab::format::{file_safe, json_num};
 
 /// A progress bar of `n` `items` (runs, variants) on stderr when it is a terminal; hidden
 /// otherwise.
@@ -77,8 +78,12 @@ pub fn progress_bar(n: usize, items: &str) -> ProgressBar {
     bar
 }
 
-/// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for
-/// file names.
-pub fn file_safe(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
+/// Writes `c`'s chart into `dir` as STEM.svg and STEM.png (900 × 500 px); returns the SVG,
+/// for the report. An error names the chart (`plot WHAT: …`).
+pub fn write_chart(dir: &Path, c: &NamedChart) -> Result<String> {
+    let svg = c.chart.svg().map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
+    let png = c.chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
+    write_atomic(&dir.join(format!("{}.svg", c.stem)), svg.as_bytes())?;
+    write_atomic(&dir.join(format!("{}.png", c.stem)), &png)?;
+    Ok(svg)
 }

@@ -1,5 +1,6 @@
 //! Numbers as text, once: significant digits for tables and labels, a dash for a number
-//! that is not there, JSON numbers that stay valid JSON (null for NaN and ±∞).
+//! that is not there, JSON numbers that stay valid JSON (null for NaN and ±∞); and names
+//! made safe for file names ([`file_safe`]).
 
 use serde_json::Value;
 
@@ -74,6 +75,12 @@ pub fn json_opt(x: Option<f64>) -> Value {
     x.map_or(Value::Null, json_num)
 }
 
+/// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for
+/// file names (`"joint 1"` → `"joint_1"`).
+pub fn file_safe(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,5 +97,6 @@ mod tests {
         assert_eq!(json_num(f64::NAN), Value::Null);
         assert_eq!(json_opt(Some(2.0)), Value::from(2.0));
         assert_eq!(json_opt(None), Value::Null);
+        assert_eq!(file_safe("joint 1/é"), "joint_1__");
     }
 }

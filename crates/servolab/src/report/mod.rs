@@ -6,8 +6,12 @@
 //!   the embedded DejaVu Sans, so no system font is needed.
 //! - [`html`]: one self-contained HTML file (inline CSS, figures inlined as SVG, no external
 //!   references) with a table of contents, paragraphs, tables and figures.
+//! - [`run`], [`sweep`], [`playback`]: what the front ends show of a run, a sweep and a
+//!   playback — the JSON objects, the tables as text, the charts ([`plot::NamedChart`]: a
+//!   chart with its file stem and caption) and the HTML report of each.
 //!
-//! Everything returns strings or bytes; the caller writes files (atomically).
+//! Everything returns values (strings, bytes, JSON, charts); the caller writes files
+//! (atomically).
 //!
 //! ```
 //! use servolab::report::{html, plot};
@@ -43,4 +47,7 @@ pub mod compare;
 mod decimate;
 mod font;
 pub mod html;
+pub mod playback;
 pub mod plot;
+pub mod run;
+pub mod sweep;

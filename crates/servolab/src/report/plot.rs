@@ -89,6 +89,20 @@ pub struct Chart {
     pub markers: Vec<Marker>,
 }
 
+/// A chart as a report builder gives it: the file stem it is written under (`STEM.svg`,
+/// `STEM.png`), its caption as a report figure, and what it is in an error message.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NamedChart {
+    /// File name without extension (`step_shoulder`).
+    pub stem: String,
+    /// The figure's caption in the report.
+    pub caption: String,
+    /// What the chart is, for an error drawing it (`step shoulder`).
+    pub what: String,
+    /// The chart.
+    pub chart: Chart,
+}
+
 /// A range chart: per category (e.g. per joint) a bar from `min` to `max` and a marker at `mean`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RangeChart {

@@ -14,5 +14,5 @@ pub mod summary;
 pub mod sweep;
 pub mod tracking;
 
-pub use summary::{summarize, JointSummary};
+pub use summary::{design_warnings, summarize, JointSummary};
 pub use tracking::{tracking_metrics, TrackingMetrics};

@@ -1,7 +1,8 @@
 //! A run judged against its linear design: per joint, the gains, the steady-state error
 //! the independent-joint model predicts (with the band static friction leaves) beside the
 //! simulated one, the step metrics, the peak command and the time at its limit, the largest
-//! disturbance d_k. The one place that knows what each controller kind predicts.
+//! disturbance d_k. The one place that knows what each controller kind predicts. And the
+//! tuned designs' warnings ([`design_warnings`]).
 
 use crate::analysis::sampled::{step_metrics, SampledStep};
 use crate::control::ControllerKind;
@@ -144,4 +145,18 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
             }
         })
         .collect()
+}
+
+/// The tuned designs' warnings (saturation, stability, K_d < 0), one line each:
+/// `joint N 'NAME': LIMIT: MESSAGE`.
+pub fn design_warnings(s: &Setup) -> Vec<String> {
+    let mut out = Vec::new();
+    for (k, d) in s.controller.designs.iter().enumerate() {
+        if let Some(d) = d {
+            for w in &d.warnings {
+                out.push(format!("joint {} '{}': {}: {}", k + 1, s.model.joint(k).name, w.limit, w.message));
+            }
+        }
+    }
+    out
 }

@@ -13,6 +13,10 @@
 //! (Ctrl-C): the variants finished by then are complete, the rest are marked
 //! [`VariantResult::interrupted`].
 //!
+//! For a front end: [`resolve_params`] turns `--param`/`--values` lists into the grid's
+//! parameters, [`joints_of_interest`] picks the joints to report, [`SweepCounts`] counts
+//! how the variants ended; [`report::sweep`](crate::report::sweep) presents the results.
+//!
 //! ```
 //! use servolab::study::sweep::{grid, parse_values};
 //!
@@ -23,11 +27,11 @@
 //! assert_eq!(variants[1].label, "controller.kd = 0.1, controller.ki = 10");
 //! ```
 
-use super::{summarize, JointSummary};
+use super::{design_warnings, summarize, JointSummary};
 use crate::error::InputError;
 pub use crate::format::format_sig;
 use crate::scenario::{parse_scenario, with_override, Scenario, NUMERIC_KEYS};
-use crate::sim::{RunOutput, Simulator, Trace};
+use crate::sim::{RunOutput, Setup, Simulator, Trace};
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -394,6 +398,104 @@ pub fn thin(n: usize, max: usize) -> Vec<usize> {
             out
         }
     }
+}
+
+/// The finished variants of `results` (all of them unless the sweep was interrupted), with
+/// their index in the grid.
+pub fn finished(results: &[VariantResult]) -> impl Iterator<Item = (usize, &VariantResult)> {
+    results.iter().enumerate().filter(|(_, r)| r.finished())
+}
+
+/// How the variants of a sweep ended, counted over the grid.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SweepCounts {
+    /// Variants in the grid.
+    pub variants: usize,
+    /// Those that finished ([`VariantResult::finished`]: all unless interrupted).
+    pub finished: usize,
+    /// Finished ones that ran (completed or diverged).
+    pub ran: usize,
+    /// Finished ones that ran to their end ([`VariantResult::completed`]).
+    pub completed: usize,
+    /// Finished ones that ran with design warnings ([`design_warnings`]).
+    pub warned: usize,
+}
+
+impl SweepCounts {
+    /// The counts of `results`.
+    pub fn of(results: &[VariantResult]) -> Self {
+        let mut c = SweepCounts { variants: results.len(), ..Self::default() };
+        for (_, r) in finished(results) {
+            c.finished += 1;
+            if let Ok((s, _, _)) = &r.outcome {
+                c.ran += 1;
+                c.warned += usize::from(!design_warnings(s).is_empty());
+            }
+            c.completed += usize::from(r.completed());
+        }
+        c
+    }
+
+    /// Finished variants that diverged.
+    pub fn diverged(&self) -> usize {
+        self.ran - self.completed
+    }
+
+    /// Finished variants that could not run.
+    pub fn invalid(&self) -> usize {
+        self.finished - self.ran
+    }
+
+    /// Whether the sweep was interrupted before every variant finished.
+    pub fn interrupted(&self) -> bool {
+        self.finished < self.variants
+    }
+}
+
+/// The joints of interest of a sweep of `s`, 0-based: `joint` (1-based, as `--joint N`
+/// gives it), or every joint whose reference moves (to its target, or through a via point;
+/// every joint when none does). Error (item `--joint`): a number outside 1 … n.
+pub fn joints_of_interest(s: &Setup, joint: Option<usize>) -> Result<Vec<usize>, InputError> {
+    let n = s.model.nv();
+    if let Some(j) = joint {
+        if j == 0 || j > n {
+            return Err(InputError::new(
+                "--joint",
+                format!("expected a joint number 1 … {n} (model {} has {n} joints), found {j}", s.model.name()),
+            ));
+        }
+        return Ok(vec![j - 1]);
+    }
+    let moving: Vec<usize> = (0..n).filter(|&k| s.reference.step(k) != 0.0).collect();
+    Ok(if moving.is_empty() { (0..n).collect() } else { moving })
+}
+
+/// The sweep's (key, values) pairs from `keys` and `specs` as the command line gives them
+/// (`--param KEY --values LIST`, one list per key, parsed by [`parse_values`]), checked
+/// against the scenario `text` by [`check_params`]. The error's text names the flag: a
+/// count mismatch, `--values 'LIST' of --param KEY: …`, `--param KEY: …` or `--values: …`.
+pub fn resolve_params(keys: &[String], specs: &[String], text: &str) -> Result<Vec<(String, Vec<f64>)>, InputError> {
+    if keys.len() != specs.len() {
+        return Err(InputError::new(
+            "",
+            format!(
+                "expected one --values after each --param, found {} --param and {} --values",
+                keys.len(),
+                specs.len()
+            ),
+        ));
+    }
+    let mut params = Vec::new();
+    for (key, spec) in keys.iter().zip(specs) {
+        let values = parse_values(spec)
+            .map_err(|e| InputError::new(format!("--values '{spec}' of --param {key}"), e.message))?;
+        params.push((key.clone(), values));
+    }
+    check_params(text, &params).map_err(|e| {
+        let item = if e.item.starts_with("--") { e.item } else { format!("--param {}", e.item) };
+        InputError::new(item, e.message)
+    })?;
+    Ok(params)
 }
 
 #[cfg(test)]

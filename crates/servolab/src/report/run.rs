@@ -1,0 +1,253 @@
+//! One run's results as the front ends present them: the JSON object (`summary.json`'s run,
+//! `servolab run --json`), the summary table as text, the response charts and the HTML
+//! report. Everything returns values; the caller writes the files.
+//!
+//! ```
+//! use servolab::report::run::{run_json, summary_text};
+//! use servolab::scenario::parse_scenario;
+//! use servolab::sim::Simulator;
+//! use servolab::study::summarize;
+//!
+//! # fn main() -> Result<(), servolab::Error> {
+//! let text = "model = \"builtin:planar2\"\n[simulation]\nduration = 0.05\n\
+//!             [controller]\ntype = \"pd\"\n[controller.tune]\nomega = 20.0\n\
+//!             [reference]\ntarget = [0.1, 0.0]\n";
+//! let s = parse_scenario(text, std::path::Path::new("."))?;
+//! let out = Simulator::new(&s).run();
+//! let rows = summarize(&s, &out);
+//! let json = run_json(&s.name, &s, &out, &rows);
+//! assert_eq!(json["joints"].as_array().unwrap().len(), 2);
+//! assert_eq!(summary_text(&rows).lines().count(), 3); // a header and one row per joint
+//! # Ok(())
+//! # }
+//! ```
+
+use super::html::{Figure, Report, Section, Table};
+use super::plot::{self, NamedChart};
+use crate::actuator::ActuatorSpec;
+use crate::format::{file_safe, json_num as num, json_opt as opt};
+use crate::sim::setup::ReferenceKind;
+use crate::sim::{RunOutput, Setup};
+use crate::study::JointSummary;
+use serde_json::{json, Value};
+
+/// One run's JSON object: `{name, model, duration, integrator, control_period, completed,
+/// failure, stats, joints: [{joint, controller, kp, kd, ki, ess_predicted, ess_simulated,
+/// overshoot, rise_time, settling_time, ess_friction_bound, peak_voltage, saturated_fraction,
+/// max_disturbance}, …]}`; non-finite numbers are null.
+pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
+    let joints: Vec<Value> = rows
+        .iter()
+        .map(|r| {
+            json!({
+                "joint": r.joint, "controller": r.controller, "kp": r.kp, "kd": r.kd, "ki": r.ki,
+                "ess_predicted": num(r.ess_predicted), "ess_simulated": num(r.ess_simulated),
+                "overshoot": opt(r.overshoot), "rise_time": opt(r.rise_time), "settling_time": opt(r.settling_time),
+                "ess_friction_bound": num(r.ess_friction_bound),
+                "peak_voltage": num(r.peak_voltage), "saturated_fraction": r.saturated_fraction,
+                "max_disturbance": num(r.max_disturbance),
+            })
+        })
+        .collect();
+    json!({
+        "name": name,
+        "model": s.model.name(),
+        "duration": s.simulation.duration,
+        "integrator": s.simulation.integrator.name(),
+        "control_period": s.simulation.control_period,
+        "completed": out.failure.is_none(),
+        "failure": out.failure,
+        "stats": out.stats,
+        "joints": joints,
+    })
+}
+
+/// `summary.json` of a run: `{scenario, runs: [`[`run_json`]`]}`.
+pub fn summary_json(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
+    json!({"scenario": s.name, "runs": [run_json(&s.name, s, out, rows)]})
+}
+
+/// The summary table as text: a header line and one line per joint.
+pub fn summary_text(rows: &[JointSummary]) -> String {
+    let f = |x: Option<f64>, unit: &str| x.map_or("-".to_string(), |v| format!("{v:.4}{unit}"));
+    let mut s = format!(
+        "{:<12} {:>4} {:>11} {:>11} {:>11} {:>12} {:>11} {:>12} {:>9} {:>9} {:>10} {:>9} {:>6} {:>9}\n",
+        "joint",
+        "ctl",
+        "kp",
+        "kd",
+        "ki",
+        "e_ss pred",
+        "± friction",
+        "e_ss sim",
+        "overshoot",
+        "rise",
+        "settling",
+        "peak u",
+        "sat",
+        "max |d|"
+    );
+    for r in rows {
+        s += &format!(
+            "{:<12} {:>4} {:>11.4e} {:>11.4e} {:>11.4e} {:>12.4e} {:>11.3e} {:>12.4e} {:>9} {:>9} {:>10} {:>9.3} {:>5.1}% {:>9.3}\n",
+            r.joint,
+            r.controller,
+            r.kp,
+            r.kd,
+            r.ki,
+            r.ess_predicted,
+            r.ess_friction_bound,
+            r.ess_simulated,
+            f(r.overshoot, "%"),
+            f(r.rise_time, "s"),
+            match (r.settling_time, r.overshoot) {
+                (Some(v), _) => format!("{v:.4}s"),
+                (None, Some(_)) => "never".to_string(),
+                (None, None) => "-".to_string(), // the joint did not move
+            },
+            r.peak_voltage,
+            100.0 * r.saturated_fraction,
+            r.max_disturbance,
+        );
+    }
+    s
+}
+
+/// Joint `j`'s position and reference: "Step response" for a step, else named by the motion
+/// ("Tracking a ptp reference").
+pub fn response_chart(s: &Setup, out: &RunOutput, j: usize) -> plot::Chart {
+    let mut c = plot::step_response(&out.trace, j);
+    if !matches!(s.reference.kind, ReferenceKind::Step { .. }) {
+        c.title = c.title.replacen("Step response", &format!("Tracking a {} reference", s.reference.kind.name()), 1);
+    }
+    c
+}
+
+/// The run's charts, each with its joint (0-based): per joint the response
+/// (`step_NAME`), the tracking error (`error_NAME`) and the command (`voltage_NAME`), NAME
+/// the joint's [`file_safe`] name.
+pub fn charts(s: &Setup, out: &RunOutput) -> Vec<(usize, NamedChart)> {
+    let mut charts = Vec::new();
+    for j in 0..s.model.nv() {
+        let name = &out.trace.joint_names[j];
+        for (kind, chart) in [
+            ("step", response_chart(s, out, j)),
+            ("error", plot::error(&out.trace, j)),
+            ("voltage", plot::command(&out.trace, j)),
+        ] {
+            charts.push((
+                j,
+                NamedChart {
+                    stem: format!("{kind}_{}", file_safe(name)),
+                    caption: format!("{} — {kind}", name),
+                    what: format!("{kind} {name}"),
+                    chart,
+                },
+            ));
+        }
+    }
+    charts
+}
+
+/// The report of a run: the summary and model tables, then one section per joint with its
+/// `figures` (each tagged with its joint, 0-based, as [`charts`] gives them).
+pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(usize, Figure)>) -> Report {
+    let g = |x: f64| format!("{x:.5e}");
+    let o = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.4}"));
+    let summary = Table {
+        caption: "Per joint: the linear design's prediction beside the simulation".into(),
+        headers: [
+            "joint",
+            "controller",
+            "K_p",
+            "K_d",
+            "K_i",
+            "e_ss predicted [rad]",
+            "± friction [rad]",
+            "e_ss simulated [rad]",
+            "overshoot [%]",
+            "rise [s]",
+            "settling [s]",
+            "peak command",
+            "time saturated",
+            "max |d_k| [N·m]",
+        ]
+        .iter()
+        .map(|h| h.to_string())
+        .collect(),
+        rows: rows
+            .iter()
+            .map(|r| {
+                vec![
+                    r.joint.clone(),
+                    r.controller.clone(),
+                    g(r.kp),
+                    g(r.kd),
+                    g(r.ki),
+                    g(r.ess_predicted),
+                    g(r.ess_friction_bound),
+                    g(r.ess_simulated),
+                    o(r.overshoot),
+                    o(r.rise_time),
+                    match (r.settling_time, r.overshoot) {
+                        (Some(v), _) => format!("{v:.4}"),
+                        (None, Some(_)) => "never".into(),
+                        (None, None) => "-".into(),
+                    },
+                    format!("{:.3}", r.peak_voltage),
+                    format!("{:.1} %", 100.0 * r.saturated_fraction),
+                    format!("{:.3}", r.max_disturbance),
+                ]
+            })
+            .collect(),
+    };
+    let model = Table {
+        caption: format!("Model {} and its actuators", s.model.name()),
+        headers: ["joint", "actuator", "N", "J_m [kg·m²]", "B_eff", "K", "limit"]
+            .iter()
+            .map(|h| h.to_string())
+            .collect(),
+        rows: s
+            .actuators
+            .iter()
+            .enumerate()
+            .map(|(k, a)| {
+                let lin = a.actuator().linear();
+                vec![
+                    s.model.joint(k).name.clone(),
+                    match a {
+                        ActuatorSpec::Motor(_) => "DC motor".to_string(),
+                        ActuatorSpec::Torque(_) => "torque source".to_string(),
+                    },
+                    format!("{}", lin.gear_ratio),
+                    g(lin.inertia),
+                    g(lin.damping),
+                    g(lin.gain),
+                    lin.command_limit.map_or("-".into(), |l| format!("{l} {}", lin.command_unit)),
+                ]
+            })
+            .collect(),
+    };
+    let sim = &s.simulation;
+    let mut paragraphs = vec![format!(
+        "{} s simulated with {} (dt {} s), control {}.",
+        sim.duration,
+        sim.integrator.name(),
+        sim.dt,
+        sim.control_period.map_or("at every integrator step".to_string(), |p| format!("at {:.1} Hz", 1.0 / p))
+    )];
+    if let Some(f) = &out.failure {
+        paragraphs.push(format!("The run STOPPED EARLY {f}; everything up to then is shown."));
+    }
+    let mut sections =
+        vec![Section { heading: "Summary".into(), paragraphs, tables: vec![summary, model], figures: Vec::new() }];
+    for j in 0..s.model.nv() {
+        sections.push(Section {
+            heading: format!("Joint {} — {}", j + 1, s.model.joint(j).name),
+            paragraphs: Vec::new(),
+            tables: Vec::new(),
+            figures: figures.iter().filter(|(k, _)| *k == j).map(|(_, f)| f.clone()).collect(),
+        });
+    }
+    Report { title: format!("servolab — {}", s.name), subtitle: format!("model {}", s.model.name()), sections }
+}

@@ -1,0 +1,370 @@
+//! A sweep's results as the front ends present them: the printed table per joint, the
+//! family charts (every plotted run of one joint on one chart), `summary.json` and the HTML
+//! report. The runs come from [`study::sweep`](crate::study::sweep); everything here
+//! returns values and the caller writes the files.
+
+use super::html::{Figure, Report, Section, Table};
+use super::plot::{self, NamedChart};
+use super::run::run_json;
+use crate::format::{file_safe, format_sig};
+use crate::sim::{Failure, RunOutput, Setup, Trace};
+use crate::study::design_warnings;
+use crate::study::sweep::{finished, SweepCounts, Variant, VariantResult};
+use crate::study::JointSummary;
+use serde_json::{json, Map, Value};
+
+/// Most runs drawn in one family plot (the plots' palette has 10 colours); a larger sweep
+/// shows this many, evenly chosen ([`thin`](crate::study::sweep::thin)), the first and last
+/// included.
+pub const MAX_SERIES: usize = 10;
+
+/// One-line status of a variant: `ok`, `diverged at t = … s (…)`, `invalid: …`.
+pub fn status(r: &VariantResult) -> String {
+    match &r.outcome {
+        Ok((_, out, _)) => out.failure.as_ref().map_or_else(|| "ok".to_string(), diverged),
+        Err(e) => format!("invalid: {e}"),
+    }
+}
+
+fn diverged(f: &Failure) -> String {
+    let joint = f.joint.map_or(String::new(), |j| format!("joint {}, ", j + 1));
+    format!("diverged at t = {:.4} s ({joint}{}: {})", f.time, f.quantity, f.cause)
+}
+
+/// The params as a JSON object `{key: value}`.
+fn params_json(v: &Variant) -> Value {
+    let mut m = Map::new();
+    for (k, x) in &v.params {
+        m.insert(k.clone(), json!(x));
+    }
+    Value::Object(m)
+}
+
+/// summary.json's entry for variant `i` (0-based; `variant` is 1-based, the table's `#`):
+/// the run's [`run_json`] object with `variant`, `params`, `error`, `warnings` and `plotted`,
+/// or, for a variant that could not run, the same keys with `completed: false`, `error` and
+/// no joints.
+pub fn variant_json(i: usize, r: &VariantResult, plotted: bool) -> Value {
+    let v = &r.variant;
+    let mut obj = match &r.outcome {
+        Ok((s, out, rows)) => {
+            let mut o = run_json(&v.label, s, out, rows);
+            if let Value::Object(m) = &mut o {
+                m.insert("error".into(), Value::Null);
+                m.insert("warnings".into(), json!(design_warnings(s)));
+            }
+            o
+        }
+        Err(e) => json!({
+            "name": v.label, "completed": false, "failure": Value::Null, "error": e,
+            "warnings": [], "joints": [],
+        }),
+    };
+    if let Value::Object(m) = &mut obj {
+        m.insert("variant".into(), json!(i + 1));
+        m.insert("params".into(), params_json(v));
+        m.insert("plotted".into(), json!(plotted));
+    }
+    obj
+}
+
+/// summary.json of a sweep of `base`: the parameters, the counts ([`SweepCounts`]), the
+/// joints of interest (1-based), one [`variant_json`] per finished variant (`plotted`: the
+/// indices drawn in the family plots, ascending) and, when the sweep was interrupted, the
+/// `unfinished` variants.
+pub fn summary_json(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Vec<f64>)],
+    joints: &[usize],
+    plotted: &[usize],
+) -> Value {
+    let c = SweepCounts::of(results);
+    let mut summary = json!({
+        "scenario": base.name,
+        "params": params.iter().map(|(k, v)| json!({"key": k, "values": v})).collect::<Vec<_>>(),
+        "variants": c.variants,
+        "interrupted": c.interrupted(),
+        "finished": c.finished,
+        "completed": c.completed,
+        "diverged": c.diverged(),
+        "invalid": c.invalid(),
+        "joints": joints.iter().map(|j| j + 1).collect::<Vec<_>>(),
+        "runs": finished(results)
+            .map(|(i, r)| variant_json(i, r, plotted.binary_search(&i).is_ok()))
+            .collect::<Vec<_>>(),
+    });
+    if c.interrupted() {
+        summary["unfinished"] = results
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.finished())
+            .map(|(i, r)| json!({"variant": i + 1, "name": r.variant.label, "params": params_json(&r.variant)}))
+            .collect();
+    }
+    summary
+}
+
+/// `v` for a table cell, or `-`.
+fn cell(v: Option<f64>, unit: &str) -> String {
+    match v {
+        Some(v) if v.is_finite() => format!("{}{unit}", format_sig(v, 4)),
+        _ => "-".into(),
+    }
+}
+
+/// The cells of one joint's summary: the gains, overshoot, rise, settling, e_ss, peak
+/// command (all `-` for a variant that did not run).
+fn metrics(rows: Option<&JointSummary>) -> [String; 8] {
+    match rows {
+        Some(r) => [
+            cell(Some(r.kp), ""),
+            cell(Some(r.kd), ""),
+            cell(Some(r.ki), ""),
+            cell(r.overshoot, "%"),
+            cell(r.rise_time, "s"),
+            r.settling_time.map_or("never".into(), |t| format!("{}s", format_sig(t, 4))),
+            format!("{:.3e}", r.ess_simulated),
+            format!("{:.2}", r.peak_voltage),
+        ],
+        None => std::array::from_fn(|_| "-".to_string()),
+    }
+}
+
+const METRIC_HEADERS: [&str; 8] = ["kp", "kd", "ki", "overshoot", "rise", "settling", "e_ss [rad]", "peak u"];
+
+/// The printed table for joint `j` (0-based, named `name`): a `joint N 'NAME':` line, the
+/// header, one row per finished variant with its parameters, metrics and [`status`].
+pub fn table_text(results: &[VariantResult], params: &[(String, Vec<f64>)], j: usize, name: &str) -> String {
+    let widths: Vec<usize> = params.iter().map(|(k, _)| k.chars().count().max(10)).collect();
+    let mut s = format!("joint {} '{name}':\n{:>5}", j + 1, "#");
+    for ((k, _), w) in params.iter().zip(&widths) {
+        s += &format!(" {k:>w$}");
+    }
+    for h in METRIC_HEADERS {
+        s += &format!(" {h:>10}");
+    }
+    s += "  status\n";
+    for (i, r) in finished(results) {
+        s += &format!("{:>5}", i + 1);
+        for ((_, x), w) in r.variant.params.iter().zip(&widths) {
+            s += &format!(" {:>w$}", format_sig(*x, 6));
+        }
+        let row = r.outcome.as_ref().ok().and_then(|(_, _, rows)| rows.get(j));
+        for m in metrics(row) {
+            s += &format!(" {m:>10}");
+        }
+        s += &format!("  {}\n", status(r));
+    }
+    s
+}
+
+/// What the plots and the report say about thinning.
+fn shown_note(shown: usize, total: usize) -> String {
+    if shown < total {
+        format!(" ({shown} of {total} runs shown, evenly chosen)")
+    } else {
+        String::new()
+    }
+}
+
+/// The swept keys, for titles: `controller.ki`, `controller.kd × controller.ki`.
+pub fn keys_text(params: &[(String, Vec<f64>)]) -> String {
+    params.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>().join(" × ")
+}
+
+/// How many of the `plotted` variants the family plots draw: those that finished and ran.
+pub fn shown(results: &[VariantResult], plotted: &[usize]) -> usize {
+    plotted.iter().filter(|&&i| results[i].finished() && results[i].outcome.is_ok()).count()
+}
+
+/// One gain of a joint's summary.
+type GainOf = fn(&JointSummary) -> f64;
+
+/// The family charts of joint `j` (0-based, named `name`): the position (`family_q_NAME`),
+/// the tracking error (`family_error_NAME`) and the command (`family_voltage_NAME`) of every
+/// `plotted` variant that finished and ran, one series each (the position chart adds the
+/// reference once); none when no such variant. A series is labelled with its variant, the
+/// gains a swept key changed without naming them (`controller.tune.*`), and its divergence.
+pub fn family_charts(
+    results: &[VariantResult],
+    plotted: &[usize],
+    params: &[(String, Vec<f64>)],
+    j: usize,
+    name: &str,
+) -> Vec<NamedChart> {
+    let ran: Vec<(&VariantResult, &RunOutput, &JointSummary)> = plotted
+        .iter()
+        .filter(|&&i| results[i].finished())
+        .filter_map(|&i| match &results[i].outcome {
+            Ok((_, out, rows)) => rows.get(j).map(|row| (&results[i], out, row)),
+            Err(_) => None,
+        })
+        .collect();
+    // gains that a swept key changes without naming them (controller.tune.*), in the legend
+    let gains: [(&str, &str, GainOf); 3] = [("kp", "K_p", |r| r.kp), ("kd", "K_d", |r| r.kd), ("ki", "K_i", |r| r.ki)];
+    let varying: Vec<(&str, GainOf)> = gains
+        .iter()
+        .filter(|(key, _, g)| {
+            !params.iter().any(|(k, _)| k == &format!("controller.{key}"))
+                && ran.iter().any(|(_, _, row)| g(row) != g(ran[0].2))
+        })
+        .map(|&(_, name, g)| (name, g))
+        .collect();
+    let runs: Vec<(String, &Trace)> = ran
+        .iter()
+        .map(|(r, out, row)| {
+            let mut label = r.variant.label.clone();
+            if !varying.is_empty() {
+                let g: Vec<String> =
+                    varying.iter().map(|(name, g)| format!("{name} = {}", format_sig(g(row), 3))).collect();
+                label += &format!(" ({})", g.join(", "));
+            }
+            if let Some(f) = &out.failure {
+                label += &format!(", diverged at {} s", format_sig(f.time, 3));
+            }
+            (label, &out.trace)
+        })
+        .collect();
+    if runs.is_empty() {
+        return Vec::new();
+    }
+    let note = shown_note(runs.len(), finished(results).count());
+    let keys = keys_text(params);
+    [("q", "q", "Step response"), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
+        .into_iter()
+        .map(|(file, signal, what)| NamedChart {
+            stem: format!("family_{file}_{}", file_safe(name)),
+            caption: format!("{name} — {what} for each {keys}{note}"),
+            what: format!("family {file} {name}"),
+            chart: plot::family(&format!("{what}, joint {name}, as {keys} varies{note}"), &runs, j, signal),
+        })
+        .collect()
+}
+
+/// The report of a sweep of `base`: what was swept, every run's metrics per joint of
+/// interest, the failures and design warnings, and per joint its family `figures` (as
+/// [`family_charts`] gives them); `shown` is [`shown`]'s count.
+pub fn report(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Vec<f64>)],
+    joints: &[usize],
+    figures: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> Report {
+    let c = SweepCounts::of(results);
+    let (total, n) = (c.variants, c.finished);
+    let mut paragraphs = Vec::new();
+    if n < total {
+        paragraphs.push(format!(
+            "INTERRUPTED (Ctrl-C): {n} of the {total} variants finished; the others were not run or were stopped \
+             part-way, and are left out of everything below."
+        ));
+    }
+    paragraphs.push(format!(
+        "{n} variants of scenario {} (model {}), {}: {} completed, {} diverged, {} could not run.",
+        base.name,
+        base.model.name(),
+        params
+            .iter()
+            .map(|(k, v)| format!(
+                "{k} over {} values from {} to {}",
+                v.len(),
+                format_sig(v[0], 4),
+                format_sig(v[v.len() - 1], 4)
+            ))
+            .collect::<Vec<_>>()
+            .join(" × "),
+        c.completed,
+        c.diverged(),
+        c.invalid()
+    ));
+    let sim = &base.simulation;
+    paragraphs.push(format!(
+        "Each run: {} s with {} (dt {} s), control {}.",
+        sim.duration,
+        sim.integrator.name(),
+        sim.dt,
+        sim.control_period.map_or("at every integrator step".to_string(), |p| format!("at {:.1} Hz", 1.0 / p))
+    ));
+    if shown < n {
+        paragraphs.push(format!("The plots show {shown} of the {n} runs, evenly chosen along the grid."));
+    }
+    let mut headers: Vec<String> = vec!["#".into()];
+    headers.extend(params.iter().map(|(k, _)| k.clone()));
+    headers.extend(
+        ["K_p", "K_d", "K_i", "overshoot [%]", "rise [s]", "settling [s]", "e_ss [rad]", "peak command", "status"]
+            .iter()
+            .map(|h| h.to_string()),
+    );
+    let tables = joints
+        .iter()
+        .map(|&j| Table {
+            caption: format!("Joint {} — {}: every run", j + 1, base.model.joint(j).name),
+            headers: headers.clone(),
+            rows: finished(results)
+                .map(|(i, r)| {
+                    let mut row = vec![(i + 1).to_string()];
+                    row.extend(r.variant.params.iter().map(|(_, x)| format_sig(*x, 6)));
+                    let js = r.outcome.as_ref().ok().and_then(|(_, _, rows)| rows.get(j));
+                    row.extend(metrics(js).into_iter().map(|c| c.trim_end_matches(['%', 's']).to_string()));
+                    row.push(status(r));
+                    row
+                })
+                .collect(),
+        })
+        .collect();
+    let mut sections = vec![Section { heading: "Sweep".into(), paragraphs, tables, figures: Vec::new() }];
+    let failed: Vec<(usize, &VariantResult)> = finished(results).filter(|(_, r)| !r.completed()).collect();
+    let warned: Vec<(usize, &VariantResult, Vec<String>)> = finished(results)
+        .filter_map(|(i, r)| r.outcome.as_ref().ok().map(|(s, _, _)| (i, r, design_warnings(s))))
+        .filter(|(_, _, w)| !w.is_empty())
+        .collect();
+    if !failed.is_empty() || !warned.is_empty() {
+        let mut tables = Vec::new();
+        if !failed.is_empty() {
+            tables.push(Table {
+                caption: "Variants that diverged or could not run".into(),
+                headers: vec!["#".into(), "variant".into(), "what happened".into()],
+                rows: failed
+                    .iter()
+                    .map(|(i, r)| vec![(i + 1).to_string(), r.variant.label.clone(), status(r)])
+                    .collect(),
+            });
+        }
+        if !warned.is_empty() {
+            tables.push(Table {
+                caption: "Design warnings of tuned variants".into(),
+                headers: vec!["#".into(), "variant".into(), "warnings".into()],
+                rows: warned
+                    .iter()
+                    .map(|(i, r, w)| vec![(i + 1).to_string(), r.variant.label.clone(), w.join("; ")])
+                    .collect(),
+            });
+        }
+        let paragraphs = if failed.is_empty() {
+            Vec::new()
+        } else {
+            vec![format!(
+                "{} of {n} variants did not complete. A diverged run is a result (its trace up to the failure is \
+                 plotted when chosen); an invalid one never ran.",
+                failed.len()
+            )]
+        };
+        sections.push(Section { heading: "Failures and warnings".into(), paragraphs, tables, figures: Vec::new() });
+    }
+    for (j, figs) in figures {
+        sections.push(Section {
+            heading: format!("Joint {} — {}", j + 1, base.model.joint(j).name),
+            paragraphs: Vec::new(),
+            tables: Vec::new(),
+            figures: figs,
+        });
+    }
+    Report {
+        title: format!("servolab sweep — {}", base.name),
+        subtitle: format!("{} over {total} variants, model {}", keys_text(params), base.model.name()),
+        sections,
+    }
+}
