@@ -6,7 +6,6 @@
 //! `servolab::report::compare`; this file parses the flags, shows the progress, writes and
 //! prints.
 
-use crate::cmd_run::{design_warnings, run_json};
 use crate::interrupt::Interrupted;
 use crate::output::{file_safe, print, progress_bar, write_atomic};
 use crate::RunFailed;
@@ -18,6 +17,7 @@ use servolab::study::compare::{
     check_tuned, compare, parse_controllers, parse_speeds, run_count, Comparison, Run, DEFAULT_CONTROLLERS,
     DEFAULT_SPEEDS,
 };
+use servolab::study::design_warnings;
 use std::path::{Path, PathBuf};
 
 /// `servolab compare`
@@ -44,15 +44,10 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Writes compare.json, the traces at speed 1, the plots and report.html into `dir`. Each
-/// speed-1 run's `run` object and design warnings in compare.json are `servolab run`'s
-/// ([`run_json`], [`design_warnings`]).
+/// Writes compare.json, the traces at speed 1, the plots and report.html into `dir`.
 fn write_outputs(dir: &Path, c: &Comparison) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-    let extras = |r: &Run, t: &servolab::study::tracking::TrackedRun| {
-        (run_json(r.kind.name(), &r.scenario, &t.output, &t.summary), design_warnings(&r.scenario))
-    };
-    for (name, bytes) in files(c, &extras)? {
+    for (name, bytes) in files(c)? {
         write_atomic(&dir.join(name), &bytes)?;
     }
     Ok(())

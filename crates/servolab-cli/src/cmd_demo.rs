@@ -10,12 +10,12 @@
 //! 8. tracking a fast move: PID vs PD + gravity, feedforward and computed torque
 //!    (examples/tracking.toml), at its speed and 2× and 4× as fast.
 
-use crate::cmd_run::{run_json, summary_text};
 use crate::output::{print, write_atomic};
 use anyhow::{Context, Result};
 use serde_json::json;
 use servolab::report::html::{Figure, Report, Section, Table};
 use servolab::report::plot;
+use servolab::report::run::{run_json, summary_text};
 use servolab::scenario::{parse_scenario, Scenario};
 use servolab::sim::{RunOutput, Simulator};
 use servolab::study::{summarize, JointSummary};

@@ -5,16 +5,12 @@ use crate::output::{file_safe, print, write_atomic, write_chart};
 use crate::RunFailed;
 use anyhow::{Context, Result};
 use servolab::report::html::Figure;
-use servolab::report::run as report;
+use servolab::report::run::{self as report, run_json, summary_text};
 use servolab::scenario::{load_scenario, Scenario};
 use servolab::sim::{RunOutput, Simulator};
+use servolab::study::design_warnings;
 use servolab::study::{summarize, JointSummary};
 use std::path::{Path, PathBuf};
-
-// Moved to the library; re-exported for cmd_compare and cmd_demo until they import them
-// from there.
-pub use servolab::report::run::{run_json, summary_text};
-pub use servolab::study::design_warnings;
 
 /// `servolab run`
 #[derive(clap::Args)]

@@ -3,14 +3,17 @@
 //! compare.json and the HTML report — every file of `servolab compare` as names and bytes
 //! ([`files`]) for the caller to write.
 
+use super::run::run_json;
+use crate::format::file_safe;
 use crate::format::{format_sig, sci_or_dash, sig_or_dash};
 use crate::report::html::{Figure, Report, Section, Table};
 use crate::report::plot::{self, Chart, HLine, Series};
 use crate::scenario::Scenario;
 use crate::sim::Trace;
 use crate::study::compare::{error_finding, saturation_findings, Comparison, Run};
+use crate::study::design_warnings;
 use crate::study::sweep;
-use crate::study::tracking::{TrackedRun, TrackingMetrics};
+use crate::study::tracking::TrackingMetrics;
 use serde_json::{json, Value};
 
 /// Why the comparison's files could not be made.
@@ -365,13 +368,9 @@ pub fn run_object(r: &Run) -> Value {
     obj
 }
 
-/// What compare.json adds to each speed-1 run that ran: `servolab run`'s run object (key
-/// `run`) and the design warnings (key `warnings`). Given by the caller.
-pub type RunExtras<'a> = &'a dyn Fn(&Run, &TrackedRun) -> (Value, Vec<String>);
-
 /// compare.json: the scenario, the speed-1 objects ([`run_object`], each that ran with the
-/// `run` and `warnings` of `extras`), the speed sweep.
-pub fn compare_json(c: &Comparison, extras: RunExtras) -> Value {
+/// `run` object of `servolab run` ([`run_json`]) and its design warnings), the speed sweep.
+pub fn compare_json(c: &Comparison) -> Value {
     let base = c.base();
     let controllers: Vec<Value> = c
         .at_one()
@@ -379,7 +378,8 @@ pub fn compare_json(c: &Comparison, extras: RunExtras) -> Value {
         .map(|r| {
             let mut o = run_object(r);
             if let (Value::Object(m), Ok(t)) = (&mut o, &r.outcome) {
-                let (run, warnings) = extras(r, t);
+                let (run, warnings) =
+                    (run_json(r.kind.name(), &r.scenario, &t.output, &t.summary), design_warnings(&r.scenario));
                 m.insert("run".into(), run);
                 m.insert("warnings".into(), json!(warnings));
             }
@@ -495,12 +495,6 @@ pub fn html_report(c: &Comparison, figures: &[(usize, Vec<Figure>)], speed_figur
     }
 }
 
-/// `name` with every character but ASCII letters, digits, `-` and `_` replaced by `_`, for
-/// file names.
-fn file_safe(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
-}
-
 /// `chart` as `stem.svg` and `stem.png` (900 × 500) appended to `files`; returns the SVG.
 fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: &Chart) -> Result<String, ReportError> {
     let plot_error = |message| ReportError::Plot { stem: stem.to_string(), message };
@@ -512,13 +506,13 @@ fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: &Chart) -> 
 }
 
 /// Every file of the comparison, as (file name, contents) in the order to write them:
-/// compare.json (see [`compare_json`]; `extras` gives its `run` and `warnings`), the traces
+/// compare.json (see [`compare_json`]), the traces
 /// at speed 1 (`trace_CONTROLLER.csv`), the error and command overlays of each joint
 /// (`error_JOINT`, `voltage_JOINT`) and the speed charts (`speed_max_error`,
 /// `speed_peak_voltage`) as SVG and PNG, then report.html.
-pub fn files(c: &Comparison, extras: RunExtras) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
+pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
     let mut files = Vec::new();
-    let text = format!("{}\n", serde_json::to_string_pretty(&compare_json(c, extras)).map_err(std::io::Error::from)?);
+    let text = format!("{}\n", serde_json::to_string_pretty(&compare_json(c)).map_err(std::io::Error::from)?);
     files.push(("compare.json".to_string(), text.into_bytes()));
     for r in c.at_one() {
         if let Ok(t) = &r.outcome {
