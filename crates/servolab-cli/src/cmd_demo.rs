@@ -123,17 +123,12 @@ pub fn run(a: Args) -> Result<()> {
          DC-motor drives; see the README for the sources and the assumed electrical constants)\n\n",
     );
     // 1–2: the independent-joint model and the design
-    text += &crate::cmd_joints::report(&crate::cmd_joints::Args {
-        model: "builtin:puma560".into(),
-        samples: 1000,
-        seed: 1,
-        drives: None,
-        json: false,
-        check: crate::args::InertiaArg { inertia_check: Default::default() },
-    })?;
+    let puma = servolab::model::load("builtin:puma560", &Default::default())?;
+    text += &servolab::report::joints::text(&servolab::joint::survey(&puma, 1000, 1));
     text +=
         "\n1. PD/PID design of joint 2 (the shoulder) at ζ = 1, ω = 40 rad/s — what the linear theory predicts:\n\n";
-    let (design_text, _) = crate::cmd_tune::report(&crate::cmd_tune::Args::for_joint("builtin:puma560", 2, 40.0))?;
+    let design = servolab::study::tune::JointDesignRequest::for_joint(&puma, 1, 40.0)?;
+    let design_text = servolab::report::tune::text(&servolab::study::tune::design_joint(&design)?);
     text += &design_text;
 
     let studies = vec![

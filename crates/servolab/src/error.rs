@@ -15,12 +15,86 @@ pub struct InputError {
     pub item: String,
     /// What was expected and what was found.
     pub message: String,
+    /// The quantity of a joint design the error is about, typed (`None` for every other
+    /// error): a front end names it its own way (a flag, a keyword argument) by a `match`
+    /// on it, never by reading `item`.
+    pub field: Option<DesignField>,
+}
+
+/// The inputs of a joint design ([`crate::control::tuning::design`] and
+/// [`crate::study::tune::design_joint`]) an [`InputError`] can be about. Its
+/// [`DesignField::name`] is the error's `item`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DesignField {
+    /// The plant's inertia J.
+    Inertia,
+    /// The plant's damping B.
+    Damping,
+    /// The plant's gain K.
+    Gain,
+    /// The plant's gear ratio N.
+    GearRatio,
+    /// The plant's voltage (command) limit.
+    VoltageLimit,
+    /// The damping ratio ζ.
+    Zeta,
+    /// The natural frequency ω.
+    Omega,
+    /// The PID's integral gain K_i.
+    Ki,
+    /// The margin of the default K_i below the Routh–Hurwitz bound.
+    KiMargin,
+    /// The step of the voltage check.
+    Step,
+    /// The joint of a model to design for.
+    Joint,
+    /// The number of workspace samples for J_eff's range.
+    Samples,
+    /// The configuration J_eff is taken at.
+    InertiaAt,
+    /// The start of the move d_k is evaluated along.
+    MoveFrom,
+    /// The end of that move.
+    MoveTo,
+    /// The duration of that move.
+    MoveTime,
+}
+
+impl DesignField {
+    /// The quantity's name in messages: `inertia`, `damping`, `gain`, `gear_ratio`,
+    /// `voltage_limit`, `zeta`, `omega`, `ki`, `ki_margin`, `step`, `joint`, `samples`,
+    /// `inertia_at`, `move_from`, `move_to` or `move_time`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Inertia => "inertia",
+            Self::Damping => "damping",
+            Self::Gain => "gain",
+            Self::GearRatio => "gear_ratio",
+            Self::VoltageLimit => "voltage_limit",
+            Self::Zeta => "zeta",
+            Self::Omega => "omega",
+            Self::Ki => "ki",
+            Self::KiMargin => "ki_margin",
+            Self::Step => "step",
+            Self::Joint => "joint",
+            Self::Samples => "samples",
+            Self::InertiaAt => "inertia_at",
+            Self::MoveFrom => "move_from",
+            Self::MoveTo => "move_to",
+            Self::MoveTime => "move_time",
+        }
+    }
 }
 
 impl InputError {
     /// An error about `item`.
     pub fn new(item: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { file: None, line: None, item: item.into(), message: message.into() }
+        Self { file: None, line: None, item: item.into(), message: message.into(), field: None }
+    }
+
+    /// An error about the design input `field` (its `item` is [`DesignField::name`]).
+    pub fn of(field: DesignField, message: impl Into<String>) -> Self {
+        Self { field: Some(field), ..Self::new(field.name(), message) }
     }
 
     /// The same error, located at `line`.

@@ -11,7 +11,8 @@
 //! [`inertia_stats`] samples the workspace and reports its min / mean / max, and how much
 //! of J_eff the rotor is: with a high reduction N the link's share r² d_kk shrinks as 1/N²,
 //! which is why geared joints behave nearly independently. [`disturbance`] splits d_k into
-//! its parts at a state, [`disturbance_along`] takes its size along a motion.
+//! its parts at a state, [`disturbance_along`] takes its size along a motion
+//! ([`disturbance_along_trajectory`]: along a reference trajectory).
 //!
 //! Everything here is motor side (θ_m = N q), as the lecture designs, unless a name says
 //! `joint side`.
@@ -21,6 +22,7 @@ use crate::dynamics;
 use crate::error::InputError;
 use crate::model::Model;
 use crate::rng::SplitMix64;
+use crate::trajectory::Trajectory;
 use crate::Data;
 
 /// Rotor inertia J_m and gear ratio N of joint `k` (J_m = 0, N = 1 without a drive).
@@ -244,6 +246,35 @@ where
     out
 }
 
+/// [`DisturbanceStats`] of joint `k` along `motion`: d_k at `steps` + 1 equally spaced times
+/// t = i T / steps, i = 0 … steps, from its start to its duration T (both ends included;
+/// `steps` at least 1).
+pub fn disturbance_along_trajectory(
+    model: &Model,
+    data: &mut Data,
+    k: usize,
+    motion: &Trajectory,
+    steps: usize,
+) -> DisturbanceStats {
+    let n = model.nv();
+    let steps = steps.max(1);
+    type State = (f64, Vec<f64>, Vec<f64>, Vec<f64>);
+    let states: Vec<State> = (0..=steps)
+        .map(|i| {
+            let t = motion.duration() * i as f64 / steps as f64;
+            let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            motion.sample(t, &mut q, &mut qd, &mut qdd);
+            (t, q, qd, qdd)
+        })
+        .collect();
+    disturbance_along(
+        model,
+        data,
+        k,
+        states.iter().map(|(t, q, qd, qdd)| (*t, q.as_slice(), qd.as_slice(), qdd.as_slice())),
+    )
+}
+
 /// The independent-joint plant of joint `k` for design: J_eff (given), B_eff and K from
 /// its drive's DC motor.
 #[derive(Clone, Debug, PartialEq)]
@@ -291,6 +322,34 @@ pub fn dc_motor(model: &Model, k: usize) -> Result<DcMotor, InputError> {
             format!("lacks {}; the joint model needs K_t and R_a (K_b defaults to K_t)", missing.join(" and ")),
         )
     })
+}
+
+/// The independent-joint model of every joint of a model: J_eff over the sampled workspace
+/// ([`inertia_stats`]) and the DC motor of each joint's drive (what `servolab joints` lists).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Survey {
+    /// The model's name.
+    pub model: String,
+    /// Workspace samples asked for.
+    pub samples: usize,
+    /// Seed of the sampling.
+    pub seed: u64,
+    /// Per joint, model order.
+    pub stats: Vec<InertiaStats>,
+    /// Per joint: its drive's DC motor, `None` where [`dc_motor`] has none.
+    pub motors: Vec<Option<DcMotor>>,
+}
+
+/// The [`Survey`] of `model` over `samples` configurations drawn from `seed`.
+pub fn survey(model: &Model, samples: usize, seed: u64) -> Survey {
+    let mut data = Data::new(model);
+    Survey {
+        model: model.name().to_string(),
+        samples,
+        seed,
+        stats: inertia_stats(model, &mut data, samples, seed),
+        motors: (0..model.nv()).map(|k| dc_motor(model, k).ok()).collect(),
+    }
 }
 
 #[cfg(test)]

@@ -52,6 +52,6 @@ pub mod study;
 pub mod trajectory;
 
 pub use data::Data;
-pub use error::{Error, InputError, Result};
+pub use error::{DesignField, Error, InputError, Result};
 pub use model::{Model, ModelBuilder};
 pub use nalgebra;

@@ -99,18 +99,19 @@ fn pid_and_computed_torque_at_speeds_one_and_two() {
     assert!(text.lines().next().unwrap().contains("peak u [V]"), "{text}");
 
     // compare.json and the files
-    let extras = |_: &_, _: &_| (serde_json::json!({"extra": true}), vec!["w".to_string()]);
-    let v = compare_json(&c, &extras);
+    let v = compare_json(&c);
     assert_eq!(v["runs"], 4);
     assert_eq!(v["finished"], 4);
     assert_eq!(v["interrupted"], false);
     assert_eq!(v["controllers"].as_array().unwrap().len(), 2);
     assert_eq!(v["controllers"][1]["controller"], "computed-torque");
-    assert_eq!(v["controllers"][0]["run"]["extra"], true);
-    assert_eq!(v["controllers"][0]["warnings"][0], "w");
+    // each run that ran carries `servolab run`'s run object and its design warnings
+    assert_eq!(v["controllers"][0]["run"]["name"], "pid");
+    assert!(v["controllers"][0]["run"]["joints"].as_array().is_some_and(|j| !j.is_empty()));
+    assert!(v["controllers"][0]["warnings"].is_array());
     assert_eq!(v["speeds"].as_array().unwrap().len(), 4);
     assert_eq!(v["speeds"][3]["speed"], 2.0);
-    let out = files(&c, &extras).expect("the files");
+    let out = files(&c).expect("the files");
     let names: Vec<&str> = out.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(names.first(), Some(&"compare.json"));
     assert_eq!(names.last(), Some(&"report.html"));
@@ -140,7 +141,7 @@ fn a_cancelled_comparison_marks_every_run_not_run_and_reports_progress() {
         assert_eq!(r.outcome.as_ref().err().map(String::as_str), Some(NOT_RUN));
         assert_eq!(r.status(), "interrupted before it started");
     }
-    assert_eq!(compare_json(&c, &|_, _| unreachable!("no run ran"))["interrupted"], true);
+    assert_eq!(compare_json(&c)["interrupted"], true);
     assert!(error_finding(&c).contains("pid not run (interrupted)"));
 }
 

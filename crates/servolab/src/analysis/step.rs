@@ -26,6 +26,16 @@ pub enum StepRule {
     Exact,
 }
 
+impl StepRule {
+    /// `"python-control"` or `"exact"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::PythonControl => "python-control",
+            Self::Exact => "exact",
+        }
+    }
+}
+
 /// Options of [`step_info`]. Defaults: python-control's (2 % band, 10–90 % rise,
 /// python-control's rule and grid).
 #[derive(Clone, Debug, PartialEq)]

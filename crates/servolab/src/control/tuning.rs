@@ -41,7 +41,10 @@
 //! # }
 //! ```
 
-use crate::analysis::{step_info, Complex, Mode, Poly, RouthTable, StepInfo, StepInfoOptions, TransferFunction};
+use crate::analysis::{
+    step_info, BodePoint, Complex, Mode, Poly, RouthTable, StepInfo, StepInfoOptions, TransferFunction,
+};
+pub use crate::error::DesignField;
 use crate::error::InputError;
 use crate::joint::JointPlant;
 
@@ -79,21 +82,24 @@ impl Plant {
         }
     }
 
-    /// Checks the values; the error names the quantity.
+    /// Checks the values; the error names the quantity ([`InputError::field`]).
     pub fn validate(&self) -> Result<(), InputError> {
-        positive("inertia", self.inertia)?;
-        positive("gain", self.gain)?;
+        positive(DesignField::Inertia, self.inertia)?;
+        positive(DesignField::Gain, self.gain)?;
         if !(self.damping.is_finite() && self.damping >= 0.0) {
-            return Err(InputError::new("damping", format!("expected a finite number ≥ 0, found {}", self.damping)));
+            return Err(InputError::of(
+                DesignField::Damping,
+                format!("expected a finite number ≥ 0, found {}", self.damping),
+            ));
         }
         if !(self.gear_ratio.is_finite() && self.gear_ratio != 0.0) {
-            return Err(InputError::new(
-                "gear_ratio",
+            return Err(InputError::of(
+                DesignField::GearRatio,
                 format!("expected a finite non-zero number, found {}", self.gear_ratio),
             ));
         }
         if let Some(v) = self.voltage_limit {
-            positive("voltage_limit", v)?;
+            positive(DesignField::VoltageLimit, v)?;
         }
         Ok(())
     }
@@ -109,11 +115,11 @@ impl Plant {
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), InputError> {
+fn positive(field: DesignField, v: f64) -> Result<(), InputError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(InputError::new(name, format!("expected a finite number > 0, found {v}")))
+        Err(InputError::of(field, format!("expected a finite number > 0, found {v}")))
     }
 }
 
@@ -411,17 +417,19 @@ pub struct Design {
 }
 
 /// Designs PD and PID gains for `plant` from (ζ, ω) and analyses both loops.
+///
+/// Errors: a plant value or an option out of range; [`InputError::field`] says which.
 pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError> {
     plant.validate()?;
-    positive("zeta", opts.zeta)?;
-    positive("omega", opts.omega)?;
-    positive("ki_margin", opts.ki_margin)?;
+    positive(DesignField::Zeta, opts.zeta)?;
+    positive(DesignField::Omega, opts.omega)?;
+    positive(DesignField::KiMargin, opts.ki_margin)?;
     if !opts.step.is_finite() || opts.step == 0.0 {
-        return Err(InputError::new("step", format!("expected a finite non-zero step, found {}", opts.step)));
+        return Err(InputError::of(DesignField::Step, format!("expected a finite non-zero step, found {}", opts.step)));
     }
     if let Some(ki) = opts.ki {
         if !(ki.is_finite() && ki >= 0.0) {
-            return Err(InputError::new("ki", format!("expected a finite number ≥ 0, found {ki}")));
+            return Err(InputError::of(DesignField::Ki, format!("expected a finite number ≥ 0, found {ki}")));
         }
     }
     let step_motor = plant.gear_ratio * opts.step;
@@ -431,8 +439,8 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
     let pid_g = Gains { ki, ..pd_g };
     for g in [&pd_g, &pid_g] {
         if !loop_is_finite(plant, g) {
-            return Err(InputError::new(
-                "omega",
+            return Err(InputError::of(
+                DesignField::Omega,
                 format!(
                     "expected an ω whose gains and loop coefficients are finite numbers, found ω = {:e} rad/s \
                      (K_p = {:e}, K_d = {:e}, K_i = {:e})",
@@ -511,6 +519,70 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
         pid_step_max,
         warnings,
     })
+}
+
+/// One frequency of [`bode_table`]: both loop gains and both closed loops of a design.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct BodeRow {
+    /// ω [rad/s].
+    pub omega: f64,
+    /// The PD loop gain [`open_loop`] at ω.
+    pub pd_loop: BodePoint,
+    /// The PD closed loop Θ/Θ_d at ω.
+    pub pd_closed: BodePoint,
+    /// The PID loop gain at ω.
+    pub pid_loop: BodePoint,
+    /// The PID closed loop at ω.
+    pub pid_closed: BodePoint,
+}
+
+/// Frequencies of [`bode_table`]: log-spaced over two decades either side of the design's ω.
+pub const BODE_POINTS: usize = 400;
+
+/// The Bode diagram of `d`: the loop gains C(s)·K/(Js² + Bs) and the closed loops of its PD and
+/// PID at [`BODE_POINTS`] frequencies from ω/100 to 100 ω (phases unwrapped along them).
+pub fn bode_table(d: &Design) -> Vec<BodeRow> {
+    let last = (BODE_POINTS - 1) as f64;
+    let omegas: Vec<f64> = (0..BODE_POINTS).map(|i| d.omega * 10f64.powf(-2.0 + 4.0 * i as f64 / last)).collect();
+    let pd_loop = open_loop(&d.plant, &d.pd.gains).bode(&omegas);
+    let pd_closed = d.pd.closed_loop.bode(&omegas);
+    let pid_loop = open_loop(&d.plant, &d.pid.gains).bode(&omegas);
+    let pid_closed = d.pid.closed_loop.bode(&omegas);
+    (0..omegas.len())
+        .map(|i| BodeRow {
+            omega: omegas[i],
+            pd_loop: pd_loop[i],
+            pd_closed: pd_closed[i],
+            pid_loop: pid_loop[i],
+            pid_closed: pid_closed[i],
+        })
+        .collect()
+}
+
+/// One gain of [`ki_root_locus`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocusRow {
+    /// K_i.
+    pub ki: f64,
+    /// The roots of Ω₂ = J s³ + (B + K K_d) s² + K K_p s + K K_i, sorted as
+    /// [`root_locus`](crate::analysis::root_locus) sorts them.
+    pub poles: Vec<Complex>,
+}
+
+/// Steps of [`ki_root_locus`] (it has one more row: both ends).
+pub const LOCUS_STEPS: usize = 200;
+
+/// The PID's closed-loop poles as K_i goes from 0 to twice the Routh–Hurwitz bound
+/// [`Design::ki_max`] in [`LOCUS_STEPS`] equal steps, K_p and K_d the design's: at K_i = 0
+/// they are the PD's two poles and s = 0, at the bound a pair crosses the imaginary axis.
+pub fn ki_root_locus(d: &Design) -> Vec<LocusRow> {
+    let (p, g) = (&d.plant, &d.pd.gains);
+    // Ω₂ = a(s) + K_i b(s)
+    let a = Poly::new(vec![p.inertia, p.damping + p.gain * g.kd, p.gain * g.kp, 0.0]);
+    let b = Poly::new(vec![p.gain]);
+    let gains: Vec<f64> = (0..=LOCUS_STEPS).map(|i| 2.0 * d.ki_max * i as f64 / LOCUS_STEPS as f64).collect();
+    let roots = crate::analysis::root_locus(&a, &b, &gains);
+    gains.into_iter().zip(roots).map(|(ki, poles)| LocusRow { ki, poles }).collect()
 }
 
 /// Largest ω whose PD step of `step_motor` (motor side) peaks at `vmax`: bisection on ω

@@ -13,6 +13,7 @@ pub mod playback;
 pub mod summary;
 pub mod sweep;
 pub mod tracking;
+pub mod tune;
 
 pub use summary::{design_warnings, summarize, JointSummary};
 pub use tracking::{tracking_metrics, TrackingMetrics};

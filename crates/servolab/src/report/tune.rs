@@ -1,0 +1,326 @@
+//! A joint's design ([`crate::study::tune::JointDesign`]) as text, as one JSON value (the keys
+//! of `servolab tune --json`, the same for every front end), and its Bode diagram and root
+//! locus as CSV.
+
+use crate::analysis::{Complex, StepInfo};
+use crate::control::tuning::{bode_table, ki_root_locus, Design, LoopReport};
+use crate::format::json_opt;
+use crate::study::tune::{JointContext, JointDesign};
+use serde_json::{json, Value};
+
+/// The CSV of [`bode_table`]: `omega`, then `NAME_db,NAME_deg` for `pd_loop`, `pd_closed`,
+/// `pid_loop` and `pid_closed` (magnitude [dB], phase [deg]).
+pub fn bode_csv(d: &Design) -> String {
+    let mut s = String::from("omega");
+    for name in ["pd_loop", "pd_closed", "pid_loop", "pid_closed"] {
+        s += &format!(",{name}_db,{name}_deg");
+    }
+    s.push('\n');
+    for r in bode_table(d) {
+        s += &format!("{}", r.omega);
+        for c in [&r.pd_loop, &r.pd_closed, &r.pid_loop, &r.pid_closed] {
+            s += &format!(",{},{}", c.magnitude_db, c.phase_deg);
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The CSV of [`ki_root_locus`]: `ki`, then the real and imaginary parts of the three poles.
+pub fn root_locus_csv(d: &Design) -> String {
+    let mut s = String::from("ki,p1_re,p1_im,p2_re,p2_im,p3_re,p3_im\n");
+    for row in ki_root_locus(d) {
+        s += &format!("{}", row.ki);
+        for r in row.poles.iter().take(3) {
+            s += &format!(",{},{}", r.re, r.im);
+        }
+        s.push('\n');
+    }
+    s
+}
+
+fn pair(c: &Complex) -> Value {
+    json!([c.re, c.im])
+}
+
+fn step_json(s: &Result<StepInfo, String>) -> Value {
+    match s {
+        Ok(s) => json!({
+            "rise_time": json_opt(s.rise_time),
+            "settling_time": json_opt(s.settling_time),
+            "settles": s.settling_time.is_some(),
+            "settling_min": s.settling_min,
+            "settling_max": s.settling_max,
+            "overshoot": s.overshoot,
+            "undershoot": s.undershoot,
+            "peak": s.peak,
+            "peak_time": s.peak_time,
+            "steady_state": s.steady_state,
+            "horizon": s.t_final,
+        }),
+        Err(_) => Value::Null,
+    }
+}
+
+fn loop_json(l: &LoopReport) -> Value {
+    json!({
+        "kp": l.gains.kp,
+        "kd": l.gains.kd,
+        "ki": l.gains.ki,
+        "derivative": l.derivative.name(),
+        "poles": l.poles.iter().map(pair).collect::<Vec<_>>(),
+        "zeros": l.zeros.iter().map(pair).collect::<Vec<_>>(),
+        "modes": l.modes.iter().map(|m| json!({"pole": pair(&m.pole), "wn": m.wn, "zeta": m.zeta})).collect::<Vec<_>>(),
+        "stable": l.stable,
+        "step": step_json(&l.step),
+        "step_error": l.step.as_ref().err(),
+        "peak_voltage": json_opt(l.peak_voltage),
+        "margins": {
+            "gain_margin": json_opt(l.margins.gain_margin), "gain_margin_db": json_opt(l.margins.gain_margin_db),
+            "phase_crossover": json_opt(l.margins.phase_crossover), "phase_margin": json_opt(l.margins.phase_margin),
+            "gain_crossover": json_opt(l.margins.gain_crossover),
+        },
+        "closed_loop": {"num": l.closed_loop.num.coeffs(), "den": l.closed_loop.den.coeffs()},
+    })
+}
+
+fn joint_json(c: &JointContext, d: &Design) -> Value {
+    let s = &c.stats;
+    let r = 1.0 / c.plant.actuator.gear_ratio;
+    let disturbance = c.motion.as_ref().map(|m| {
+        let s = &m.stats;
+        json!({
+            "move_from": m.from, "move_to": m.to, "move_time": m.duration, "shape": "quintic",
+            "max_coupling": s.max_abs.coupling, "max_velocity": s.max_abs.velocity,
+            "max_gravity": s.max_abs.gravity, "max_total": s.max_abs.total, "rms_total": s.rms,
+            "time_of_max": s.time_of_max,
+        })
+    });
+    json!({
+        "model": c.model, "number": c.plant.joint + 1, "index": c.plant.joint, "name": c.plant.name,
+        "gear_ratio": c.plant.actuator.gear_ratio, "rotor_inertia": c.plant.actuator.inertia,
+        "inertia_at": c.inertia_at, "q": c.q, "link_inertia": c.plant.link_inertia,
+        "j_eff": c.plant.j_eff, "b_eff": c.plant.actuator.damping, "k": c.plant.actuator.gain,
+        "rotor_share": c.plant.rotor_share(),
+        "j_eff_min": s.min, "j_eff_mean": s.mean, "j_eff_max": s.max, "samples": s.samples,
+        "gravity_max": s.gravity_max,
+        "ess_joint_per_unit_disturbance": d.ess_per_unit_disturbance * r,
+        "ess_gravity_max": d.ess_per_unit_disturbance * r * s.gravity_max,
+        "disturbance": disturbance,
+    })
+}
+
+/// The design as one JSON object: the PD loop's keys at the top, `pid`, `plant`, `warnings`
+/// and, for a model joint, `joint` (`servolab tune --json`).
+pub fn json(jd: &JointDesign) -> Value {
+    let d = &jd.design;
+    let mut v = loop_json(&d.pd);
+    let o = v.as_object_mut().expect("object");
+    o.insert("ki_max".into(), json!(d.ki_max));
+    o.insert("ess_per_unit_disturbance".into(), json!(d.ess_per_unit_disturbance));
+    o.insert("zeta".into(), json!(d.zeta));
+    o.insert("omega".into(), json!(d.omega));
+    o.insert("step_size".into(), json!(d.step));
+    o.insert("step_size_motor".into(), json!(d.step_motor));
+    o.insert("omega_max".into(), json_opt(d.omega_max));
+    o.insert("step_max".into(), json_opt(d.step_max));
+    o.insert("rule".into(), json!(jd.rule.name()));
+    o.insert(
+        "plant".into(),
+        json!({
+            "inertia": d.plant.inertia, "damping": d.plant.damping, "gain": d.plant.gain,
+            "gear_ratio": d.plant.gear_ratio, "voltage_limit": d.plant.voltage_limit,
+            "num": d.plant.transfer_function().num.coeffs(), "den": d.plant.transfer_function().den.coeffs(),
+        }),
+    );
+    let mut pid = loop_json(&d.pid);
+    let p = pid.as_object_mut().expect("object");
+    p.insert("ki_max".into(), json!(d.ki_max));
+    p.insert("step_max".into(), json_opt(d.pid_step_max));
+    p.insert("routh_first_column".into(), json!(d.routh.first_column()));
+    p.insert("routh_sign_changes".into(), json!(d.routh.sign_changes()));
+    o.insert("pid".into(), pid);
+    o.insert("warnings".into(), serde_json::to_value(&d.warnings).expect("serializable"));
+    if let Some(c) = &jd.joint {
+        o.insert("joint".into(), joint_json(c, d));
+    }
+    v
+}
+
+fn poles_text(l: &LoopReport) -> String {
+    l.modes
+        .iter()
+        .map(|m| {
+            let p = m.pole;
+            let z = if p.im.abs() > 0.0 { format!(" (ω_n {:.4}, ζ {:.4})", m.wn, m.zeta) } else { String::new() };
+            format!("{:.5}{:+.5}j{z}", p.re, p.im)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn margins_text(l: &LoopReport) -> String {
+    let m = &l.margins;
+    let gm = match (m.gain_margin_db, m.phase_crossover) {
+        (Some(db), Some(w)) => format!("gain margin {db:.2} dB at {w:.4} rad/s"),
+        _ => "gain margin ∞ (the phase never reaches −180°)".to_string(),
+    };
+    let pm = match (m.phase_margin, m.gain_crossover) {
+        (Some(p), Some(w)) => format!("phase margin {p:.2}° at {w:.4} rad/s"),
+        _ => "no gain crossover".to_string(),
+    };
+    format!("  loop gain C(s)·K/(Js² + Bs): {gm}, {pm}\n")
+}
+
+fn step_text(s: &Result<StepInfo, String>) -> String {
+    match s {
+        Ok(s) => {
+            let t = |x: Option<f64>, never: &str| x.map_or(never.to_string(), |v| format!("{v:.4} s"));
+            format!(
+                "rise {}, settling {}, overshoot {:.3} %, peak {:.4} at {:.4} s, final {:.4}",
+                t(s.rise_time, "never reached"),
+                t(s.settling_time, "never settles (within the horizon)"),
+                s.overshoot,
+                s.peak,
+                s.peak_time,
+                s.steady_state
+            )
+        }
+        Err(e) => format!("no step metrics: {e}"),
+    }
+}
+
+fn joint_header(c: &JointContext) -> String {
+    let st = &c.stats;
+    let mut s = format!(
+        "joint {} '{}' of {} — independent-joint model, motor side (N = {}, r = 1/N = {:.6})\n",
+        c.plant.joint + 1,
+        c.plant.name,
+        c.model,
+        c.plant.actuator.gear_ratio,
+        1.0 / c.plant.actuator.gear_ratio
+    );
+    s += &format!(
+        "  J_eff = J_m + d_kk/N² = {:.4e} + {:.4e}/{:.1} = {:.4e} kg·m² ({}); over {} samples {:.4e} … {:.4e} \
+         (×{:.2}); rotor share {:.1} %\n",
+        c.plant.actuator.inertia,
+        c.plant.link_inertia,
+        c.plant.actuator.gear_ratio.powi(2),
+        c.plant.j_eff,
+        c.inertia_at,
+        st.samples,
+        st.min,
+        st.max,
+        st.variation(),
+        100.0 * c.plant.rotor_share()
+    );
+    if let Some(q) = &c.q {
+        s += &format!("  at q = [{}]\n", q.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", "));
+    }
+    s
+}
+
+/// What the joint's steady-state error and its disturbance along the move come to.
+fn joint_errors(c: &JointContext, d: &Design) -> String {
+    let r = 1.0 / c.plant.actuator.gear_ratio;
+    let mut s = format!(
+        "  at the joint: {:.6e} rad per N·m; the largest gravity torque sampled, {:.4} N·m, leaves {:.6e} rad\n",
+        d.ess_per_unit_disturbance * r,
+        c.stats.gravity_max,
+        (d.ess_per_unit_disturbance * r * c.stats.gravity_max).abs()
+    );
+    if let Some(m) = &c.motion {
+        let st = &m.stats;
+        s += &format!(
+            "  disturbance d_k along a {:.3} s quintic move: max |d_k| = {:.4} N·m at t = {:.3} s (RMS {:.4}); \
+             parts' max: coupling {:.4}, velocity {:.4}, gravity {:.4} N·m\n",
+            m.duration,
+            st.max_abs.total,
+            st.time_of_max,
+            st.rms,
+            st.max_abs.coupling,
+            st.max_abs.velocity,
+            st.max_abs.gravity
+        );
+    }
+    s
+}
+
+/// The design as text: the plant, the PD loop (gains, poles, margins, step, e_ss, voltage),
+/// the PID loop (K_i, Routh, poles, margins, zeros, step) and the warnings (`servolab tune`).
+pub fn text(jd: &JointDesign) -> String {
+    let d = &jd.design;
+    let ctx = jd.joint.as_ref();
+    let rule = jd.rule.name();
+    let mut s = String::new();
+    let p = &d.plant;
+    let unit_v = "V";
+    match ctx {
+        Some(c) => s += &joint_header(c),
+        None => s += "bare plant K / (J s² + B s)\n",
+    }
+    s += &format!(
+        "  J = {:.4e} kg·m², B = {:.4e} N·m·s/rad, K = {:.4e} N·m/V{}\n",
+        p.inertia,
+        p.damping,
+        p.gain,
+        p.voltage_limit.map_or(String::new(), |v| format!(", V_max = {v} V"))
+    );
+    s += &format!("design: ζ = {}, ω = {} rad/s (step metrics: {rule} rules, unit step)\n\n", d.zeta, d.omega);
+    s += &format!(
+        "PD, derivative on the measurement: K_p = ω²J/K = {:.6e} {unit_v}/rad, K_d = (2ζωJ − B)/K = {:.6e} {unit_v}·s/rad\n",
+        d.pd.gains.kp, d.pd.gains.kd
+    );
+    s += &format!("  poles: {}\n", poles_text(&d.pd));
+    s += &margins_text(&d.pd);
+    s += &format!("  step: {}\n", step_text(&d.pd.step));
+    s += &format!(
+        "  steady-state error per unit constant disturbance: r/(K K_p) = {:.6e} rad{}\n",
+        d.ess_per_unit_disturbance,
+        if ctx.is_some() { " (motor) per N·m at the joint" } else { " per N·m at the shaft" }
+    );
+    if let Some(c) = ctx {
+        s += &joint_errors(c, d);
+    }
+    if let Some(v) = d.pd.peak_voltage {
+        s += &format!("  peak voltage for a {} rad step: {:.4} {unit_v}\n", d.step, v);
+    }
+    if let (Some(w), Some(st)) = (d.omega_max, d.step_max) {
+        s += &format!("  within V_max: ω ≤ {w:.4} rad/s for this step, or a step ≤ {st:.4} rad at this ω\n");
+    }
+    s += &format!(
+        "\nPID, derivative on the {}: K_i = {:.6e} {unit_v}/(rad·s); Routh–Hurwitz bound K_i < (B + K K_d) K_p / J = {:.6e}\n",
+        d.pid.derivative.name(),
+        d.pid.gains.ki,
+        d.ki_max
+    );
+    s += &format!(
+        "  Routh first column: [{}] — {}\n",
+        d.routh.first_column().iter().map(|x| format!("{x:.4e}")).collect::<Vec<_>>().join(", "),
+        if d.routh.is_stable() {
+            "no sign change: stable".to_string()
+        } else {
+            format!("{} sign changes: unstable", d.routh.sign_changes())
+        }
+    );
+    s += &format!("  poles: {}\n", poles_text(&d.pid));
+    s += &margins_text(&d.pid);
+    if !d.pid.zeros.is_empty() {
+        s += &format!(
+            "  zeros: {}\n",
+            d.pid.zeros.iter().map(|z| format!("{:.5}{:+.5}j", z.re, z.im)).collect::<Vec<_>>().join(", ")
+        );
+    }
+    s += &format!("  step: {}\n", step_text(&d.pid.step));
+    if let Some(v) = d.pid.peak_voltage {
+        s += &format!("  peak voltage for a {} rad step (derivative on the measurement): {:.4} {unit_v}\n", d.step, v);
+    }
+    s += "  steady-state error to a step or a constant disturbance: 0 (integral action)\n";
+    if !d.warnings.is_empty() {
+        s += "\n";
+        for w in &d.warnings {
+            s += &format!("warning: {}: {}\n", w.limit, w.message);
+        }
+    }
+    s
+}
