@@ -50,6 +50,7 @@ pub mod html;
 pub mod joints;
 pub mod playback;
 pub mod plot;
+mod render;
 pub mod run;
 pub mod sweep;
 pub mod tune;

@@ -1,0 +1,611 @@
+//! Rendering: a [`Chart`] or [`RangeChart`] drawn with plotters into SVG or PNG — the
+//! palette, the legend, text fitted to its box, dashed polylines, the axes.
+
+use super::decimate::{decimate, finite_range};
+use super::font;
+use super::plot::{Chart, HLine, Marker, RangeChart, VLine, MAX_SIDE, MIN_SIDE};
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, KeyPointWeight, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// Series colours (Tableau 10), cycled.
+pub(super) const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+/// Colour of dashed reference series.
+pub(super) const REFERENCE: RGBColor = RGBColor(40, 40, 40);
+/// Colour of horizontal lines (limits).
+pub(super) const LIMIT: RGBColor = RGBColor(200, 30, 30);
+
+/// Checks an image size against [`MIN_SIDE`]..=[`MAX_SIDE`].
+pub(super) fn check_size(w: u32, h: u32) -> Result<(), String> {
+    if (MIN_SIDE..=MAX_SIDE).contains(&w) && (MIN_SIDE..=MAX_SIDE).contains(&h) {
+        Ok(())
+    } else {
+        Err(format!("image size must be {MIN_SIDE}..={MAX_SIDE} px each way, got {w}\u{d7}{h}"))
+    }
+}
+
+/// Runs `draw` on an SVG backend and returns the document.
+pub(super) fn render_svg(
+    w: u32,
+    h: u32,
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<String, String> {
+    check_size(w, h)?;
+    font::ensure_registered()?;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(|e| format!("SVG rendering failed: {e}"))?;
+    }
+    Ok(out)
+}
+
+/// Runs `draw` on an RGB bitmap backend and encodes the pixels as PNG.
+pub(super) fn render_png(
+    w: u32,
+    h: u32,
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+) -> Result<Vec<u8>, String> {
+    check_size(w, h)?;
+    font::ensure_registered()?;
+    let mut pixels = vec![0u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(|e| format!("PNG rendering failed: {e}"))?;
+    }
+    let mut png_bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut png_bytes, w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| format!("PNG encoding failed: {e}"))?;
+    writer.write_image_data(&pixels).map_err(|e| format!("PNG encoding failed: {e}"))?;
+    writer.finish().map_err(|e| format!("PNG encoding failed: {e}"))?;
+    Ok(png_bytes)
+}
+
+/// Font and spacing sizes for one image, scaled from the 900 × 520 px design.
+#[derive(Clone, Copy)]
+pub(super) struct Metrics {
+    /// Scale factor relative to the design size.
+    s: f64,
+}
+
+impl Metrics {
+    fn new(w: u32, h: u32) -> Self {
+        Self { s: (f64::from(w) / 900.0).min(f64::from(h) / 520.0).clamp(0.5, 4.0) }
+    }
+    /// `px` design pixels at this scale, rounded, at least 1.
+    fn px(self, px: f64) -> i32 {
+        ((px * self.s).round() as i32).max(1)
+    }
+    /// The embedded font at `px` design pixels.
+    fn font(self, px: f64) -> FontDesc<'static> {
+        (font::FAMILY, px * self.s).into_font()
+    }
+    /// [`Self::font`] as a text style (black, anchored top-left).
+    fn text(self, px: f64) -> TextStyle<'static> {
+        TextStyle::from(self.font(px))
+    }
+}
+
+/// How a legend entry's sample is drawn.
+#[derive(Clone, Copy)]
+pub(super) enum Swatch {
+    Solid,
+    Dashed,
+    Dotted,
+    Bar,
+    Marker,
+}
+
+/// One legend line: a sample of the line style, then the label.
+pub(super) struct LegendEntry {
+    label: String,
+    color: RGBColor,
+    swatch: Swatch,
+}
+
+/// Draws the title (if any) and returns the area below it.
+pub(super) fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    m: Metrics,
+) -> Result<DrawingArea<DB, Shift>, String> {
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    if title.trim().is_empty() {
+        return Ok(root.clone());
+    }
+    let (w, _) = root.dim_in_pixel();
+    let title = fit_text(root, title, &m.text(20.0), f64::from(w) - 2.0 * f64::from(m.px(12.0)));
+    root.margin(m.px(8.0), 0, 0, 0).titled(&title, m.font(20.0)).map_err(|e| e.to_string())
+}
+
+/// Splits `area` into the plot (left) and a legend panel (right) wide enough for `entries`.
+pub(super) fn split_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    m: Metrics,
+) -> (DrawingArea<DB, Shift>, Option<DrawingArea<DB, Shift>>) {
+    if entries.is_empty() {
+        return (area.clone(), None);
+    }
+    let (w, _) = area.dim_in_pixel();
+    let font = m.text(13.0);
+    let widest = entries
+        .iter()
+        .map(|e| area.estimate_text_size(&e.label, &font).map(|(tw, _)| tw).unwrap_or(0))
+        .max()
+        .unwrap_or(0);
+    let panel = (i64::from(widest) + i64::from(m.px(52.0))).min((f64::from(w) * 0.34) as i64).max(1);
+    let split = (i64::from(w) - panel).max(1) as i32;
+    let (plot, legend) = area.split_horizontally(split);
+    (plot, Some(legend))
+}
+
+/// Draws `entries` top-down in `panel`, truncating labels that do not fit.
+pub(super) fn draw_legend<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    m: Metrics,
+) -> Result<(), String> {
+    let (w, h) = panel.dim_in_pixel();
+    let font = m.text(13.0);
+    let line_h = m.px(22.0);
+    let (x0, sample, gap) = (m.px(6.0), m.px(28.0), m.px(8.0));
+    let text_x = x0 + sample + gap;
+    let max_text = f64::from(w) - f64::from(text_x) - f64::from(m.px(4.0));
+    let rows = ((i64::from(h) - i64::from(m.px(24.0))) / i64::from(line_h)).max(1) as usize;
+    let style = font.pos(Pos::new(HPos::Left, VPos::Center));
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    for (k, entry) in entries.iter().enumerate() {
+        let y = m.px(24.0) + k as i32 * line_h;
+        if k + 1 == rows && entries.len() > rows {
+            let more = format!("\u{2026} {} more", entries.len() - k);
+            panel.draw(&Text::new(more, (x0, y), style.clone())).map_err(e)?;
+            break;
+        }
+        let stroke = entry.color.stroke_width(m.px(2.0) as u32);
+        match entry.swatch {
+            Swatch::Solid => panel.draw(&PathElement::new(vec![(x0, y), (x0 + sample, y)], stroke)).map_err(e)?,
+            Swatch::Dashed | Swatch::Dotted => {
+                let dash = if matches!(entry.swatch, Swatch::Dashed) { m.px(7.0) } else { m.px(3.0) };
+                let mut x = x0;
+                while x < x0 + sample {
+                    let x1 = (x + dash).min(x0 + sample);
+                    panel.draw(&PathElement::new(vec![(x, y), (x1, y)], stroke)).map_err(e)?;
+                    x = x1 + m.px(4.0);
+                }
+            }
+            Swatch::Bar => {
+                let bar = entry.color.stroke_width(m.px(6.0) as u32);
+                panel
+                    .draw(&PathElement::new(
+                        vec![(x0 + sample / 2, y - m.px(8.0)), (x0 + sample / 2, y + m.px(8.0))],
+                        bar,
+                    ))
+                    .map_err(e)?
+            }
+            Swatch::Marker => {
+                panel.draw(&Circle::new((x0 + sample / 2, y), m.px(5.0), entry.color.filled())).map_err(e)?
+            }
+        }
+        let label = fit_text(panel, &entry.label, &font, max_text);
+        panel.draw(&Text::new(label, (text_x, y), style.clone())).map_err(e)?;
+    }
+    Ok(())
+}
+
+/// `text`, cut with an ellipsis so that it is at most `max_px` wide in `font`.
+pub(super) fn fit_text<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+    max_px: f64,
+) -> String {
+    let width = |t: &str| area.estimate_text_size(t, font).map(|(w, _)| f64::from(w)).unwrap_or(0.0);
+    if width(text) <= max_px {
+        return text.to_string();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    // Binary search on the number of kept characters.
+    let (mut lo, mut hi) = (0usize, chars.len());
+    while lo < hi {
+        let mid = (lo + hi).div_ceil(2);
+        let candidate: String = chars[..mid].iter().chain(std::iter::once(&'\u{2026}')).collect();
+        if width(&candidate) <= max_px {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    chars[..lo].iter().chain(std::iter::once(&'\u{2026}')).collect()
+}
+
+/// An axis range around `[lo, hi]`: padded by `frac` of the span, or by a fixed amount when
+/// the span is zero (all values equal, or no values: then `[lo, hi] = [0, 0]`).
+pub(super) fn padded(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
+    const BIG: f64 = f64::MAX / 8.0;
+    let (lo, hi) = (lo.clamp(-BIG, BIG), hi.clamp(-BIG, BIG));
+    let span = hi - lo;
+    let scale = lo.abs().max(hi.abs());
+    if span <= scale * 1e-12 || span <= f64::MIN_POSITIVE {
+        let pad = if scale > 0.0 { scale * 0.1 } else { 1.0 };
+        return (lo - pad, hi + pad);
+    }
+    (lo - span * frac, hi + span * frac)
+}
+
+/// A dashed line longer than this many image widths (on screen) is drawn solid instead: every
+/// dash is one SVG element, and a dense, noisy dashed series would otherwise give megabytes.
+pub(super) const DASH_BUDGET: f64 = 25.0;
+
+/// On-screen length [px] of the polyline `seg` in `ctx`'s coordinates.
+pub(super) fn drawn_length<DB: DrawingBackend>(
+    ctx: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    seg: &[(f64, f64)],
+) -> f64 {
+    let px: Vec<(i32, i32)> = seg.iter().map(|p| ctx.backend_coord(p)).collect();
+    px.windows(2).map(|w| f64::from(w[1].0 - w[0].0).hypot(f64::from(w[1].1 - w[0].1))).sum()
+}
+
+/// How polylines get their joins.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Joins {
+    /// One polyline; the SVG renderer joins segments (with its miter limit).
+    Renderer,
+    /// One element per segment, plus round joins when thick: plotters' bitmap rasterizer has
+    /// no inner miter limit, and a dense zig-zag (decimated noise) would grow spikes far past
+    /// the data.
+    Separate,
+}
+
+/// Draws the polyline `seg` with `style`, joined as `joins` says.
+pub(super) fn draw_polyline<DB: DrawingBackend>(
+    ctx: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    seg: &[(f64, f64)],
+    style: ShapeStyle,
+    joins: Joins,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    match joins {
+        Joins::Renderer => {
+            ctx.draw_series(LineSeries::new(seg.iter().copied(), style))?;
+        }
+        Joins::Separate => {
+            ctx.draw_series(seg.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], style)))?;
+            if style.stroke_width >= 3 {
+                let r = (style.stroke_width / 2) as i32;
+                let dot = ShapeStyle { filled: true, stroke_width: 1, ..style };
+                ctx.draw_series(seg[1..seg.len().saturating_sub(1)].iter().map(|&p| Circle::new(p, r, dot)))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The dashes of the polyline `seg`: pieces `dash` px long every `dash + gap` px along its
+/// on-screen path, each a straight 2-point line (a dash crossing a vertex is split there, so
+/// no joins are needed). Interpolates in data space, which is exact on linear axes.
+pub(super) fn dash_pieces<DB: DrawingBackend>(
+    ctx: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    seg: &[(f64, f64)],
+    dash: f64,
+    gap: f64,
+) -> Vec<Vec<(f64, f64)>> {
+    let period = dash + gap;
+    let lerp = |a: (f64, f64), b: (f64, f64), t: f64| (a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t);
+    let mut pieces = Vec::new();
+    let mut phase = 0.0; // position within the current period [px]
+    for w in seg.windows(2) {
+        let (pa, pb) = (ctx.backend_coord(&w[0]), ctx.backend_coord(&w[1]));
+        let len = f64::from(pb.0 - pa.0).hypot(f64::from(pb.1 - pa.1));
+        if len <= 0.0 || period <= 0.0 {
+            continue;
+        }
+        let mut t = 0.0;
+        while t < len {
+            let on = phase < dash;
+            let step = if on { dash - phase } else { period - phase };
+            if step < 1e-9 {
+                // Rounding left a sliver of the current phase: move on to the next one.
+                phase = if on { dash } else { 0.0 };
+                continue;
+            }
+            let t1 = (t + step).min(len);
+            if on {
+                pieces.push(vec![lerp(w[0], w[1], t / len), lerp(w[0], w[1], t1 / len)]);
+            }
+            phase = (phase + t1 - t) % period;
+            t = t1;
+        }
+    }
+    pieces
+}
+
+/// Draws a [`Chart`] on `root`.
+pub(super) fn draw_chart<DB: DrawingBackend>(
+    chart: &Chart,
+    root: &DrawingArea<DB, Shift>,
+    joins: Joins,
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let (w, h) = root.dim_in_pixel();
+    let m = Metrics::new(w, h);
+    let columns = w as usize;
+
+    // (series) => (drawable segments, legend entries, data ranges)
+    let segments: Vec<Vec<Vec<(f64, f64)>>> = chart.series.iter().map(|s| decimate(&s.x, &s.y, columns)).collect();
+    let mut colors = Vec::with_capacity(chart.series.len());
+    let mut next = 0;
+    for s in &chart.series {
+        if s.dashed && next > 0 {
+            colors.push(REFERENCE);
+        } else {
+            colors.push(PALETTE[next % PALETTE.len()]);
+            next += 1;
+        }
+    }
+    let mut entries: Vec<LegendEntry> = chart
+        .series
+        .iter()
+        .zip(&colors)
+        .filter(|(s, _)| !s.label.is_empty())
+        .map(|(s, &color)| LegendEntry {
+            label: s.label.clone(),
+            color,
+            swatch: if s.dashed { Swatch::Dashed } else { Swatch::Solid },
+        })
+        .collect();
+    let hlines: Vec<&HLine> = chart.hlines.iter().filter(|l| l.y.is_finite()).collect();
+    entries.extend(hlines.iter().filter(|l| !l.label.is_empty()).map(|l| LegendEntry {
+        label: l.label.clone(),
+        color: LIMIT,
+        swatch: Swatch::Dotted,
+    }));
+    let vlines: Vec<&VLine> = chart.vlines.iter().filter(|l| l.x.is_finite()).collect();
+    let markers: Vec<&Marker> = chart.markers.iter().filter(|p| p.x.is_finite() && p.y.is_finite()).collect();
+    let points = || segments.iter().flatten().flatten().copied().chain(markers.iter().map(|p| (p.x, p.y)));
+    let (x_lo, x_hi) = finite_range(points().map(|p| p.0).chain(vlines.iter().map(|l| l.x)));
+    let (y_lo, y_hi) = finite_range(points().map(|p| p.1).chain(hlines.iter().map(|l| l.y)));
+    let pad_x = if markers.is_empty() { 0.0 } else { 0.05 };
+    let (x_lo, x_hi) = if points().next().is_some() { padded(x_lo, x_hi, pad_x) } else { (0.0, 1.0) };
+    let (y_lo, y_hi) = padded(y_lo, y_hi, 0.05);
+
+    // (area) => (title, plot area, legend panel)
+    let body = titled(root, &chart.title, m)?;
+    let (plot_area, legend) = split_legend(&body, &entries, m);
+    let mut ctx = ChartBuilder::on(&plot_area)
+        .margin(m.px(12.0))
+        .x_label_area_size(m.px(48.0))
+        .y_label_area_size(m.px(78.0))
+        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
+        .map_err(e)?;
+    ctx.configure_mesh()
+        .x_desc(chart.x_label.as_str())
+        .y_desc(chart.y_label.as_str())
+        .label_style(m.font(12.0))
+        .axis_desc_style(m.font(14.0))
+        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .max_light_lines(4)
+        .draw()
+        .map_err(e)?;
+
+    // (vertical lines) => dotted grey, behind the series, labelled at the top
+    let width = m.px(2.0) as u32;
+    for l in &vlines {
+        let pieces = dash_pieces(&ctx, &[(l.x, y_lo), (l.x, y_hi)], f64::from(m.px(2.0)), f64::from(m.px(4.0)));
+        let style = RGBColor(150, 150, 150).stroke_width(m.px(1.0) as u32);
+        ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
+        if !l.label.is_empty() {
+            let style = m.font(11.0).color(&RGBColor(90, 90, 90));
+            ctx.draw_series(std::iter::once(Text::new(l.label.clone(), (l.x, y_hi), style))).map_err(e)?;
+        }
+    }
+
+    // (segments) => (lines; isolated samples as dots)
+    let (dash, gap) = (f64::from(m.px(8.0)), f64::from(m.px(5.0)));
+    for ((s, segs), &color) in chart.series.iter().zip(&segments).zip(&colors) {
+        for seg in segs {
+            if seg.len() == 1 {
+                ctx.draw_series(std::iter::once(Circle::new(seg[0], m.px(3.0), color.filled()))).map_err(e)?;
+            } else if s.dashed && drawn_length(&ctx, seg) <= DASH_BUDGET * f64::from(w) {
+                let pieces = dash_pieces(&ctx, seg, dash, gap);
+                let style = color.stroke_width(width);
+                ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
+            } else {
+                // A dashed line too long for dashes (each is an SVG element) is drawn solid, lighter.
+                let style = if s.dashed { color.mix(0.55).stroke_width(width) } else { color.stroke_width(width) };
+                draw_polyline(&mut ctx, seg, style, joins).map_err(e)?;
+            }
+        }
+    }
+    for l in &hlines {
+        let pieces = dash_pieces(&ctx, &[(x_lo, l.y), (x_hi, l.y)], f64::from(m.px(3.0)), f64::from(m.px(4.0)));
+        let style = LIMIT.stroke_width(width);
+        ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
+    }
+    for p in &markers {
+        let dot = Circle::new((p.x, p.y), m.px(4.0), BLACK.filled());
+        ctx.draw_series(std::iter::once(dot)).map_err(e)?;
+        if !p.label.is_empty() {
+            let text = Text::new(format!("  {}", p.label), (p.x, p.y), m.font(12.0).color(&BLACK));
+            ctx.draw_series(std::iter::once(text)).map_err(e)?;
+        }
+    }
+    if let Some(panel) = legend {
+        draw_legend(&panel, &entries, m)?;
+    }
+    Ok(())
+}
+
+/// Draws a [`RangeChart`] on `root`.
+pub(super) fn draw_range_chart<DB: DrawingBackend>(
+    rc: &RangeChart,
+    root: &DrawingArea<DB, Shift>,
+) -> Result<(), String> {
+    let (w, h) = root.dim_in_pixel();
+    let m = Metrics::new(w, h);
+    let entries = [
+        LegendEntry { label: "min \u{2013} max".to_string(), color: PALETTE[0], swatch: Swatch::Bar },
+        LegendEntry { label: "mean".to_string(), color: PALETTE[1], swatch: Swatch::Marker },
+    ];
+    let body = titled(root, &rc.title, m)?;
+    let (plot_area, legend) = split_legend(&body, &entries, m);
+    let shown = |v: f64| v.is_finite() && (!rc.log_y || v > 0.0);
+    let values: Vec<f64> = rc.min.iter().chain(&rc.mean).chain(&rc.max).copied().filter(|&v| shown(v)).collect();
+    if rc.log_y {
+        let (lo, hi) = if values.is_empty() {
+            (1.0, 10.0)
+        } else {
+            // Pad in decades: 5 % of the span, at least 0.15 decade each side.
+            let (lo, hi) = finite_range(values.iter().map(|v| v.log10()));
+            let pad = ((hi - lo) * 0.05).max(0.15);
+            (10f64.powf(lo - pad), 10f64.powf(hi + pad))
+        };
+        draw_ranges(rc, &plot_area, LogCoord::<f64>::from((lo..hi).log_scale()), m, &shown)?;
+    } else {
+        let (lo, hi) = finite_range(values.into_iter());
+        let (lo, hi) = padded(lo, hi, 0.08);
+        draw_ranges(rc, &plot_area, RangedCoordf64::from(lo..hi), m, &shown)?;
+    }
+    if let Some(panel) = legend {
+        draw_legend(&panel, &entries, m)?;
+    }
+    Ok(())
+}
+
+/// Draws the bars and markers of `rc` with y coordinate `y` (linear or logarithmic).
+pub(super) fn draw_ranges<DB, Y>(
+    rc: &RangeChart,
+    area: &DrawingArea<DB, Shift>,
+    y: Y,
+    m: Metrics,
+    shown: &dyn Fn(f64) -> bool,
+) -> Result<(), String>
+where
+    DB: DrawingBackend,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let n = rc.categories.len();
+    let (y_lo, y_hi) = (y.range().start, y.range().end);
+    let mut ctx = ChartBuilder::on(area)
+        .margin(m.px(12.0))
+        .x_label_area_size(m.px(48.0))
+        .y_label_area_size(m.px(78.0))
+        .build_cartesian_2d(CategoryAxis { n: n.max(1) }, y)
+        .map_err(e)?;
+    let categories = &rc.categories;
+    let x_fmt = |v: &f64| {
+        let i = v.round();
+        if (v - i).abs() < 1e-9 && i >= 0.0 {
+            categories.get(i as usize).cloned().unwrap_or_default()
+        } else {
+            String::new()
+        }
+    };
+    ctx.configure_mesh()
+        .disable_x_mesh()
+        .x_labels(n.max(1))
+        .x_label_formatter(&x_fmt)
+        .y_labels(8)
+        .y_label_formatter(&|v: &f64| tick_label(*v))
+        .y_desc(rc.y_label.as_str())
+        .label_style(m.font(12.0))
+        .axis_desc_style(m.font(14.0))
+        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .max_light_lines(4)
+        .draw()
+        .map_err(e)?;
+    let clamp = |v: f64| v.clamp(y_lo, y_hi);
+    let get = |v: &[f64], i: usize| v.get(i).copied().filter(|&x| shown(x));
+    for i in 0..n {
+        let x = i as f64;
+        let (lo, hi) = (get(&rc.min, i), get(&rc.max, i));
+        // A bar needs at least one end; a missing end (or one a log axis cannot show) is the
+        // axis bound.
+        if lo.is_some() || hi.is_some() {
+            let (a, b) = (clamp(lo.unwrap_or(y_lo)), clamp(hi.unwrap_or(y_hi)));
+            let bar = PALETTE[0].mix(0.85).stroke_width(m.px(8.0) as u32);
+            ctx.draw_series(std::iter::once(PathElement::new(vec![(x, a), (x, b)], bar))).map_err(e)?;
+            let cap = PALETTE[0].stroke_width(m.px(2.0) as u32);
+            let half = m.px(10.0);
+            for v in [lo, hi].into_iter().flatten() {
+                let elem = EmptyElement::at((x, clamp(v))) + PathElement::new(vec![(-half, 0), (half, 0)], cap);
+                ctx.draw_series(std::iter::once(elem)).map_err(e)?;
+            }
+        }
+        if let Some(mean) = get(&rc.mean, i) {
+            let marker = Circle::new((x, clamp(mean)), m.px(5.0), PALETTE[1].filled());
+            ctx.draw_series(std::iter::once(marker)).map_err(e)?;
+        }
+    }
+    Ok(())
+}
+
+/// A categorical x axis: `n` slots centred on 0, 1, …, n − 1 (range −0.5 … n − 0.5), with key
+/// points (labels) only at the slot centres.
+#[derive(Clone)]
+pub(super) struct CategoryAxis {
+    /// Number of slots, at least 1.
+    n: usize,
+}
+
+impl Ranged for CategoryAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        let frac = (value + 0.5) / self.n as f64;
+        (f64::from(limit.0) + frac * f64::from(limit.1 - limit.0)).round() as i32
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // Light mesh lines between categories would mean nothing.
+        if matches!(hint.weight(), KeyPointWeight::Any) {
+            return Vec::new();
+        }
+        let step = self.n.div_ceil(hint.max_num_points().max(1)).max(1);
+        (0..self.n).step_by(step).map(|i| i as f64).collect()
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        -0.5..self.n as f64 - 0.5
+    }
+}
+
+/// A short tick label: 4 significant digits, scientific notation outside 1e-3 … 1e4.
+pub(super) fn tick_label(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e4).contains(&a) {
+        let s = format!("{v:.2e}");
+        // 1.00e-4 → 1e-4
+        return s.replace(".00e", "e").replace("0e", "e");
+    }
+    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
