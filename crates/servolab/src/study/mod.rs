@@ -9,6 +9,7 @@
 
 pub mod bench;
 pub mod compare;
+pub mod demo;
 pub mod playback;
 pub mod summary;
 pub mod sweep;
