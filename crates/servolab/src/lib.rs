@@ -42,6 +42,7 @@ pub mod ik;
 pub mod joint;
 pub mod kinematics;
 pub mod model;
+mod named;
 pub mod program;
 pub mod report;
 pub mod rng;
