@@ -122,6 +122,13 @@ pub struct ModelError {
 }
 
 impl ControllerSpec {
+    /// Where the derivative acts unless told: on the measurement (−K_d θ̇, no kick on a step).
+    pub const DEFAULT_DERIVATIVE: Derivative = Derivative::Measurement;
+    /// The derivative filter's time constant unless told [s]: none.
+    pub const DEFAULT_DERIVATIVE_FILTER: f64 = 0.0;
+    /// The anti-windup unless told: clamping the integral while the command saturates.
+    pub const DEFAULT_ANTI_WINDUP: AntiWindup = AntiWindup::Clamp;
+
     /// A controller of `kind` with `gains` given (one per joint; units in the field docs),
     /// the default derivative (on the measurement), no filter, clamping anti-windup, no
     /// designs and no model. A model-based kind needs its model too ([`ControllerSpec::with_model`]).
@@ -129,9 +136,9 @@ impl ControllerSpec {
         let n = gains.len();
         Self {
             kind,
-            derivative: Derivative::Measurement,
-            derivative_filter: 0.0,
-            anti_windup: AntiWindup::Clamp,
+            derivative: Self::DEFAULT_DERIVATIVE,
+            derivative_filter: Self::DEFAULT_DERIVATIVE_FILTER,
+            anti_windup: Self::DEFAULT_ANTI_WINDUP,
             gains,
             designs: vec![None; n],
             model: None,
@@ -151,7 +158,7 @@ impl ControllerSpec {
         tuning: &Tuning,
         steps: &[f64],
     ) -> Result<Self, TuneError> {
-        let (gains, designs) = tune(kind, model, actuators, tuning, Derivative::Measurement, steps)?;
+        let (gains, designs) = tune(kind, model, actuators, tuning, Self::DEFAULT_DERIVATIVE, steps)?;
         let spec = Self { designs, ..Self::given(kind, gains) };
         Ok(if kind.is_model_based() { spec.with_model(model.clone(), ModelError::EXACT) } else { spec })
     }

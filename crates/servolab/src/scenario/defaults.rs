@@ -1,7 +1,7 @@
 //! Every default of the scenario schema, and the limits on the work one scenario may ask for.
 
 use super::{AntiWindup, ControllerKind, InertiaAt, IntegratorKind, ReferenceKind};
-use crate::control::spec::Tuning;
+use crate::control::spec::{ControllerSpec, Tuning};
 use crate::control::tuning::Derivative;
 use crate::sim::setup::{DEFAULT_ATOL, DEFAULT_CONTROL_RATE, DEFAULT_DT, DEFAULT_RTOL};
 
@@ -75,9 +75,9 @@ pub const DEFAULTS: Defaults = Defaults {
     atol: DEFAULT_ATOL,
     control_rate: DEFAULT_CONTROL_RATE,
     controller: ControllerKind::Pid,
-    derivative: Derivative::Measurement,
-    derivative_filter: 0.0,
-    anti_windup: AntiWindup::Clamp,
+    derivative: ControllerSpec::DEFAULT_DERIVATIVE,
+    derivative_filter: ControllerSpec::DEFAULT_DERIVATIVE_FILTER,
+    anti_windup: ControllerSpec::DEFAULT_ANTI_WINDUP,
     zeta: 1.0,
     inertia_at: InertiaAt::Mean,
     ki_margin: Tuning::DEFAULT_KI_MARGIN,
