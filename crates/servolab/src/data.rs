@@ -14,6 +14,9 @@ pub struct Data {
     pub tau: DVector<f64>,
     /// Joint accelerations q̈ from [`crate::dynamics::aba`] (len nv) [rad/s² or m/s²].
     pub qdd: DVector<f64>,
+    /// What each locked joint's lock takes up, from [`crate::dynamics::aba_locked_with_drives`]
+    /// (len nv, 0 at the free joints) [N·m or N].
+    pub lock_torque: DVector<f64>,
     /// Joint-space inertia D(q) from [`crate::dynamics::crba`] (nv × nv, symmetric).
     pub mass: DMatrix<f64>,
     /// Christoffel Coriolis matrix C(q, q̇) from [`crate::dynamics::coriolis`] (nv × nv).
@@ -53,6 +56,7 @@ impl Data {
         Self {
             tau: DVector::zeros(n),
             qdd: DVector::zeros(n),
+            lock_torque: DVector::zeros(n),
             mass: DMatrix::zeros(n, n),
             coriolis: DMatrix::zeros(n, n),
             gravity: DVector::zeros(n),

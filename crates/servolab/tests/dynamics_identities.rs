@@ -162,3 +162,70 @@ fn drive_terms_are_added_once() {
         assert!((d_drive[(i, i)] - d_rigid[(i, i)] - n * n * 2e-4).abs() < 1e-12);
     }
 }
+
+/// The locked-joint ABA against the inverse mass matrix: with a set S locked, the free joints
+/// move as D's equations with q̈_S = 0 say, and the locks take up λ_S = [(D⁻¹)_SS]⁻¹ a_S, a
+/// the free accelerations (docs/theory.md §2, the static friction stuck joints need).
+fn check_locked(model: &Model, seed: u64) {
+    let n = model.nv();
+    let mut rng = Rng::new(seed ^ 0x10CC);
+    let mut s = random_state(model, seed);
+    let locked: Vec<bool> = (0..n).map(|_| rng.uniform() < 0.4).collect();
+    for k in 0..n {
+        if locked[k] {
+            s.qd[k] = 0.0; // a stuck joint is at rest
+        }
+    }
+    let tau = rng.vector(n, -3.0, 3.0);
+    let mut data = Data::new(model);
+    let a = aba_with_drives(model, &mut data, &s.q, &s.qd, &tau).to_vec();
+    let qdd = aba_locked_with_drives(model, &mut data, &s.q, &s.qd, &tau, &locked).to_vec();
+    let lambda = data.lock_torque.as_slice().to_vec();
+    let d = crba_with_drives(model, &mut data, &s.q).clone();
+    let dinv = d.clone().cholesky().expect("D positive definite").inverse();
+    let stuck: Vec<usize> = (0..n).filter(|&k| locked[k]).collect();
+    let m = stuck.len();
+    let mut expect = vec![0.0; n];
+    if m > 0 {
+        let mss = DMatrix::from_fn(m, m, |r, c| dinv[(stuck[r], stuck[c])]);
+        let a_s = DVector::from_iterator(m, stuck.iter().map(|&k| a[k]));
+        let l = mss.cholesky().expect("(D⁻¹)_SS positive definite").solve(&a_s);
+        for (r, &k) in stuck.iter().enumerate() {
+            expect[k] = l[r];
+        }
+    }
+    let scale = 1.0 + expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for k in 0..n {
+        assert!((lambda[k] - expect[k]).abs() < 1e-9 * scale, "λ_{k}: {} vs {}", lambda[k], expect[k]);
+    }
+    // q̈ = a − D⁻¹ E_S λ_S: zero at the locked joints, the rest as the welded robot moves
+    let lam = DVector::from_column_slice(&expect);
+    let q_expect = DVector::from_column_slice(&a) - &dinv * lam;
+    let qscale = 1.0 + q_expect.amax();
+    for k in 0..n {
+        let want = if locked[k] { 0.0 } else { q_expect[k] };
+        assert!((qdd[k] - want).abs() < 1e-9 * qscale, "q̈_{k}: {} vs {want}", qdd[k]);
+    }
+}
+
+fn with_drives(mut model: Model, seed: u64) -> Model {
+    use servolab::actuator::Drive;
+    let mut rng = Rng::new(seed ^ 0xD21E);
+    for i in 0..model.nv() {
+        let mut d = Drive::with_gear(rng.range(-120.0, 120.0));
+        d.rotor_inertia = rng.range(0.0, 1e-4);
+        d.viscous_friction = rng.range(0.0, 1e-3);
+        model.set_drive(i, Some(d));
+    }
+    model
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn locked_joints_take_up_the_inverse_mass_matrix_torque(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
+        let model = random_model(seed, n.max(if tree { 2 } else { 1 }), tree);
+        check_locked(&with_drives(model, seed), seed);
+    }
+}

@@ -102,13 +102,22 @@ impl DcMotor {
         self.torque_constant / self.resistance
     }
 
-    /// The applied voltage (command `u` saturated at V_max) and the quasi-static armature
-    /// current (L_a neglected), i = (V − K_b N q̇) / R_a limited to I_max, at joint velocity `qd`.
+    /// The applied voltage and the quasi-static armature current (L_a neglected) for the
+    /// command `u` at joint velocity `qd`: V = u saturated at V_max, i = (V − K_b N q̇) / R_a;
+    /// when that i passes I_max, the current-limited amplifier holds i = ±I_max and applies
+    /// only the voltage that drives it, V = R_a i + K_b N q̇ (so V i = R_a i² + K_b N q̇ i
+    /// still holds: the energy balance closes).
     #[inline]
     pub fn voltage_and_current(&self, u: f64, qd: f64) -> (f64, f64) {
         let v = saturate(u, self.voltage_limit);
-        let motor_speed = self.gear_ratio * qd;
-        (v, saturate((v - self.back_emf * motor_speed) / self.resistance, self.current_limit))
+        let emf = self.back_emf * self.gear_ratio * qd;
+        let free = (v - emf) / self.resistance;
+        let i = saturate(free, self.current_limit);
+        if i == free {
+            (v, i)
+        } else {
+            (self.resistance * i + emf, i)
+        }
     }
 }
 

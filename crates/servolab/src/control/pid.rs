@@ -57,6 +57,12 @@ pub enum AntiWindup {
 /// D = K_d (N Δq_d / T_s − θ̇_m)               (derivative on the error)
 /// ```
 ///
+/// The integral is forward Euler on the sampled error, the standard discretisation of a
+/// digital PI (Åström & Wittenmark, Computer-Controlled Systems, §8.3): at sample k,
+/// I_k = I_{k−1} + K_i (t_k − t_{k−1}) e_{m,k−1} (I_0 = 0), so every sample's error counts
+/// over the period after it, the first sample's included; the anti-windup acts on the same
+/// step with the previous sample's command.
+///
 /// With the derivative on the error, the reference's part is the backward difference of the
 /// sampled reference, as a digital controller computes it: a step gives a one-sample kick of
 /// K_d N Δq_d / T_s (the analysis's zeros); the measured part uses the velocity. An optional
@@ -79,6 +85,8 @@ pub struct JointPid {
     integral: f64,
     d_state: f64,
     prev_ref: Option<f64>,
+    /// The previous sample's error e_m, command u and saturated command, for its integral step.
+    pending: Option<(f64, f64, f64)>,
 }
 
 impl JointPid {
@@ -94,6 +102,7 @@ impl JointPid {
             integral: 0.0,
             d_state: 0.0,
             prev_ref: None,
+            pending: None,
         }
     }
 
@@ -127,23 +136,25 @@ impl JointPid {
             self.d_state = raw_d;
             raw_d
         };
-        let u = g.kp * e + self.integral + d;
-        let u_sat = crate::actuator::saturate(u, self.limit);
-        if g.ki != 0.0 && dt > 0.0 {
-            let di = g.ki * e * dt;
+        // forward Euler: the previous sample's error over the interval since then
+        if let Some((e_prev, u_prev, u_sat_prev)) = self.pending.filter(|_| g.ki != 0.0 && dt > 0.0) {
+            let di = g.ki * e_prev * dt;
             match self.anti_windup {
                 AntiWindup::None => self.integral += di,
                 AntiWindup::Clamp => {
                     // integrate unless saturated and the error pushes further into the limit
-                    if u == u_sat || di.signum() != u.signum() {
+                    if u_prev == u_sat_prev || di.signum() != u_prev.signum() {
                         self.integral += di;
                     }
                 }
                 AntiWindup::BackCalculation { tracking_time } => {
-                    self.integral += di + (u_sat - u) * dt / tracking_time;
+                    self.integral += di + (u_sat_prev - u_prev) * dt / tracking_time;
                 }
             }
         }
+        let u = g.kp * e + self.integral + d;
+        let u_sat = crate::actuator::saturate(u, self.limit);
+        self.pending = Some((e, u, u_sat));
         u_sat
     }
 
@@ -152,6 +163,7 @@ impl JointPid {
         self.integral = 0.0;
         self.d_state = 0.0;
         self.prev_ref = None;
+        self.pending = None;
     }
 }
 
@@ -209,6 +221,19 @@ mod tests {
     }
 
     #[test]
+    fn the_integral_is_forward_euler_counting_the_first_sample() {
+        let g = Gains { kp: 0.0, kd: 0.0, ki: 4.0 };
+        let mut c = JointPid::new(g, 2.0, Derivative::Measurement, None);
+        c.anti_windup = AntiWindup::None;
+        // e_m = N (q_d − q): 2·(1 − 0) = 2 at t = 0, 2·(1 − 0.5) = 1 at t = 0.1
+        assert_eq!(c.update(0.0, 0.0, 1.0, 0.0), 0.0);
+        // I_1 = K_i T e_0 = 4 · 0.1 · 2
+        assert!((c.update(0.5, 0.0, 1.0, 0.1) - 0.8).abs() < 1e-15);
+        // I_2 = I_1 + K_i T e_1 = 0.8 + 4 · 0.25 · 1
+        assert!((c.update(0.5, 0.0, 1.0, 0.25) - 1.8).abs() < 1e-15);
+    }
+
+    #[test]
     fn clamping_stops_the_integral_while_saturated() {
         let g = Gains { kp: 1.0, kd: 0.0, ki: 10.0 };
         let mut free = JointPid::new(g, 1.0, Derivative::Measurement, Some(0.5));
@@ -218,7 +243,8 @@ mod tests {
             assert_eq!(free.update(0.0, 0.0, 1.0, 1e-2), 0.5);
             clamped.update(0.0, 0.0, 1.0, 1e-2);
         }
-        assert!((free.integral() - 10.0).abs() < 1e-9); // K_i e t = 10 · 1 · 1 s
+        // forward Euler: after 100 samples, 99 periods of K_i e T = 10 · 1 · 0.01
+        assert!((free.integral() - 9.9).abs() < 1e-9);
         assert_eq!(clamped.integral(), 0.0);
         let mut back = JointPid::new(g, 1.0, Derivative::Measurement, Some(0.5));
         back.anti_windup = AntiWindup::BackCalculation { tracking_time: 0.1 };

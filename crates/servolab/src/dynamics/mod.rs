@@ -18,7 +18,7 @@ mod gravity;
 mod rnea;
 pub mod states;
 
-pub use aba::{aba, aba_with_drives};
+pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_with_drives};
 pub use energy::{kinetic_energy, potential_energy};

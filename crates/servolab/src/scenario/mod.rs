@@ -25,7 +25,9 @@
 //! rtol = 1e-6                      # > 0, adaptive integrator only
 //! atol = 1e-9                      # > 0, adaptive integrator only
 //! control_rate = 1000.0            # [Hz] > 0, or "continuous" (the controller sampled at every integrator step, dt)
-//! record_rate = 1000.0             # [Hz] > 0: how often the trace is sampled
+//! record_rate = 1000.0             # [Hz] > 0: how often the trace is sampled — at control samples only: every
+//!                                  # round(control_rate / record_rate)-th sample (at least every one), so a rate
+//!                                  # above the control rate records every sample and others are rounded
 //!
 //! [initial]
 //! q = [0.0, 0.785, -3.14, 0.0, 0.785, 0.0]   # [rad or m] per joint, within the joint limits

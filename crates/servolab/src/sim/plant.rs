@@ -5,19 +5,50 @@
 //! form). The commands u are held between samples (set by the simulator). Per joint:
 //!
 //! ```text
-//! DC motor:       τ = N K_t sat_I(i),   L_a di/dt = sat_V(u) − R_a i − K_b N q̇
+//! DC motor:       τ = N K_t i,   L_a di/dt = V − R_a i − K_b N q̇,   V = sat_V(u)
 //! torque source:  τ = sat(u)
-//! robot:          (D(q) + N² J_m) q̈ + C q̇ + g + N² B_m q̇ + |N| T_c± + d(t) = τ
+//! robot:          (D(q) + N² J_m) q̈ + C q̇ + g + N² B_m q̇ + f_c + d(t) = τ
 //! ```
 //!
 //! so the rotor inertia and the friction are counted once (the dynamics' `*_with_drives`).
 //!
-//! Coulomb friction switches at q̇ = 0. Its direction is a discrete *mode* per joint, held
-//! during a step and updated between steps ([`OdeSystem::on_step`]): a joint whose velocity
-//! reverses either keeps moving the other way or, when the torque on it cannot overcome
-//! T_c, sticks — its velocity is set to 0 and the friction holds it (up to |N| T_c±) until
-//! the torque breaks it away. An event-locating integrator stops exactly where a velocity
-//! crosses zero or a stuck joint breaks away, so friction neither stalls it nor blurs it.
+//! # Coulomb friction that sticks
+//!
+//! f_c is a discrete *mode* per joint ([`FrictionMode`]), held during an integration step:
+//! moving forward, f_c = |N| T_c+; backward, |N| T_c−; stuck, q̇ = q̈ = 0 and f_c = λ, the
+//! torque that holds the joint. T_c± is chosen by the sign of the *joint* velocity q̇ (the
+//! Robotics Toolbox's convention), also when N < 0 and the motor turns the other way.
+//!
+//! With a set S of joints stuck, the robot moves with them locked
+//! ([`dynamics::aba_locked_with_drives`], one O(n) pass) and the locks take up
+//! λ_S = [(D⁻¹)_SS]⁻¹ a_S (a: the accelerations with S's friction removed; D with N² J_m).
+//! The joints at rest hold while every λ_k lies in [|N| T_c−, |N| T_c+]. Which of them slip,
+//! and which way, is the box-constrained problem
+//!
+//! ```text
+//! minimise ½ λᵀ (D⁻¹)_RR λ − a_Rᵀ λ   subject to  |N| T_c− ≤ λ ≤ |N| T_c+
+//! ```
+//!
+//! over the set R of joints at rest: its optimality conditions are the friction law (λ_k
+//! inside the box and q̈_k = 0; at T_c+ and q̈_k ≥ 0; at T_c− and q̈_k ≤ 0), so a joint only
+//! ever slips in the direction its acceleration under kinetic friction agrees with, and
+//! friction never does positive work. [`RobotPlant`] solves it by a primal active-set
+//! method whose every subproblem is one locked-joint ABA (no mass matrix, no inverse).
+//!
+//! The modes are decided when a joint comes to rest (its velocity crosses zero), when a
+//! stuck joint's λ reaches its limit (breakaway), after every integration step, and after
+//! every change of the commands ([`RobotPlant::on_command`]: a new command frees a stuck
+//! joint at the sample, not one step later). An event-locating integrator (Dormand–Prince)
+//! stops exactly at the crossings and breakaways inside a step; the fixed-step methods find
+//! them at the end of the step.
+//!
+//! # Current limit
+//!
+//! With L_a > 0 and I_max set, the amplifier is current limited: when i reaches ±I_max it
+//! holds it there (di/dt = 0) and applies only V = R_a i + K_b N q̇ (below sat_V(u)), until
+//! the commanded voltage would drive the current back inside. That is a second discrete
+//! mode per motor ([`CurrentMode`]), located like the friction's: the current never exceeds
+//! I_max, and ∫V i = ∫R_a i² + ∫K_t i θ̇_m + Δ(½ L_a i²).
 
 use super::setup::DisturbanceSettings;
 use crate::actuator::ActuatorSpec;
@@ -30,12 +61,23 @@ use crate::Data;
 /// Friction direction of one joint between steps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrictionMode {
-    /// Moving forward: T_c+ opposes.
+    /// Moving forward (q̇ > 0): |N| T_c+ opposes.
     Forward,
-    /// Moving backward: T_c− opposes.
+    /// Moving backward (q̇ < 0): |N| T_c− opposes.
     Backward,
     /// At rest, held by static friction.
     Stuck,
+}
+
+/// State of a current-limited amplifier (a motor with L_a > 0 and I_max).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurrentMode {
+    /// |i| < I_max: the voltage sat_V(u) is applied.
+    Free,
+    /// i held at +I_max.
+    High,
+    /// i held at −I_max.
+    Low,
 }
 
 /// Why the plant's derivative f(t, x) was not finite at a finite state: what
@@ -67,6 +109,17 @@ pub enum PlantFault {
     },
 }
 
+/// Where a joint at rest stands in the active-set solve of the friction problem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Bound {
+    /// λ free inside the box: the joint is locked.
+    Inside,
+    /// λ at |N| T_c+: slipping forward.
+    High,
+    /// λ at |N| T_c−: slipping backward.
+    Low,
+}
+
 /// The robot, its actuators and the disturbance, as an [`OdeSystem`].
 pub struct RobotPlant<'m> {
     model: &'m Model,
@@ -77,11 +130,22 @@ pub struct RobotPlant<'m> {
     pub u: Vec<f64>,
     /// Index into x of each joint's current state (motors with L_a > 0).
     current_index: Vec<Option<usize>>,
+    /// Joint-side Coulomb friction (|N| T_c+ ≥ 0, |N| T_c− ≤ 0) of each drive.
     coulomb: Vec<(f64, f64)>,
     modes: Vec<FrictionMode>,
-    stuck_inertia: Vec<f64>,
+    current_modes: Vec<CurrentMode>,
+    /// The Coulomb torque each joint had at the last [`OdeSystem::rhs`] (λ when stuck).
+    friction: Vec<f64>,
     tau: Vec<f64>,
+    /// The net torques without Coulomb friction (scratch of the friction solve).
+    tau_free: Vec<f64>,
     accel: Vec<f64>,
+    /// Scratch of the friction solve: joints locked, at rest, their bound and λ.
+    locked: Vec<bool>,
+    at_rest: Vec<bool>,
+    bound: Vec<Bound>,
+    lambda: Vec<f64>,
+    any_stuck: bool,
     modes_changed: bool,
     /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
     fault: Option<PlantFault>,
@@ -105,7 +169,6 @@ impl<'m> RobotPlant<'m> {
                 _ => None,
             })
             .collect();
-        // joint-side Coulomb friction |N| T_c± of each drive
         let coulomb = model
             .joints()
             .iter()
@@ -124,9 +187,16 @@ impl<'m> RobotPlant<'m> {
             current_index,
             coulomb,
             modes: vec![FrictionMode::Forward; n],
-            stuck_inertia: vec![0.0; n],
+            current_modes: vec![CurrentMode::Free; n],
+            friction: vec![0.0; n],
             tau: vec![0.0; n],
+            tau_free: vec![0.0; n],
             accel: vec![0.0; n],
+            locked: vec![false; n],
+            at_rest: vec![false; n],
+            bound: vec![Bound::Inside; n],
+            lambda: vec![0.0; n],
+            any_stuck: false,
             modes_changed: true,
             fault: None,
             n,
@@ -149,6 +219,19 @@ impl<'m> RobotPlant<'m> {
         &self.modes
     }
 
+    /// The current-limit modes, model order ([`CurrentMode::Free`] for the joints without a
+    /// current state or limit).
+    pub fn current_modes(&self) -> &[CurrentMode] {
+        &self.current_modes
+    }
+
+    /// The Coulomb friction torque on each joint at the last evaluation of f (the kinetic
+    /// |N| T_c± of a moving joint, the holding torque λ of a stuck one; subtracted from τ,
+    /// so its power on the robot is −f_c q̇) [N·m or N].
+    pub fn friction_torques(&self) -> &[f64] {
+        &self.friction
+    }
+
     /// Initial state [q; q̇; i = 0] into `x` (len [`OdeSystem::dim`]), and the friction
     /// modes for it.
     pub fn initial_state(&mut self, q: &[f64], qd: &[f64], x: &mut [f64]) {
@@ -159,17 +242,35 @@ impl<'m> RobotPlant<'m> {
         for k in 0..n {
             self.modes[k] = if qd[k] < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
         }
+        self.current_modes.fill(CurrentMode::Free);
+        self.any_stuck = false;
         self.on_step(0.0, x, None);
     }
 
-    /// Command after saturation, armature current (NaN for a torque source) and joint torque
-    /// of joint `k` at state `x`.
+    /// The commands `u` changed at time `t`: the modes are decided again at the state `x`
+    /// (a stuck joint a new command frees breaks away now, a held current is released).
+    /// Returns whether a mode changed. Allocation-free.
+    pub fn on_command(&mut self, t: f64, x: &mut [f64]) -> bool {
+        self.on_step(t, x, None);
+        self.modes_changed
+    }
+
+    /// Command after saturation (the applied voltage of a motor), armature current (NaN for
+    /// a torque source) and joint torque of joint `k` at state `x`.
     pub fn actuator_output(&self, k: usize, x: &[f64]) -> (f64, f64, f64) {
         let qd = x[self.n + k];
         match &self.actuators[k] {
             ActuatorSpec::Motor(m) => {
                 let (v, i) = match self.current_index[k] {
-                    Some(ix) => (saturate(self.u[k], m.voltage_limit), saturate(x[ix], m.current_limit)),
+                    Some(ix) => {
+                        let i = saturate(x[ix], m.current_limit);
+                        let v = match self.current_modes[k] {
+                            CurrentMode::Free => saturate(self.u[k], m.voltage_limit),
+                            // the amplifier applies what holds the current
+                            CurrentMode::High | CurrentMode::Low => m.resistance * i + m.back_emf * m.gear_ratio * qd,
+                        };
+                        (v, i)
+                    }
                     None => m.voltage_and_current(self.u[k], qd),
                 };
                 (v, i, m.gear_ratio * m.torque_constant * i)
@@ -209,8 +310,13 @@ impl<'m> RobotPlant<'m> {
         None
     }
 
-    /// Joint-side Coulomb friction of joint k in mode `mode` (0 when stuck: handled apart).
-    fn coulomb_torque(&self, k: usize, mode: FrictionMode) -> f64 {
+    /// Whether joint k has Coulomb friction at all.
+    fn has_friction(&self, k: usize) -> bool {
+        self.coulomb[k] != (0.0, 0.0)
+    }
+
+    /// Kinetic Coulomb friction of joint k in a moving mode (0 when stuck: λ instead).
+    fn kinetic(&self, k: usize, mode: FrictionMode) -> f64 {
         match mode {
             FrictionMode::Forward => self.coulomb[k].0,
             FrictionMode::Backward => self.coulomb[k].1,
@@ -218,13 +324,14 @@ impl<'m> RobotPlant<'m> {
         }
     }
 
-    /// Net joint torques (actuators − disturbance) into `self.tau`, with the Coulomb part
-    /// replaced by the modes' (the dynamics add friction by the sign of q̇; this undoes it).
+    /// Net joint torques (actuators − disturbance) into `self.tau` with no Coulomb friction
+    /// at all (the dynamics subtract N² B_m q̇ + |N| T_c(sign q̇); this adds the Coulomb part
+    /// back, for the modes to set), and di/dt of the motors with a current state into `dx`.
     fn net_torques(&mut self, t: f64, x: &[f64], dx: Option<&mut [f64]>) {
         let n = self.n;
         let mut dx = dx;
         for k in 0..n {
-            let (v, _, tau) = self.actuator_output(k, x);
+            let (_, _, tau) = self.actuator_output(k, x);
             let qd = x[n + k];
             let coulomb_by_sign = if qd > 0.0 {
                 self.coulomb[k].0
@@ -233,57 +340,209 @@ impl<'m> RobotPlant<'m> {
             } else {
                 0.0
             };
-            // the dynamics subtract the drive friction N² B_m q̇ + |N| T_c(sign q̇): keep its viscous
-            // part, swap its Coulomb part for the mode's
-            self.tau[k] = tau - self.disturbance.at(t, k) + coulomb_by_sign - self.coulomb_torque(k, self.modes[k]);
-            if let (Some(ix), ActuatorSpec::Motor(m), Some(dx)) =
-                (self.current_index[k], &self.actuators[k], dx.as_deref_mut())
-            {
-                dx[ix] = (v - m.resistance * x[ix] - m.back_emf * m.gear_ratio * qd) / m.inductance;
+            self.tau[k] = tau - self.disturbance.at(t, k) + coulomb_by_sign;
+            if let Some(dx) = dx.as_deref_mut() {
+                if let Some(ix) = self.current_index[k] {
+                    dx[ix] = match self.current_modes[k] {
+                        CurrentMode::Free => self.free_current_rate(k, x),
+                        CurrentMode::High | CurrentMode::Low => 0.0,
+                    };
+                }
             }
         }
     }
 
-    /// Accelerations at state x with the current modes (stuck joints held by static friction up
-    /// to their limit) into `self.accel`.
+    /// di/dt of joint k's motor (a current state) with the commanded voltage applied:
+    /// (sat_V(u) − R_a i − K_b N q̇) / L_a.
+    fn free_current_rate(&self, k: usize, x: &[f64]) -> f64 {
+        match (&self.actuators[k], self.current_index[k]) {
+            (ActuatorSpec::Motor(m), Some(ix)) => {
+                let v = saturate(self.u[k], m.voltage_limit);
+                (v - m.resistance * x[ix] - m.back_emf * m.gear_ratio * x[self.n + k]) / m.inductance
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Accelerations at x (after [`RobotPlant::net_torques`]) into `self.accel` with the
+    /// moving joints' kinetic friction and the stuck joints locked; the friction torques,
+    /// λ of the stuck joints included, into `self.friction`.
     fn accelerations(&mut self, x: &[f64]) {
         let n = self.n;
+        for k in 0..n {
+            let f = self.kinetic(k, self.modes[k]);
+            self.friction[k] = f;
+            self.tau[k] -= f;
+        }
         let (q, qd) = (&x[..n], &x[n..2 * n]);
-        let any_stuck = self.modes.contains(&FrictionMode::Stuck);
-        let qdd = dynamics::aba_with_drives(self.model, &mut self.data, q, qd, &self.tau);
-        self.accel.copy_from_slice(qdd);
-        if any_stuck {
-            // the static friction that cancels a stuck joint's own acceleration (its diagonal
-            // inertia at the moment it stuck), limited by T_c; then again with it applied
+        if self.any_stuck {
             for k in 0..n {
-                if self.modes[k] == FrictionMode::Stuck {
-                    let need = self.stuck_inertia[k] * self.accel[k];
-                    let held = need.clamp(self.coulomb[k].1, self.coulomb[k].0);
-                    self.tau[k] -= held;
+                self.locked[k] = self.modes[k] == FrictionMode::Stuck;
+            }
+            let qdd = dynamics::aba_locked_with_drives(self.model, &mut self.data, q, qd, &self.tau, &self.locked);
+            self.accel.copy_from_slice(qdd);
+            for k in 0..n {
+                if self.locked[k] {
+                    self.friction[k] = self.data.lock_torque[k];
                 }
             }
+        } else {
             let qdd = dynamics::aba_with_drives(self.model, &mut self.data, q, qd, &self.tau);
             self.accel.copy_from_slice(qdd);
         }
     }
 
-    /// The push on a stuck joint k beyond what friction can hold (> 0 breaks it away), from
-    /// its free acceleration `a` (friction off).
-    fn breakaway(&self, k: usize, a: f64) -> f64 {
-        let need = self.stuck_inertia[k] * a;
-        if need > 0.0 {
-            need - self.coulomb[k].0
-        } else {
-            -need + self.coulomb[k].1
+    /// Decides the modes of the joints at rest (`self.at_rest`) at state x, the others
+    /// moving in their modes: the box-constrained friction problem of the module docs by a
+    /// primal active-set method (Nocedal & Wright, Numerical Optimization, 2nd ed., §16.5)
+    /// from λ = 0, every subproblem solved exactly by one locked-joint ABA: lock the joints
+    /// whose λ is free, apply the bound to the others; the locks give the unconstrained λ,
+    /// the ABA the accelerations whose signs are the bounds' multipliers. The strictly
+    /// convex problem ((D⁻¹)_RR is positive definite) has one solution, reached in a finite
+    /// number of steps; the first subproblem — every joint at rest locked — is usually it.
+    fn solve_at_rest(&mut self, t: f64, x: &[f64]) {
+        let n = self.n;
+        for k in 0..n {
+            self.bound[k] = Bound::Inside;
+            self.lambda[k] = 0.0;
+        }
+        self.net_torques(t, x, None);
+        self.tau_free.copy_from_slice(&self.tau);
+        let max_iter = 4 * n + 20;
+        for _ in 0..max_iter {
+            // subproblem: the joints at rest inside the box locked, those at a bound slipping
+            for k in 0..n {
+                self.locked[k] = self.at_rest[k] && self.bound[k] == Bound::Inside;
+            }
+            for k in 0..n {
+                let f = if self.at_rest[k] {
+                    match self.bound[k] {
+                        Bound::Inside => 0.0,
+                        Bound::High => self.coulomb[k].0,
+                        Bound::Low => self.coulomb[k].1,
+                    }
+                } else {
+                    self.kinetic(k, self.modes[k])
+                };
+                self.tau[k] = self.tau_free[k] - f;
+            }
+            let (q, qd) = (&x[..n], &x[n..2 * n]);
+            dynamics::aba_locked_with_drives(self.model, &mut self.data, q, qd, &self.tau, &self.locked);
+            // step from λ towards the subproblem's λ, stopped at the first bound it meets
+            let mut alpha = 1.0;
+            let mut blocking = None;
+            for k in (0..n).filter(|&k| self.locked[k]) {
+                let (target, now) = (self.data.lock_torque[k], self.lambda[k]);
+                let (lo, hi) = (self.coulomb[k].1, self.coulomb[k].0);
+                let step = target - now;
+                let a = if target > hi {
+                    (hi - now) / step
+                } else if target < lo {
+                    (lo - now) / step
+                } else {
+                    continue;
+                };
+                if a < alpha {
+                    alpha = a.max(0.0);
+                    blocking = Some((k, if target > hi { Bound::High } else { Bound::Low }));
+                }
+            }
+            for k in (0..n).filter(|&k| self.locked[k]) {
+                self.lambda[k] += alpha * (self.data.lock_torque[k] - self.lambda[k]);
+            }
+            if let Some((k, b)) = blocking {
+                self.bound[k] = b;
+                self.lambda[k] = if b == Bound::High { self.coulomb[k].0 } else { self.coulomb[k].1 };
+                continue;
+            }
+            // a full step: the slipping joints must accelerate the way their friction opposes
+            let qdd = &self.data.qdd;
+            let wrong = (0..n)
+                .filter(|&k| self.at_rest[k])
+                .filter_map(|k| match self.bound[k] {
+                    Bound::High if qdd[k] < 0.0 => Some((k, -qdd[k])),
+                    Bound::Low if qdd[k] > 0.0 => Some((k, qdd[k])),
+                    _ => None,
+                })
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            match wrong {
+                Some((k, _)) => self.bound[k] = Bound::Inside,
+                None => break,
+            }
         }
     }
 
-    /// Free accelerations (stuck joints not held) at x into `self.accel`.
-    fn free_accelerations(&mut self, t: f64, x: &[f64]) {
-        self.net_torques(t, x, None);
+    /// The friction modes of the joints at rest and the current modes, decided at (t, x):
+    /// a moving joint whose velocity reached or crossed zero comes to rest (q̇ set to 0),
+    /// then [`RobotPlant::solve_at_rest`] tells which of the joints at rest hold and which
+    /// slip which way; a current reaching ±I_max is held there, a held one is released when
+    /// the commanded voltage would drive it back inside. Sets `modes_changed`.
+    fn decide_modes(&mut self, t: f64, x: &mut [f64]) {
         let n = self.n;
-        let qdd = dynamics::aba_with_drives(self.model, &mut self.data, &x[..n], &x[n..2 * n], &self.tau);
-        self.accel.copy_from_slice(qdd);
+        let mut changed = self.decide_current_modes(x);
+        let mut any_rest = false;
+        for k in 0..n {
+            let qd = x[n + k];
+            self.at_rest[k] = false;
+            if !self.has_friction(k) {
+                // the mode changes nothing in the dynamics
+                self.modes[k] = if qd < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
+                continue;
+            }
+            let rest = match self.modes[k] {
+                FrictionMode::Forward => qd <= 0.0,
+                FrictionMode::Backward => qd >= 0.0,
+                FrictionMode::Stuck => true,
+            };
+            if rest {
+                self.at_rest[k] = true;
+                any_rest = true;
+                x[n + k] = 0.0;
+            }
+        }
+        if any_rest {
+            self.solve_at_rest(t, x);
+            for k in (0..n).filter(|&k| self.at_rest[k]) {
+                let mode = match self.bound[k] {
+                    Bound::Inside => FrictionMode::Stuck,
+                    Bound::High => FrictionMode::Forward,
+                    Bound::Low => FrictionMode::Backward,
+                };
+                changed |= mode != self.modes[k];
+                self.modes[k] = mode;
+            }
+        }
+        self.any_stuck = self.modes.contains(&FrictionMode::Stuck);
+        self.modes_changed = changed;
+    }
+
+    /// The current-limit half of [`RobotPlant::decide_modes`]; whether a mode changed or a
+    /// current was clamped.
+    fn decide_current_modes(&mut self, x: &mut [f64]) -> bool {
+        let mut changed = false;
+        for k in 0..self.n {
+            let (Some(ix), ActuatorSpec::Motor(m)) = (self.current_index[k], &self.actuators[k]) else {
+                continue;
+            };
+            let Some(limit) = m.current_limit else {
+                continue;
+            };
+            let old = self.current_modes[k];
+            if x[ix] >= limit || x[ix] <= -limit {
+                changed |= x[ix].abs() != limit;
+                x[ix] = x[ix].clamp(-limit, limit);
+            }
+            let rate = self.free_current_rate(k, x);
+            self.current_modes[k] = match old {
+                CurrentMode::Free if x[ix] == limit && rate > 0.0 => CurrentMode::High,
+                CurrentMode::Free if x[ix] == -limit && rate < 0.0 => CurrentMode::Low,
+                CurrentMode::High if rate < 0.0 => CurrentMode::Free,
+                CurrentMode::Low if rate > 0.0 => CurrentMode::Free,
+                mode => mode,
+            };
+            changed |= self.current_modes[k] != old;
+        }
+        changed
     }
 }
 
@@ -316,28 +575,41 @@ impl OdeSystem for RobotPlant<'_> {
         }
     }
 
-    fn events(&self) -> usize {
-        self.n
-    }
-
-    /// Per joint with Coulomb friction: its velocity while moving (a zero crossing ends the
-    /// mode), its breakaway margin while stuck; a constant otherwise.
+    /// Per joint with Coulomb friction (`0..n`): its velocity while moving (a zero crossing
+    /// ends the mode), while stuck the margin of its holding torque to the nearer limit (0 at
+    /// breakaway); per joint with a current limit (`n..2n`): I_max − |i| while free, the
+    /// commanded di/dt (signed towards the limit) while held. A constant otherwise.
     fn event_values(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
         let n = self.n;
-        let any_stuck = self.modes.contains(&FrictionMode::Stuck);
-        if any_stuck {
-            self.free_accelerations(t, x);
+        if self.any_stuck {
+            self.net_torques(t, x, None);
+            self.accelerations(x);
         }
         for k in 0..n {
-            g[k] = if self.coulomb[k] == (0.0, 0.0) {
+            g[k] = if !self.has_friction(k) {
                 1.0
             } else {
                 match self.modes[k] {
                     FrictionMode::Forward | FrictionMode::Backward => x[n + k],
-                    FrictionMode::Stuck => self.breakaway(k, self.accel[k]),
+                    FrictionMode::Stuck => {
+                        let l = self.friction[k];
+                        (self.coulomb[k].0 - l).min(l - self.coulomb[k].1)
+                    }
                 }
             };
+            g[n + k] = match (self.current_index[k], &self.actuators[k]) {
+                (Some(ix), ActuatorSpec::Motor(m)) if m.current_limit.is_some() => match self.current_modes[k] {
+                    CurrentMode::Free => m.current_limit.unwrap_or(f64::INFINITY) - x[ix].abs(),
+                    CurrentMode::High => self.free_current_rate(k, x),
+                    CurrentMode::Low => -self.free_current_rate(k, x),
+                },
+                _ => 1.0,
+            };
         }
+    }
+
+    fn events(&self) -> usize {
+        2 * self.n
     }
 
     fn rhs_changed_on_step(&self) -> bool {
@@ -345,48 +617,7 @@ impl OdeSystem for RobotPlant<'_> {
     }
 
     fn on_step(&mut self, t: f64, x: &mut [f64], _which: Option<usize>) {
-        let n = self.n;
-        let mut changed = false;
-        // the free accelerations depend on the modes and on x: computed once, again only after
-        // a change of either
-        let mut fresh = false;
-        for k in 0..n {
-            let qd = x[n + k];
-            let old = self.modes[k];
-            if self.coulomb[k] == (0.0, 0.0) {
-                self.modes[k] = if qd < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
-                continue; // no friction: the mode changes nothing in the dynamics
-            }
-            let reversed = match old {
-                FrictionMode::Forward => qd <= 0.0,
-                FrictionMode::Backward => qd >= 0.0,
-                FrictionMode::Stuck => true,
-            };
-            if !reversed {
-                continue;
-            }
-            // would it move without static friction? (the other joints in their modes)
-            self.modes[k] = FrictionMode::Stuck;
-            if old != FrictionMode::Stuck {
-                dynamics::crba_with_drives(self.model, &mut self.data, &x[..n]);
-                self.stuck_inertia[k] = self.data.mass[(k, k)];
-                fresh = false;
-            }
-            if !fresh {
-                self.free_accelerations(t, x);
-                fresh = true;
-            }
-            let a = self.accel[k];
-            if self.breakaway(k, a) > 0.0 {
-                self.modes[k] = if a > 0.0 { FrictionMode::Forward } else { FrictionMode::Backward };
-                fresh = false;
-            } else if x[n + k] != 0.0 {
-                x[n + k] = 0.0;
-                fresh = false;
-            }
-            changed |= self.modes[k] != old;
-        }
-        self.modes_changed = changed;
+        self.decide_modes(t, x);
     }
 }
 

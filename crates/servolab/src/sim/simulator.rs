@@ -218,8 +218,9 @@ impl<'m> Simulator<'m> {
         s.reference.trajectory.sample(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref);
     }
 
-    /// The controller's sample at the current time: reference, commands (held in the plant).
-    /// A reference or a command that is not a number stops the run here, at this sample.
+    /// The controller's sample at the current time: reference, commands (held in the plant),
+    /// the plant's modes decided for them. A reference or a command that is not a number
+    /// stops the run here, at this sample.
     fn control(&mut self) -> Result<(), Failure> {
         let n = self.plant.model().nv();
         self.sample_reference(self.t);
@@ -262,6 +263,9 @@ impl<'m> Simulator<'m> {
                 ),
             });
         }
+        // (t, x, new u) => the friction and current modes again: a new command may free a
+        // stuck joint or release a held current here, at the sample
+        self.plant.on_command(self.t, &mut self.x);
         Ok(())
     }
 
