@@ -39,15 +39,15 @@ equations D_ff q̈_f = (τ − h − N² B_m q̇)_f (rows and columns of c remov
   (a new command can break it away at the sample time exactly); at t = 0 the joint starts at
   rest and the same test decides (an event at t = 0).
 
-The wrong rule servolab applies today (plant.rs: `stuck_inertia[k] * accel[k]`, D_kk a_k) is
+The wrong rule servolab applied before issue 20 (plant.rs: `stuck_inertia[k] * accel[k]`, D_kk a_k) is
 evaluated along the exact trajectory for contrast only; it never enters the dynamics here.
 
 The controller is servolab's independent-joint PID on the motor side, sampled at the
 scenario's control rate (zero-order hold), derivative on the measurement, no filter, no
 anti-windup: e_m = N (q_d − q), u = K_p e_m + I + D, D = −K_d N q̇; the integral is forward
-Euler, I_k = I_{k−1} + K_i T e_{m,k−1}, where servolab adds nothing at the first sample
-(dt = 0 there, pid.rs), so I_1 = 0 and I_k = K_i T Σ_{j=1}^{k−1} e_{m,j}. Both scenarios
-start at rest on the reference (e_{m,0} = 0), so this equals the sum counting sample 0.
+Euler counting the first sample, I_0 = 0, I_k = I_{k−1} + K_i (t_k − t_{k−1}) e_{m,k−1}, as
+servolab's pid.rs documents it (servolab before issue 20 skipped the first sample; both
+scenarios start at rest on the reference, e_{m,0} = 0, where the two agree).
 
 Before simulating, the rigid-body and drive terms are checked against servolab's own
 `servolab dynamics MODEL --drives FILE --with-actuators` at seeded random states (τ with
@@ -320,7 +320,8 @@ class Reference:
 
 class Pid:
     """servolab's JointPid, every joint: derivative on the measurement, no filter, no
-    anti-windup; the integral adds K_i e_m T after the command, nothing at the first sample."""
+    anti-windup; the integral forward Euler: at each sample, first the previous sample's
+    K_i e_m dt, then the command."""
 
     def __init__(self, robot: Robot, ctl: dict):
         n = robot.n
@@ -331,12 +332,14 @@ class Pid:
         assert ctl["type"] == "pd" or ctl.get("anti_windup") == "none"
         self.N, self.vmax = robot.N, robot.Vmax
         self.integral = np.zeros(n)
+        self.e_prev = None
 
     def update(self, q, qd, q_ref, dt):
         e = self.N * (q_ref - q)
+        if self.e_prev is not None and dt > 0.0:
+            self.integral = self.integral + self.ki * self.e_prev * dt
+        self.e_prev = e
         u = self.kp * e + self.integral - self.kd * self.N * qd
-        if dt > 0.0:
-            self.integral = self.integral + self.ki * e * dt
         return np.clip(u, -self.vmax, self.vmax)  # JointPid returns the saturated command
 
 

@@ -344,3 +344,80 @@ fn the_simulated_current_never_passes_the_limit() {
         }
     }
 }
+
+/// The committed event-driven reference of `tools/reference/gen_stiction.py` (Pinocchio for
+/// the rigid body, the motor and the sampled PID from the equations, SciPy's DOP853 at rtol
+/// 1e-12 with terminal events; `tests/data/stiction/`): the scenario run by the simulator
+/// agrees with it at every reference sample (every 10 ms), and the friction joint is at rest
+/// exactly where the reference has it stuck.
+fn check_against_reference(case: &str) -> (servolab::sim::RunOutput, serde_json::Value) {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/stiction");
+    let reference: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join(format!("{case}.reference.json"))).unwrap()).unwrap();
+    let setup = servolab::scenario::load_scenario(&dir.join(format!("{case}.toml"))).unwrap();
+    let out = Simulator::new(&setup).run();
+    assert!(out.failure.is_none(), "{case}: {:?}", out.failure);
+    let tr = &out.trace;
+    let num = |v: &serde_json::Value| v.as_f64().unwrap();
+    let samples = &reference["samples"];
+    let times = samples["t"].as_array().unwrap();
+    let n = setup.model.nv();
+    let (mut worst_q, mut worst_u) = (0.0f64, 0.0f64);
+    for (i, t) in times.iter().map(num).enumerate() {
+        let row = tr.time.iter().position(|&s| (s - t).abs() < 1e-9).unwrap_or_else(|| panic!("{case}: no sample at {t}"));
+        for k in 0..n {
+            worst_q = worst_q.max((tr.q[k][row] - num(&samples["q"][i][k])).abs());
+            worst_u = worst_u.max((tr.command[k][row] - num(&samples["u"][i][k])).abs());
+        }
+    }
+    assert!(worst_q < 1e-9, "{case}: q differs from the reference by {worst_q:e} rad");
+    assert!(worst_u < 1e-6, "{case}: u differs from the reference by {worst_u:e} V");
+    // stuck from each "stick" to the next "breakaway" of the friction joint, moving otherwise
+    let joint = reference["summary"]["friction_joint"].as_u64().unwrap() as usize;
+    let events = reference["events"].as_array().unwrap();
+    let mut stuck_from = None;
+    let mut intervals = Vec::new();
+    for e in events {
+        match e["kind"].as_str().unwrap() {
+            "stick" => stuck_from = Some(num(&e["t"])),
+            "breakaway" => intervals.extend(stuck_from.take().map(|s| (s, num(&e["t"])))),
+            _ => {}
+        }
+    }
+    intervals.extend(stuck_from.map(|s| (s, f64::INFINITY)));
+    for (row, &t) in tr.time.iter().enumerate() {
+        let inside = intervals.iter().any(|&(a, b)| t > a + 1e-6 && t < b - 1e-6);
+        let outside = intervals.iter().all(|&(a, b)| t < a - 1e-6 || t > b + 1e-6);
+        let qd = tr.qd[joint][row];
+        if inside {
+            assert_eq!(qd, 0.0, "{case}: joint {} moves at t = {t} where the reference holds it", joint + 1);
+        } else if outside && t > 0.0 {
+            assert_ne!(qd, 0.0, "{case}: joint {} at rest at t = {t} where the reference moves it", joint + 1);
+        }
+    }
+    (out, reference)
+}
+
+#[test]
+fn the_ur5_elbow_held_by_static_friction_never_moves() {
+    let (out, reference) = check_against_reference("ur5-elbow-holds");
+    let q0 = out.trace.q[2][0];
+    assert!(out.trace.q[2].iter().all(|&q| q == q0), "the elbow moved");
+    // the reference's holding torque stays within 62 % of the limit; the diagonal rule would
+    // have asked twice the limit (and freed the elbow)
+    let s = &reference["summary"];
+    assert!(s["max_holding_fraction_of_limit"].as_f64().unwrap() < 0.7);
+    assert!(s["max_abs_wrong_rule_Dkk_ak"].as_f64().unwrap() > s["limit_pos"].as_f64().unwrap());
+}
+
+#[test]
+fn puma_pid_with_friction_on_the_shoulder_sticks_where_and_when_the_reference_does() {
+    let (out, reference) = check_against_reference("puma-pid-j2-sticks");
+    // the long stick: the reference holds joint 2 at e = 1.14e-4 rad from 1.092 s to 2.642 s
+    let stick = reference["summary"]["stick_times"][3].as_f64().unwrap();
+    let error = reference["summary"]["stick_errors"][3].as_f64().unwrap();
+    let row = out.trace.time.iter().position(|&t| t > stick + 0.01).unwrap();
+    let e = out.trace.error[1][row];
+    assert!((e - error).abs() < 1e-9, "joint 2 held at e = {e}, the reference at {error}");
+    assert!(e.abs() > 1e-4, "PID does not take the error to zero under static friction");
+}
