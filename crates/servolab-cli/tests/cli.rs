@@ -123,7 +123,7 @@ fn demo_runs_the_lecture_study_and_writes_its_report() {
     let out = servolab(&["demo", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
-    for needle in ["puma560", "J_eff", "PID removes", "saturat", "What the numbers say", "report.html"] {
+    for needle in ["puma560", "J_eff", "static friction holds", "saturat", "What the numbers say", "report.html"] {
         assert!(text.contains(needle), "demo output lacks {needle:?}");
     }
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();

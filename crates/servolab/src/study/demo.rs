@@ -119,6 +119,27 @@ fn j2_index() -> usize {
     1
 }
 
+/// The finding of section 3: what PID leaves under Coulomb friction — the joint at rest off
+/// the target since some time, its integral winding up at K_i N e against the static band.
+fn pid_lesson(pid: &Study, pd_error: f64, k: usize) -> String {
+    let (trace, e) = (&pid.out.trace, pid.rows[k].ess_simulated);
+    let moving = trace.qd[k].iter().rposition(|&v| v != 0.0);
+    let rest_since = match moving {
+        Some(i) if i + 1 < trace.time.len() => format!("at rest since t = {:.3} s", trace.time[i + 1]),
+        Some(_) => "still moving at the end".to_string(),
+        None => "never moved".to_string(),
+    };
+    let ki = pid.scenario.controller.gains[k].ki;
+    let gear = pid.scenario.actuators[k].actuator().linear().gear_ratio;
+    format!(
+        "PID shrinks it, but static friction holds the joint short of the target: joint {} ends {e:.1e} rad off \
+         (PD: {pd_error:.1e}), {rest_since}; held there, its integral winds up only K_i N e = {:.2} V/s, so pushing \
+         through the friction band takes seconds (stick-slip). The linear prediction, 0, assumes no Coulomb friction.",
+        k + 1,
+        (ki * gear * e).abs()
+    )
+}
+
 fn max_abs_error(out: &RunOutput, k: usize) -> f64 {
     out.trace.error[k].iter().fold(0.0f64, |m, e| m.max(e.abs()))
 }
@@ -167,7 +188,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
 
     let studies = vec![
         study("2. PD regulation under gravity (small steps)", scenario("demo-pd", 1.0, PD, SMALL_STEP))?,
-        study("3. PID removes the steady-state error", scenario("demo-pid", 2.0, PID, SMALL_STEP))?,
+        study("3. PID shrinks the error to where static friction holds the joints", scenario("demo-pid", 2.0, PID, SMALL_STEP))?,
         study(
             "4. A large move saturates the drives (PD, 1 rad on joint 2)",
             scenario(
@@ -382,7 +403,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
             "PD leaves a steady-state error: joint 2 predicted {:.3e} rad (gravity r²g/(K K_p)) ± {:.1e} (Coulomb friction), simulated {:.3e} rad.",
             pd.rows[j2].ess_predicted, pd.rows[j2].ess_friction_bound, pd.rows[j2].ess_simulated
         ),
-        format!("PID removes it: joint 2 final error {:.1e} rad.", pid.rows[j2].ess_simulated),
+        pid_lesson(pid, pd.rows[j2].ess_simulated, j2),
         format!(
             "A 1 rad move would need {:.0} V by the linear design; the drive gives at most 40 V, saturated {:.0} % of the run, and the rise takes {} instead of the predicted {:.3} s.",
             large.scenario.controller.designs[j2].as_ref().and_then(|d| d.pd.peak_voltage).unwrap_or(f64::NAN),
