@@ -19,6 +19,7 @@ fn exercise(model: &Model) {
     let qd: Vec<f64> = (0..n).map(|i| 0.2 - 0.05 * i as f64).collect();
     let qdd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64).sin()).collect();
     let tool = model.frames().len().checked_sub(1);
+    let locked: Vec<bool> = (0..n).map(|i| i % 3 == 1).collect();
     let count = allocations(|| {
         for _ in 0..3 {
             rnea(model, &mut data, &q, &qd, &qdd);
@@ -28,6 +29,7 @@ fn exercise(model: &Model) {
             crba_with_drives(model, &mut data, &q);
             aba(model, &mut data, &q, &qd, &qdd);
             aba_with_drives(model, &mut data, &q, &qd, &qdd);
+            aba_locked_with_drives(model, &mut data, &q, &qd, &qdd, &locked);
             coriolis(model, &mut data, &q, &qd);
             gravity(model, &mut data, &q);
             kinetic_energy(model, &mut data, &q, &qd, true);
@@ -96,6 +98,27 @@ fn simulator_step_allocates_nothing() {
     let lspb = parse_scenario(&lspb, &dir).unwrap();
     assert_eq!(lspb.reference.kind.name(), "lspb");
     for (name, s, steps) in [("puma-via", &via, 2500), ("puma-pd-step as lspb", &lspb, 1000)] {
+        let mut sim = Simulator::new(s);
+        let count = step_allocations(&mut sim, steps);
+        assert_eq!(count, 0, "{name}: Simulator::step allocated {count} times");
+    }
+    // stick-slip with breakaways at new commands (the friction solve), and a current-limited
+    // amplifier (L_a > 0, I_max: the held current and its events)
+    let stiction = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/stiction");
+    let sticks = servolab::scenario::load_scenario(&stiction.join("puma-pid-j2-sticks.toml")).unwrap();
+    let limited = text
+        .replace("model = \"builtin:puma560\"", "model = \"builtin:puma560\"\ndrives = \"limited.drives.toml\"")
+        .replace("integrator = \"rk4\"", "integrator = \"dormand-prince45\"");
+    let tmp = std::env::temp_dir().join(format!("servolab-alloc-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    std::fs::write(
+        tmp.join("limited.drives.toml"),
+        "[drives.joint2]\ngear_ratio = 107.815\nrotor_inertia = 2e-4\ntorque_constant = 0.228\nresistance = 2.1\n\
+         inductance = 1e-3\ncurrent_limit = 2.0\nvoltage_limit = 40.0\ncoulomb_pos = 0.126\ncoulomb_neg = -0.071\n",
+    )
+    .unwrap();
+    let limited = parse_scenario(&limited, &tmp).unwrap();
+    for (name, s, steps) in [("puma-pid-j2-sticks", &sticks, 2000), ("puma-pd-step, current limited", &limited, 1000)] {
         let mut sim = Simulator::new(s);
         let count = step_allocations(&mut sim, steps);
         assert_eq!(count, 0, "{name}: Simulator::step allocated {count} times");

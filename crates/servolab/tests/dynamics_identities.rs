@@ -171,10 +171,8 @@ fn check_locked(model: &Model, seed: u64) {
     let mut rng = Rng::new(seed ^ 0x10CC);
     let mut s = random_state(model, seed);
     let locked: Vec<bool> = (0..n).map(|_| rng.uniform() < 0.4).collect();
-    for k in 0..n {
-        if locked[k] {
-            s.qd[k] = 0.0; // a stuck joint is at rest
-        }
+    for (v, _) in s.qd.iter_mut().zip(&locked).filter(|(_, &l)| l) {
+        *v = 0.0; // a stuck joint is at rest
     }
     let tau = rng.vector(n, -3.0, 3.0);
     let mut data = Data::new(model);

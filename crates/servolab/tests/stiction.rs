@@ -364,7 +364,8 @@ fn check_against_reference(case: &str) -> (servolab::sim::RunOutput, serde_json:
     let n = setup.model.nv();
     let (mut worst_q, mut worst_u) = (0.0f64, 0.0f64);
     for (i, t) in times.iter().map(num).enumerate() {
-        let row = tr.time.iter().position(|&s| (s - t).abs() < 1e-9).unwrap_or_else(|| panic!("{case}: no sample at {t}"));
+        let row =
+            tr.time.iter().position(|&s| (s - t).abs() < 1e-9).unwrap_or_else(|| panic!("{case}: no sample at {t}"));
         for k in 0..n {
             worst_q = worst_q.max((tr.q[k][row] - num(&samples["q"][i][k])).abs());
             worst_u = worst_u.max((tr.command[k][row] - num(&samples["u"][i][k])).abs());
