@@ -130,6 +130,18 @@ fn demo_runs_the_lecture_study_and_writes_its_report() {
     assert!(!html.contains("http://") && !html.contains("https://") && html.contains("<svg"));
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["runs"].as_array().unwrap().len(), 5);
+    // every run's trace beside it, named in its summary; the two sweeps with their variants
+    for run in summary["runs"].as_array().unwrap() {
+        let file = run["trace"].as_str().unwrap();
+        let csv = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(csv.starts_with("time,q_joint1,") && csv.lines().count() > 500, "{file}");
+    }
+    let sweeps = summary["sweeps"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 2);
+    assert_eq!(sweeps[0]["key"], "controller.tune.zeta");
+    assert_eq!(sweeps[0]["variants"].as_array().unwrap().len(), 6);
+    assert_eq!(sweeps[1]["key"], "controller.tune.ki_margin");
+    assert!(sweeps[1]["variants"][0]["joints"].is_array(), "{}", sweeps[1]["variants"][0]);
 }
 
 #[test]

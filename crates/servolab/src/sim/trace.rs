@@ -80,6 +80,14 @@ impl Trace {
         h
     }
 
+    /// The trace as CSV bytes ([`Trace::write_csv`] into memory).
+    pub fn to_csv(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        // io::Write on a Vec never fails
+        let _ = self.write_csv(&mut out);
+        out
+    }
+
     /// Writes the trace as CSV (header line, then one row per sample; `NaN` where a signal
     /// does not exist, e.g. the current of a torque source).
     pub fn write_csv(&self, w: &mut impl Write) -> std::io::Result<()> {

@@ -55,7 +55,8 @@ pub enum DemoError {
 pub struct DemoOutput {
     /// The report on the terminal.
     pub text: String,
-    /// report.html, summary.json, the SVG and PNG plots.
+    /// report.html, summary.json (every run, sweep variant and tracking run), each run's
+    /// `NAME_trace.csv`, the SVG and PNG plots.
     pub files: Vec<(String, Vec<u8>)>,
 }
 
@@ -246,7 +247,12 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         if let Some(f) = &s.out.failure {
             text += &format!("  the run STOPPED EARLY {f}\n");
         }
-        runs.push(run_json(&s.scenario.name, &s.scenario, &s.out, &s.rows));
+        // the run's trace beside its summary, as `servolab run` writes it
+        let trace_file = format!("{}_trace.csv", s.scenario.name);
+        put(&mut files, trace_file.as_str(), &s.out.trace.to_csv());
+        let mut run = run_json(&s.scenario.name, &s.scenario, &s.out, &s.rows);
+        run["trace"] = json!(trace_file);
+        runs.push(run);
         let mut figures = Vec::new();
         for (kind, chart) in
             [("step", plot::step_response(&s.out.trace, 1)), ("voltage", plot::command(&s.out.trace, 1))]
@@ -313,18 +319,20 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
             vec![20.0, 5.0, 2.0, 1.25, 0.8, 0.5],
         ),
     ];
+    let mut sweep_json = Vec::new();
     for (title, text_s, key, values) in sweeps {
         let variants = crate::study::sweep::grid(&[(key.to_string(), values)]);
         let results = crate::study::sweep::run_sweep(&text_s, std::path::Path::new("."), &variants, &|| {});
         let mut runs_plot = Vec::new();
         let mut rows = Vec::new();
+        let mut variants_json = Vec::new();
         text += &format!(
             "\n{title}\n  {:<34} {:>10} {:>10} {:>11} {:>10} {:>11} {:>11}\n",
             key, "K_d", "K_i", "overshoot", "rise", "settling", "e_ss"
         );
         for r in &results {
             match &r.outcome {
-                Ok((_, out, summary)) => {
+                Ok((setup, out, summary)) => {
                     let j = &summary[j2_index()];
                     let cells = [
                         r.variant.label.clone(),
@@ -340,11 +348,15 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                         cells[0], cells[1], cells[2], cells[3], cells[4], cells[5], cells[6]
                     );
                     rows.push(cells.to_vec());
+                    let mut v = run_json(&r.variant.label, setup, out, summary);
+                    v["label"] = json!(r.variant.label);
+                    variants_json.push(v);
                     runs_plot.push((format!("{} (K_d {:.3}, K_i {:.1})", r.variant.label, j.kd, j.ki), out));
                 }
                 Err(e) => text += &format!("  {:<34} could not run: {e}\n", r.variant.label),
             }
         }
+        sweep_json.push(json!({"title": unnumbered(title), "key": key, "variants": variants_json}));
         let family: Vec<(String, &crate::sim::Trace)> = runs_plot.iter().map(|(l, o)| (l.clone(), &o.trace)).collect();
         let chart = plot::family(title.split(':').next().unwrap_or(title), &family, j2_index(), "q");
         let svg = chart.svg().map_err(DemoError::Plot)?;
@@ -443,7 +455,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
     };
     put(&mut files, "report.html", report.render().as_bytes());
     let tracking_runs: Vec<serde_json::Value> = tracking.runs.iter().map(crate::report::compare::run_object).collect();
-    let summary = json!({"scenario": "demo", "runs": runs, "tracking": tracking_runs});
+    let summary = json!({"scenario": "demo", "runs": runs, "sweeps": sweep_json, "tracking": tracking_runs});
     put(&mut files, "summary.json", format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes());
     Ok(DemoOutput { text, files })
 }
