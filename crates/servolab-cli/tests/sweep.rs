@@ -241,35 +241,46 @@ fn assert_outputs_whole(dir: &Path) {
 fn ctrl_c_writes_the_variants_that_finished_and_exits_130() {
     let dir = tmpdir("interrupt");
     let out_dir = dir.join("out");
-    // 200 variants of 2 s at dt = 1e-5 (0.1 s each): several finish in the first second,
-    // far from all
+    // 200 variants of 2 s at dt = 1e-5: timed alone first, so that Ctrl-C comes when several
+    // have finished and far from all, however loaded the machine is
+    let args = |zeta: &str| {
+        [
+            "sweep".to_string(),
+            example("single-joint.toml"),
+            "--param".into(),
+            "simulation.dt".into(),
+            "--values".into(),
+            "1e-5".into(),
+            "--param".into(),
+            "simulation.duration".into(),
+            "--values".into(),
+            "2".into(),
+            "--param".into(),
+            "controller.tune.zeta".into(),
+            "--values".into(),
+            zeta.to_string(),
+        ]
+    };
+    let t0 = Instant::now();
+    let one = Command::new(env!("CARGO_BIN_EXE_servolab"))
+        .args(args("0.5"))
+        .args(["--out", dir.join("one").to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stderr));
+    let one_variant = t0.elapsed();
     let stdout = std::fs::File::create(dir.join("stdout")).unwrap();
     let stderr = std::fs::File::create(dir.join("stderr")).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
-        .args([
-            "sweep",
-            &example("single-joint.toml"),
-            "--param",
-            "simulation.dt",
-            "--values",
-            "1e-5",
-            "--param",
-            "simulation.duration",
-            "--values",
-            "2",
-            "--param",
-            "controller.tune.zeta",
-            "--values",
-            "0.5:1:200",
-            "--out",
-            out_dir.to_str().unwrap(),
-        ])
+        .args(args("0.5:1:200"))
+        .args(["--out", out_dir.to_str().unwrap()])
         .stdin(Stdio::null())
         .stdout(stdout)
         .stderr(stderr)
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(1000));
+    // about 3 variants' time per worker (one alone included start-up and writing)
+    std::thread::sleep((one_variant * 3).max(Duration::from_millis(1000)));
     let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
     assert!(sent.success(), "kill -INT failed");
     let start = Instant::now();
