@@ -48,7 +48,7 @@ pub fn run(a: Args) -> Result<()> {
         std::fs::read_to_string(&a.scenario).with_context(|| format!("{}: cannot read", a.scenario.display()))?;
     let dir_of = a.scenario.parent().map(Path::to_path_buf).unwrap_or_default();
     let base_dir = if dir_of.as_os_str().is_empty() { PathBuf::from(".") } else { dir_of };
-    let params = sweep::resolve_params(&a.params, &a.values, &text)?;
+    let params = sweep::resolve_params_in(&a.params, &a.values, &text, &base_dir)?;
     let joints = sweep::joints_of_interest(&base, a.joint)?;
     let variants = sweep::grid(&params);
     if variants.is_empty() {

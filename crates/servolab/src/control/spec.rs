@@ -187,8 +187,8 @@ pub struct Tuning {
     pub zeta: Vec<f64>,
     /// Which J_eff the design uses.
     pub inertia_at: InertiaAt,
-    /// K_i = Routh–Hurwitz bound / ki_margin (> 0).
-    pub ki_margin: f64,
+    /// K_i = Routh–Hurwitz bound / ki_margin per joint (> 0).
+    pub ki_margin: Vec<f64>,
     /// Workspace samples for J_eff (1 … [`joint::MAX_SAMPLES`]).
     pub samples: usize,
     /// Seed of the workspace sampler.
@@ -211,7 +211,7 @@ impl Tuning {
             omega: vec![omega; n],
             zeta: vec![zeta; n],
             inertia_at: InertiaAt::Mean,
-            ki_margin: Self::DEFAULT_KI_MARGIN,
+            ki_margin: vec![Self::DEFAULT_KI_MARGIN; n],
             samples: Self::DEFAULT_SAMPLES,
             seed: Self::DEFAULT_SEED,
         }
@@ -265,7 +265,7 @@ pub fn tune(
         let (omega, zeta) = (tuning.omega[k], tuning.zeta[k]);
         let mut opts = DesignOptions::new(omega);
         opts.zeta = zeta;
-        opts.ki_margin = tuning.ki_margin;
+        opts.ki_margin = tuning.ki_margin[k];
         opts.step = if steps[k] != 0.0 { steps[k] } else { 1.0 };
         opts.pid_derivative = derivative;
         let designed = design(&plant, &opts);

@@ -37,10 +37,14 @@
 //!
 //! # What applying a file does
 //!
-//! - A joint with a `[drives.NAME]` table gets exactly that drive: the table's fields, the
-//!   `[default]` fields it leaves out, and the [`Drive`] defaults (0 or absent) for the
-//!   rest. It **replaces** the joint's previous drive (for example a DH table's) as a whole;
-//!   fields are not merged with it.
+//! - A joint with a `[drives.NAME]` table gets its drive **modified field by field**: the
+//!   fields the table gives, then the `[default]` fields it leaves out, replace those of the
+//!   joint's drive (a DH table's or a built-in's); the fields neither gives keep their
+//!   value. A table with only `gear_ratio = 50` changes the gear ratio and nothing else.
+//! - A joint that has no drive in the model gets one made of the fields given and the
+//!   [`Drive`] defaults (0 or absent) for the rest: it then needs a `gear_ratio` (here or in
+//!   `[default]`; an error naming the key and the table's line otherwise), and a simulation
+//!   needs its K_t and R_a (reported where the scenario's actuators are made).
 //! - A joint the file does not list keeps whatever drive it had (a DH table's, or none).
 //!   `[default]` applies only to the joints the file lists.
 //! - The model's armature N² J_m is updated with each drive ([`Model::set_drive`]).
@@ -58,27 +62,101 @@ use std::fmt;
 use std::path::Path;
 use toml::Spanned;
 
-/// A parsed drives file: one drive per joint name, `[default]` already merged in. Two
+/// The fields of a [`Drive`] as the drives file (and a scenario's `drives.FIELD` keys) name
+/// them, in the order of the struct.
+pub const DRIVE_FIELDS: [&str; 11] = [
+    "rotor_inertia",
+    "viscous_friction",
+    "coulomb_pos",
+    "coulomb_neg",
+    "gear_ratio",
+    "torque_constant",
+    "back_emf",
+    "resistance",
+    "inductance",
+    "voltage_limit",
+    "current_limit",
+];
+
+/// Field `name` (one of [`DRIVE_FIELDS`]) of `drive`: `None` for an absent optional field
+/// or an unknown name.
+pub fn drive_field(drive: &Drive, name: &str) -> Option<f64> {
+    match name {
+        "rotor_inertia" => Some(drive.rotor_inertia),
+        "viscous_friction" => Some(drive.viscous_friction),
+        "coulomb_pos" => Some(drive.coulomb_pos),
+        "coulomb_neg" => Some(drive.coulomb_neg),
+        "gear_ratio" => Some(drive.gear_ratio),
+        "torque_constant" => drive.torque_constant,
+        "back_emf" => drive.back_emf,
+        "resistance" => drive.resistance,
+        "inductance" => drive.inductance,
+        "voltage_limit" => drive.voltage_limit,
+        "current_limit" => drive.current_limit,
+        _ => None,
+    }
+}
+
+/// Sets field `name` (one of [`DRIVE_FIELDS`]) of `drive` to `value` (unit of the field);
+/// false for an unknown name. The drive is not validated here ([`Drive::validate`]).
+pub fn set_drive_field(drive: &mut Drive, name: &str, value: f64) -> bool {
+    let slot = match name {
+        "rotor_inertia" => &mut drive.rotor_inertia,
+        "viscous_friction" => &mut drive.viscous_friction,
+        "coulomb_pos" => &mut drive.coulomb_pos,
+        "coulomb_neg" => &mut drive.coulomb_neg,
+        "gear_ratio" => &mut drive.gear_ratio,
+        _ => {
+            let opt = match name {
+                "torque_constant" => &mut drive.torque_constant,
+                "back_emf" => &mut drive.back_emf,
+                "resistance" => &mut drive.resistance,
+                "inductance" => &mut drive.inductance,
+                "voltage_limit" => &mut drive.voltage_limit,
+                "current_limit" => &mut drive.current_limit,
+                _ => return false,
+            };
+            *opt = Some(value);
+            return true;
+        }
+    };
+    *slot = value;
+    true
+}
+
+/// A parsed drives file: one drive per joint name, `[default]` already merged in, and the
+/// fields each entry gives (which [`apply_drives`] writes into the model's drive). Two
 /// files are equal when they give the same drives in the same order, wherever written.
 #[derive(Clone, Debug, Default)]
 pub struct DrivesFile {
-    /// Joint name → drive, in file order.
+    /// Joint name → the drive its fields make on their own (the fields the table and
+    /// `[default]` give, the [`Drive`] defaults for the rest; a gear ratio of 1 when
+    /// neither gives one), in file order.
     pub drives: Vec<(String, Drive)>,
+    /// The fields each entry gives (parallel to `drives`; [`DrivesFile::new`]: every field).
+    given: Vec<Vec<&'static str>>,
     /// 1-based line of each entry's table in the file (parallel to `drives`; may be
     /// shorter when the file was built in code), for [`apply_drives`]'s errors.
     lines: Vec<usize>,
 }
 
 impl DrivesFile {
-    /// A drives file built in code: joint name → drive (errors in [`apply_drives`] then
-    /// name no line).
+    /// A drives file built in code: joint name → drive, every field given (applying it
+    /// replaces the joint's drive; errors in [`apply_drives`] then name no line).
     pub fn new(drives: Vec<(String, Drive)>) -> Self {
-        Self { drives, lines: Vec::new() }
+        let given = vec![DRIVE_FIELDS.to_vec(); drives.len()];
+        Self { drives, given, lines: Vec::new() }
     }
 
-    /// The drive the file gives joint `name`, if any.
+    /// The drive the file's fields make for joint `name` on their own, if it names it.
     pub fn get(&self, name: &str) -> Option<&Drive> {
         self.drives.iter().find(|(n, _)| n == name).map(|(_, d)| d)
+    }
+
+    /// The fields the file gives joint `name` (its table's and `[default]`'s), if it
+    /// names it.
+    pub fn fields(&self, name: &str) -> Option<&[&'static str]> {
+        self.drives.iter().position(|(n, _)| n == name).map(|k| self.given[k].as_slice())
     }
 
     /// Whether the file gives no drive at all.
@@ -119,16 +197,21 @@ pub fn parse_drives(text: &str) -> Result<DrivesFile, InputError> {
         let key = format!("drives.{}", key_segment(name.get_ref()));
         let header = name.span().start;
         let given = patch.gear_ratio.as_ref().or(default.and_then(|d| d.gear_ratio.as_ref()));
-        let Some(gear_ratio) = given.map(|n| *n.get_ref()) else {
-            return Err(src.err_at(&format!("{key}.gear_ratio"), NO_GEAR_RATIO, header..header));
-        };
+        // no ratio: the model's drive keeps its own (apply_drives refuses a joint without one)
+        let gear_ratio = given.map_or(1.0, |n| *n.get_ref());
         let drive = merge(&patch, default, gear_ratio);
         drive.validate().map_err(|(field, m)| match (patch.field(field), default) {
             (Some(v), _) => src.err_at(&format!("{key}.{field}"), m, v.span()),
             (None, Some(d)) => in_default(d, field, format!("{m} (used by {key})")),
             (None, None) => src.err_at(&format!("{key}.{field}"), m, header..header),
         })?;
+        let fields = DRIVE_FIELDS
+            .iter()
+            .copied()
+            .filter(|f| patch.field(f).is_some() || default.is_some_and(|d| d.field(f).is_some()))
+            .collect();
         file.lines.push(src.line_of(header));
+        file.given.push(fields);
         file.drives.push((name.into_inner(), drive));
     }
     Ok(file)
@@ -146,43 +229,85 @@ pub fn load_drives(path: &Path) -> Result<DrivesFile, Error> {
     parse_drives(&text).map_err(|e| Error::Input(e.in_file(path)))
 }
 
-/// Gives each joint the file names its drive ([`Model::set_drive`], which keeps the
-/// armature N² J_m in step); joints the file does not name keep theirs.
+/// Modifies the drive of each joint the file names, field by field (see the module docs):
+/// the fields the file gives replace the model's, the others are kept; a joint without a
+/// drive gets the one the file's fields make ([`Model::set_drive`] keeps the armature
+/// N² J_m in step). Joints the file does not name keep theirs.
 ///
-/// Every name is checked before anything changes: on `Err` (a name that is not a movable
-/// joint of the model; the message lists the model's joints) the model is untouched. The
-/// error has the entry's line but no file; [`load_drives`]'s caller adds it with
-/// [`InputError::in_file`].
+/// Everything is checked before anything changes: on `Err` (a name that is not a movable
+/// joint of the model, listing the model's joints; a joint without a drive in the model
+/// and no `gear_ratio` in the file; a merged drive that is not possible, naming the field)
+/// the model is untouched. The error has the entry's line but no file; [`load_drives`]'s
+/// caller adds it with [`InputError::in_file`].
 pub fn apply_drives(model: &mut Model, file: &DrivesFile) -> Result<(), InputError> {
     let mut targets = Vec::with_capacity(file.drives.len());
-    for (k, (name, _)) in file.drives.iter().enumerate() {
-        match model.joint_index(name) {
-            Some(i) => targets.push(i),
-            None => {
-                let is_link = model.frames().iter().any(|f| &f.name == name);
-                let hint = if is_link {
-                    format!("; '{name}' is a link: drives are keyed by the name of the joint that moves it")
-                } else {
-                    "; a URDF's fixed joints are welded into their links and take no drive".to_string()
-                };
-                let joints: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
-                let msg = format!(
-                    "expected a movable joint of model '{}' ({}), found '{name}'{hint}",
-                    model.name(),
-                    if joints.is_empty() { "it has none".to_string() } else { joints.join(", ") }
-                );
-                let err = InputError::new(format!("drives.{}", key_segment(name)), msg);
-                return Err(match file.lines.get(k) {
-                    Some(&line) => err.at_line(line),
-                    None => err,
-                });
+    for (k, (name, drive)) in file.drives.iter().enumerate() {
+        let at_line = |err: InputError| match file.lines.get(k) {
+            Some(&line) => err.at_line(line),
+            None => err,
+        };
+        let key = format!("drives.{}", key_segment(name));
+        let Some(i) = model.joint_index(name) else {
+            let is_link = model.frames().iter().any(|f| &f.name == name);
+            let hint = if is_link {
+                format!("; '{name}' is a link: drives are keyed by the name of the joint that moves it")
+            } else {
+                "; a URDF's fixed joints are welded into their links and take no drive".to_string()
+            };
+            let joints: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+            let msg = format!(
+                "expected a movable joint of model '{}' ({}), found '{name}'{hint}",
+                model.name(),
+                if joints.is_empty() { "it has none".to_string() } else { joints.join(", ") }
+            );
+            return Err(at_line(InputError::new(key, msg)));
+        };
+        let given = file.given.get(k).map_or(&DRIVE_FIELDS[..], |g| g.as_slice());
+        let merged = match &model.joint(i).drive {
+            Some(old) => {
+                let mut d = old.clone();
+                for f in given {
+                    match drive_field(drive, f) {
+                        Some(v) => set_drive_field(&mut d, f, v),
+                        // an optional field given as absent (a drive built in code)
+                        None => {
+                            clear_field(&mut d, f);
+                            true
+                        }
+                    };
+                }
+                d
             }
-        }
+            None if !given.contains(&"gear_ratio") => {
+                return Err(at_line(InputError::new(
+                    format!("{key}.gear_ratio"),
+                    format!("joint '{name}' has no drive in model '{}': {NO_GEAR_RATIO}", model.name()),
+                )));
+            }
+            None => drive.clone(),
+        };
+        merged.validate().map_err(|(field, m)| {
+            at_line(InputError::new(format!("{key}.{field}"), format!("{m} (the model's drive with this table's fields)")))
+        })?;
+        targets.push((i, merged));
     }
-    for (i, (_, drive)) in targets.into_iter().zip(&file.drives) {
-        model.set_drive(i, Some(drive.clone()));
+    for (i, drive) in targets {
+        model.set_drive(i, Some(drive));
     }
     Ok(())
+}
+
+/// Makes the optional field `name` absent (the others are left as they are).
+fn clear_field(drive: &mut Drive, name: &str) {
+    match name {
+        "torque_constant" => drive.torque_constant = None,
+        "back_emf" => drive.back_emf = None,
+        "resistance" => drive.resistance = None,
+        "inductance" => drive.inductance = None,
+        "voltage_limit" => drive.voltage_limit = None,
+        "current_limit" => drive.current_limit = None,
+        _ => {}
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -224,7 +349,7 @@ impl<'de> Deserialize<'de> for Tables {
 /// One drive table as written: every [`Drive`] field, each optional, with its place.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, expecting = "a drive table (gear_ratio = …, rotor_inertia = …, …)")]
-struct Patch {
+pub(crate) struct Patch {
     rotor_inertia: Option<Spanned<f64>>,
     viscous_friction: Option<Spanned<f64>>,
     coulomb_pos: Option<Spanned<f64>>,
@@ -240,7 +365,7 @@ struct Patch {
 
 impl Patch {
     /// The field [`Drive::validate`] calls `name`, if the table gives it.
-    fn field(&self, name: &str) -> Option<&Spanned<f64>> {
+    pub(crate) fn field(&self, name: &str) -> Option<&Spanned<f64>> {
         match name {
             "rotor_inertia" => self.rotor_inertia.as_ref(),
             "viscous_friction" => self.viscous_friction.as_ref(),

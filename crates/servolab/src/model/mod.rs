@@ -17,6 +17,7 @@ pub mod drives;
 pub mod inertia;
 mod load;
 pub mod payload;
+pub mod plant;
 pub(crate) mod toml_span;
 pub mod urdf;
 

@@ -442,8 +442,8 @@ pub(super) fn tuned_gains(
         None => DEFAULTS.inertia_at,
     };
     let ki_margin = match &t.ki_margin {
-        Some(v) => positive(cx, "controller.tune.ki_margin", "", v)?,
-        None => DEFAULTS.ki_margin,
+        Some(v) => all_positive("controller.tune.ki_margin", v)?,
+        None => vec![DEFAULTS.ki_margin; n],
     };
     let samples = match &t.samples {
         Some(v) => {

@@ -243,18 +243,19 @@ mod reference;
 mod simulation;
 
 pub use defaults::{Defaults, DEFAULTS, MAX_STEPS, MAX_STEPS_PER_PERIOD, MAX_TRACE_BYTES};
-pub use overrides::{with_override, NumericKind, NUMERIC_KEYS};
+pub use overrides::{key_kind, split_joint, with_override, with_override_for, NumericKind, OverrideJoints, NUMERIC_KEYS};
 
-use self::check::{existing_file, per_joint, unknown_key_path, vec3, within_limits, Ctx};
+use self::check::{existing_file, non_negative, per_joint, unknown_key_path, vec3, within_limits, Ctx};
 use self::controller::{controller, replace_type, Robot};
 use self::disturbance::disturbance;
 use self::payload::payload;
-use self::raw::RawScenario;
+use self::raw::{RawDrives, RawScenario};
 use self::reference::reference;
 use self::simulation::simulation;
 use crate::error::{Error, InputError};
-use crate::model::drives::{load_drives, DrivesFile};
-use crate::model::toml_span::{plain, toml_error, Source};
+use crate::actuator::Drive;
+use crate::model::drives::load_drives;
+use crate::model::toml_span::{key_segment, plain, toml_error, Source};
 use crate::model::{self, InertiaCheck, LoadOptions, Model};
 use crate::spatial::Vec3;
 use std::path::{Path, PathBuf};
@@ -340,28 +341,18 @@ fn resolve(
         None => file.and_then(|p| p.file_stem()).map_or(DEFAULTS.name.to_string(), |s| s.to_string_lossy().into()),
     };
 
-    // the model, its drives file and gravity
-    let Some(model_spec) = &raw.model else {
-        return Err(InputError::new(
-            "model",
-            "expected a model: model = \"builtin:NAME\" or a .urdf / DH .toml path relative to the scenario file, \
-             found none",
-        )
-        .at_line(1)
-        .into());
-    };
+    // the model (or a bare plant), its drives file, the [drives] table and gravity
     let gravity = match &raw.gravity {
         Some(g) => Some(Vec3::from(vec3(&cx, "gravity", g)?)),
         None => None,
     };
-    let spec = model_spec.get_ref();
-    let spec = if spec.starts_with("builtin:") {
-        spec.clone()
-    } else {
-        existing_file(&cx, "model", "model file", model_spec, base_dir)?.to_string_lossy().into_owned()
+    let (drives_path, drives_table) = match &raw.drives {
+        Some(RawDrives::File(p)) => (Some(("drives", spanned_at(text, "drives", p))), None),
+        Some(RawDrives::Table(t)) => (t.file.clone().map(|f| ("drives.file", f)), Some(t)),
+        None => (None, None),
     };
-    let drives = match &raw.drives {
-        Some(d) => Some(existing_file(&cx, "drives", "drives file", d, base_dir)?),
+    let drives = match &drives_path {
+        Some((key, d)) => Some(existing_file(&cx, key, "drives file", d, base_dir)?),
         None => None,
     };
     // read here too, to tell which joints' drives it gives (model::load reports its errors)
@@ -373,15 +364,61 @@ fn resolve(
         })?,
         None => InertiaCheck::Default,
     };
-    let mut model =
-        model::load(&spec, &LoadOptions { gravity, drives: drives.clone(), inertia_check }).map_err(|e| match e {
-            // errors inside the model's own file name that file; the rest are about the key
-            Error::Input(e) if e.file.is_none() => {
-                let what = if e.item.is_empty() { e.message } else { format!("{}: {}", e.item, e.message) };
-                Error::Input(cx.at("model", what, model_spec))
+    let (mut model, model_key) = match (&raw.model, &raw.plant) {
+        (Some(m), Some(_)) => {
+            return Err(cx
+                .at(
+                    "model",
+                    "expected either model = … or a [plant] table, found both (model and [plant]); give one",
+                    m,
+                )
+                .into())
+        }
+        (None, Some(p)) => {
+            let key = spanned_at(text, "plant", "[plant]");
+            let mut m = bare_plant(&cx, p)?;
+            if let Some(g) = gravity {
+                m.set_gravity(g);
             }
-            other => other,
-        })?;
+            if let Some(path) = &drives {
+                let file = load_drives(path)?;
+                model::drives::apply_drives(&mut m, &file).map_err(|e| Error::Input(e.in_file(path)))?;
+            }
+            (m, key)
+        }
+        (Some(model_spec), None) => {
+            let spec = model_spec.get_ref();
+            let spec = if spec.starts_with("builtin:") {
+                spec.clone()
+            } else {
+                existing_file(&cx, "model", "model file", model_spec, base_dir)?.to_string_lossy().into_owned()
+            };
+            let opts = LoadOptions { gravity, drives: drives.clone(), inertia_check };
+            let m = model::load(&spec, &opts).map_err(|e| match e {
+                // errors inside the model's own file name that file; the rest are about the key
+                Error::Input(e) if e.file.is_none() => {
+                    let what = if e.item.is_empty() { e.message } else { format!("{}: {}", e.item, e.message) };
+                    Error::Input(cx.at("model", what, model_spec))
+                }
+                other => other,
+            })?;
+            (m, model_spec.clone())
+        }
+        (None, None) => {
+            return Err(InputError::new(
+                "model",
+                "expected a model: model = \"builtin:NAME\" or a .urdf / DH .toml path relative to the scenario \
+                 file, or a [plant] table (inertia, damping, gain), found none",
+            )
+            .at_line(1)
+            .into());
+        }
+    };
+    let model_spec = &model_key;
+    let touched = match drives_table {
+        Some(t) => drive_table(&cx, &mut model, t)?,
+        None => vec![false; model.nv()],
+    };
     let n = model.nv();
     if n == 0 {
         return Err(cx
@@ -420,8 +457,12 @@ fn resolve(
         None => vec![0.0; n],
     };
 
-    let drives_key = raw.drives.as_ref().zip(drives_file.as_ref());
-    let actuators = actuators(&cx, &model, model_spec, drives_key)?;
+    // a joint's drive came from the drives file or the [drives] table when they name it
+    let from_drives: Vec<bool> = (0..n)
+        .map(|k| touched[k] || drives_file.as_ref().is_some_and(|f| f.get(&model.joint(k).name).is_some()))
+        .collect();
+    let drives_key = drives_path.as_ref().map(|(_, v)| v.clone()).unwrap_or_else(|| spanned_at(text, "drives", ""));
+    let actuators = actuators(&cx, &model, model_spec, &drives_key, &from_drives)?;
     let reference = reference(&cx, &model, raw.reference.as_ref(), &initial_q)?;
     // the controller type replaced: the keys that do not apply to it dropped
     let forced = match (as_kind, raw.controller.as_mut()) {
@@ -452,14 +493,154 @@ fn actuators(
     cx: &Ctx,
     model: &Model,
     model_key: &Spanned<String>,
-    drives_key: Option<(&Spanned<String>, &DrivesFile)>,
+    drives_key: &Spanned<String>,
+    from_drives: &[bool],
 ) -> Result<Vec<ActuatorSpec>, InputError> {
     ActuatorSpec::of_model(model).map_err(|e| {
-        // the drive came from the drives file when that names the joint
-        let (key, v) = match drives_key {
-            Some((dk, file)) if file.get(&e.name).is_some() => ("drives", dk),
-            _ => ("model", model_key),
-        };
+        let (key, v) = if from_drives[e.joint] { ("drives", drives_key) } else { ("model", model_key) };
         cx.at(key, e.to_string(), v)
     })
+}
+
+/// `value` placed at the line where `key` (a top-level key or table) is written, for errors
+/// about a value that has no span of its own.
+fn spanned_at(text: &str, key: &str, value: &str) -> Spanned<String> {
+    let line = check::table_line(text, key);
+    let start: usize = text.split_inclusive('\n').take(line - 1).map(str::len).sum();
+    Spanned::new(start..start, value.to_string())
+}
+
+/// The one-joint model of a `[plant]` table ([`model::plant::plant_model`]).
+fn bare_plant(cx: &Ctx, p: &raw::RawPlant) -> Result<Model, InputError> {
+    let need = |key: &str, v: &Option<Spanned<f64>>| match v {
+        Some(v) => Ok(*v.get_ref()),
+        None => Err(cx.at_table(
+            &format!("plant.{key}"),
+            format!("expected {key} = … (> 0) in [plant] (the plant K / (J s² + B s)), found none"),
+            "plant",
+        )),
+    };
+    let spec = model::plant::PlantSpec {
+        inertia: need("inertia", &p.inertia)?,
+        damping: need("damping", &p.damping)?,
+        gain: need("gain", &p.gain)?,
+        voltage_limit: p.voltage_limit.as_ref().map(|v| *v.get_ref()),
+        gear_ratio: p.gear_ratio.as_ref().map_or(1.0, |v| *v.get_ref()),
+    };
+    model::plant::plant_model(&spec).map_err(|e| {
+        let key = format!("plant.{}", e.item);
+        let field = match e.item.as_str() {
+            "inertia" => p.inertia.as_ref(),
+            "damping" => p.damping.as_ref(),
+            "gain" => p.gain.as_ref(),
+            "voltage_limit" => p.voltage_limit.as_ref(),
+            "gear_ratio" => p.gear_ratio.as_ref(),
+            _ => None,
+        };
+        match field {
+            Some(v) => cx.at(&key, e.message, v),
+            None => cx.at_table(&key, e.message, "plant"),
+        }
+    })
+}
+
+/// Applies the scenario's `[drives]` table to `model`'s drives (after its drives file), in
+/// this order: `FIELD = …` (every joint, or a list of one per joint), then each
+/// `[drives.JOINT]` table (a joint's name, or its number 1 … n), then `coulomb_scale` on
+/// every joint's T_c±. Field by field: what is not given is kept; a joint without a drive
+/// gets one made of the fields given (it needs a gear ratio). Returns which joints it
+/// touched. Errors name the key (`drives.gear_ratio`, `drives.joint2.gear_ratio`,
+/// `drives.coulomb_scale`) and its line.
+fn drive_table(cx: &Ctx, model: &mut Model, t: &raw::RawDrivesTable) -> Result<Vec<bool>, InputError> {
+    use crate::model::drives::{set_drive_field, DRIVE_FIELDS};
+    let n = model.nv();
+    let mut drives: Vec<Option<Drive>> = model.joints().iter().map(|j| j.drive.clone()).collect();
+    let had: Vec<bool> = drives.iter().map(Option::is_some).collect();
+    // per joint: field → (key, span) where it was last set, for the errors
+    let mut origin: Vec<Vec<(&str, String, std::ops::Range<usize>)>> = vec![Vec::new(); n];
+    let mut touched = vec![false; n];
+    let mut set = |k: usize, field: &'static str, x: f64, key: String, span: std::ops::Range<usize>| {
+        let d = drives[k].get_or_insert_with(|| Drive::with_gear(1.0));
+        set_drive_field(d, field, x);
+        origin[k].retain(|(f, _, _)| *f != field);
+        origin[k].push((field, key, span));
+        touched[k] = true;
+    };
+    for (field, v) in &t.fields {
+        let key = format!("drives.{field}");
+        let xs = per_joint(cx, &key, v, n)?;
+        for (k, x) in xs.into_iter().enumerate() {
+            set(k, field, x, key.clone(), v.span());
+        }
+    }
+    for (name, patch) in &t.joints {
+        let given = name.get_ref();
+        let k = match model.joint_index(given) {
+            Some(k) => k,
+            None => match given.parse::<usize>() {
+                Ok(k) if (1..=n).contains(&k) => k - 1,
+                _ => {
+                    let joints: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+                    let msg = format!(
+                        "expected a drive field ({}), file, coulomb_scale, or a joint of model '{}' (a name: {}; \
+                         or a number 1 … {n}), found '{given}'",
+                        DRIVE_FIELDS.join(", "),
+                        model.name(),
+                        joints.join(", ")
+                    );
+                    return Err(cx.at(&format!("drives.{}", key_segment(given)), msg, name));
+                }
+            },
+        };
+        for field in DRIVE_FIELDS {
+            if let Some(v) = patch.field(field) {
+                let key = format!("drives.{}.{field}", key_segment(given));
+                set(k, field, *v.get_ref(), key, v.span());
+            }
+        }
+    }
+    drop(set);
+    if let Some(c) = &t.coulomb_scale {
+        let scale = non_negative(cx, "drives.coulomb_scale", " (0: no Coulomb friction, 1: the model's)", c)?;
+        for d in drives.iter_mut().flatten() {
+            d.coulomb_pos *= scale;
+            d.coulomb_neg *= scale;
+        }
+    }
+    for k in 0..n {
+        let Some(d) = &drives[k] else { continue };
+        if !touched[k] && t.coulomb_scale.is_none() {
+            continue;
+        }
+        let name = model.joint(k).name.clone();
+        if !had[k] && !origin[k].iter().any(|(f, _, _)| *f == "gear_ratio") {
+            let (key, span) = origin[k].first().map(|(_, k, s)| (k.clone(), s.clone())).unwrap_or_default();
+            return Err(cx.src.err_at(
+                &key,
+                format!(
+                    "joint {} '{name}' has no drive in model '{}': expected a gear_ratio (drives.gear_ratio or \
+                     [drives.{name}]) for the drive these fields make, found none",
+                    k + 1,
+                    model.name()
+                ),
+                span,
+            ));
+        }
+        d.validate().map_err(|(field, m)| match origin[k].iter().find(|(f, _, _)| *f == field) {
+            Some((_, key, span)) => cx.src.err_at(key, format!("{m} (joint {} '{name}')", k + 1), span.clone()),
+            None => cx.at_table(
+                &format!("drives.{field}"),
+                format!("{m} (joint {} '{name}': the model's drive with the [drives] fields)", k + 1),
+                "drives",
+            ),
+        })?;
+    }
+    let mut out = touched;
+    for (k, d) in drives.into_iter().enumerate() {
+        if out[k] || (t.coulomb_scale.is_some() && d.is_some()) {
+            out[k] = true;
+            model.set_drive(k, d);
+        }
+    }
+    Ok(out)
 }

@@ -1,5 +1,16 @@
 //! [`with_override`]: the same scenario text with one numeric key set, for sweeps.
 //!
+//! A key is one of [`NUMERIC_KEYS`], or a per-joint one with a joint: `KEY[N]`, N the
+//! joint's number 1 … n or its name (`controller.kd[2]`, `initial.q[elbow_joint]`,
+//! `drives.gear_ratio[2]`): only that joint changes. A per-joint key written as one number
+//! is first expanded to a list of n; one the file does not write takes its default for the
+//! other joints (initial.q: the resolved initial pose; zeta 1, ki_margin 10, initial.qd and
+//! the disturbance 0), or is an error when it has none (gains, omega, targets, limits:
+//! write the key in the file). A drive field `drives.FIELD` sets every joint's field in the
+//! scenario's `[drives]` table (and in its joint tables that set it); `drives.FIELD[N]`
+//! sets joint N's in `[drives.NAME]`; `drives = "FILE"` becomes `drives = { file = "FILE" }`
+//! first.
+//!
 //! The text is edited in place — the value replaced where it is written, or one line added
 //! where its table is — so comments and line numbers elsewhere stay as they were, and the
 //! errors of the edited text still point into the file the user wrote. Every edit is
@@ -18,6 +29,9 @@ pub enum NumericKind {
     PerJoint,
     /// An integer ≥ 0.
     Integer,
+    /// A drive field ([`crate::model::drives::DRIVE_FIELDS`]) in the scenario's `[drives]`
+    /// table: every joint (`drives.FIELD`), or joint N (`drives.FIELD[N]`).
+    Drive,
 }
 
 /// The numeric keys of the schema, which [`with_override`] can set.
@@ -37,7 +51,7 @@ pub const NUMERIC_KEYS: &[(&str, NumericKind)] = &[
     ("controller.ki", NumericKind::PerJoint),
     ("controller.tune.omega", NumericKind::PerJoint),
     ("controller.tune.zeta", NumericKind::PerJoint),
-    ("controller.tune.ki_margin", NumericKind::Number),
+    ("controller.tune.ki_margin", NumericKind::PerJoint),
     ("controller.tune.samples", NumericKind::Integer),
     ("controller.tune.seed", NumericKind::Integer),
     ("controller.model.mass_scale", NumericKind::Number),
@@ -54,7 +68,277 @@ pub const NUMERIC_KEYS: &[(&str, NumericKind)] = &[
     ("disturbance.sine_amplitude", NumericKind::PerJoint),
     ("disturbance.sine_frequency", NumericKind::Number),
     ("payload.mass", NumericKind::Number),
+    ("drives.gear_ratio", NumericKind::Drive),
+    ("drives.rotor_inertia", NumericKind::Drive),
+    ("drives.viscous_friction", NumericKind::Drive),
+    ("drives.coulomb_pos", NumericKind::Drive),
+    ("drives.coulomb_neg", NumericKind::Drive),
+    ("drives.torque_constant", NumericKind::Drive),
+    ("drives.back_emf", NumericKind::Drive),
+    ("drives.resistance", NumericKind::Drive),
+    ("drives.inductance", NumericKind::Drive),
+    ("drives.voltage_limit", NumericKind::Drive),
+    ("drives.current_limit", NumericKind::Drive),
+    ("drives.coulomb_scale", NumericKind::Number),
+    ("plant.inertia", NumericKind::Number),
+    ("plant.damping", NumericKind::Number),
+    ("plant.gain", NumericKind::Number),
+    ("plant.voltage_limit", NumericKind::Number),
+    ("plant.gear_ratio", NumericKind::Number),
 ];
+
+/// What a per-joint key `KEY[N]` needs from the scenario: its joints' names, and the
+/// initial pose (the default of `initial.q` when the file does not write it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OverrideJoints {
+    /// The model's joint names, in model order.
+    pub names: Vec<String>,
+    /// The resolved `initial.q` [rad or m], one per joint.
+    pub initial_q: Vec<f64>,
+}
+
+impl OverrideJoints {
+    /// The joints of a resolved scenario.
+    pub fn of(s: &super::Scenario) -> Self {
+        Self { names: s.model.joints().iter().map(|j| j.name.clone()).collect(), initial_q: s.initial_q.clone() }
+    }
+
+    /// The joints of the scenario `text` (relative paths from `base_dir`), resolved; the
+    /// error names `key` (the key that needs them).
+    pub fn resolve(text: &str, base_dir: &std::path::Path, key: &str) -> Result<Self, InputError> {
+        super::parse_scenario(text, base_dir).map(|s| Self::of(&s)).map_err(|e| {
+            InputError::new(key, format!("needs the scenario's joints, but the scenario does not resolve: {e}"))
+        })
+    }
+
+    /// The 0-based joint `sel` names (a number 1 … n, or a name) for key `key`.
+    pub fn index(&self, key: &str, sel: &str) -> Result<usize, InputError> {
+        let n = self.names.len();
+        if let Some(k) = self.names.iter().position(|x| x == sel) {
+            return Ok(k);
+        }
+        match sel.parse::<usize>() {
+            Ok(k) if (1..=n).contains(&k) => Ok(k - 1),
+            Ok(k) => Err(InputError::new(key, format!("expected a joint number 1 … {n} (the model has {n} joints), found {k}"))),
+            Err(_) => Err(InputError::new(
+                key,
+                format!("expected a joint number 1 … {n} or a joint name ({}), found '{sel}'", self.names.join(", ")),
+            )),
+        }
+    }
+}
+
+/// `KEY[N]` → (`KEY`, `Some(N)`), `KEY` → (`KEY`, `None`). Errors: an empty or unclosed
+/// selector.
+pub fn split_joint(key: &str) -> Result<(&str, Option<&str>), InputError> {
+    let Some(open) = key.find('[') else {
+        return Ok((key, None));
+    };
+    let sel = key[open + 1..].strip_suffix(']').map(str::trim).map(|s| s.trim_matches(|c| c == '"' || c == '\''));
+    match sel {
+        Some(s) if !s.is_empty() && !s.contains(['[', ']']) => Ok((&key[..open], Some(s))),
+        _ => Err(InputError::new(
+            key,
+            "expected KEY[N] with N a joint number 1 … n or a joint name (controller.kd[2], drives.gear_ratio[elbow])",
+        )),
+    }
+}
+
+/// The kind of `key` (with or without a joint), checked: a `[N]` only on a per-joint or
+/// drive key. The joint itself is checked by [`OverrideJoints::index`].
+pub fn key_kind(key: &str) -> Result<NumericKind, InputError> {
+    let (base, sel) = split_joint(key)?;
+    let kind = numeric_kind(base).map_err(|e| InputError::new(key, e.message))?;
+    if sel.is_some() && !matches!(kind, NumericKind::PerJoint | NumericKind::Drive) {
+        let per_joint: Vec<&str> = NUMERIC_KEYS
+            .iter()
+            .filter(|(_, k)| matches!(k, NumericKind::PerJoint | NumericKind::Drive))
+            .map(|(k, _)| *k)
+            .collect();
+        return Err(InputError::new(
+            key,
+            format!(
+                "'{base}' is not a per-joint key (one value for the whole scenario): give it without [N]; \
+                 per-joint keys: {}",
+                per_joint.join(", ")
+            ),
+        ));
+    }
+    Ok(kind)
+}
+
+/// [`with_override`] for any key, `KEY[N]` included, with the scenario's joints given
+/// (`joints`: needed by `KEY[N]` only; `None` resolves them from `text` with paths taken
+/// from the current directory).
+pub fn with_override_for(
+    text: &str,
+    key: &str,
+    value: f64,
+    joints: Option<&OverrideJoints>,
+) -> Result<String, InputError> {
+    let kind = key_kind(key)?;
+    let (base, sel) = split_joint(key)?;
+    if !value.is_finite() {
+        return Err(InputError::new(key, format!("expected a finite number to set, found {value}")));
+    }
+    let resolved;
+    let joints = match (sel, joints) {
+        (None, _) => None,
+        (Some(_), Some(j)) => Some(j),
+        (Some(_), None) => {
+            resolved = OverrideJoints::resolve(text, std::path::Path::new("."), key)?;
+            Some(&resolved)
+        }
+    };
+    match (kind, sel, joints) {
+        (NumericKind::Drive, sel, joints) => {
+            let field = &base["drives.".len()..];
+            let mut t = drives_as_table(text).map_err(|m| InputError::new(key, m))?;
+            match (sel, joints) {
+                (Some(sel), Some(j)) => {
+                    let k = j.index(key, sel)?;
+                    let name = j.names[k].clone();
+                    t = set_number(&t, &["drives", &name, field], value).map_err(|m| InputError::new(key, m))?;
+                }
+                _ => {
+                    t = set_number(&t, &["drives", field], value).map_err(|m| InputError::new(key, m))?;
+                    // the joint tables that set the field too: "every joint" means them as well
+                    let doc: toml::Table = toml::from_str(&t).map_err(|e| toml_error(&t, &e, &[]))?;
+                    let names: Vec<String> = match doc.get("drives") {
+                        Some(toml::Value::Table(d)) => d
+                            .iter()
+                            .filter(|(_, v)| matches!(v, toml::Value::Table(jt) if jt.contains_key(field)))
+                            .map(|(n, _)| n.clone())
+                            .collect(),
+                        _ => Vec::new(),
+                    };
+                    for name in names {
+                        t = set_number(&t, &["drives", &name, field], value).map_err(|m| InputError::new(key, m))?;
+                    }
+                }
+            }
+            Ok(t)
+        }
+        (NumericKind::PerJoint, Some(sel), Some(j)) => {
+            let k = j.index(key, sel)?;
+            let n = j.names.len();
+            let original: toml::Table = toml::from_str(text).map_err(|e| toml_error(text, &e, &[]))?;
+            let segments: Vec<&str> = base.split('.').collect();
+            let mut list = match lookup(&original, &segments) {
+                Some(toml::Value::Float(x)) => vec![*x; n],
+                Some(toml::Value::Integer(x)) => vec![*x as f64; n],
+                Some(toml::Value::Array(xs)) => {
+                    let xs: Option<Vec<f64>> = xs
+                        .iter()
+                        .map(|x| match x {
+                            toml::Value::Float(f) => Some(*f),
+                            toml::Value::Integer(i) => Some(*i as f64),
+                            _ => None,
+                        })
+                        .collect();
+                    match xs {
+                        Some(xs) if xs.len() == n => xs,
+                        Some(xs) => {
+                            return Err(InputError::new(
+                                key,
+                                format!(
+                                    "expected {base} to be a number or a list of {n} (one per joint) in the file, \
+                                     found a list of {}",
+                                    xs.len()
+                                ),
+                            ))
+                        }
+                        None => {
+                            return Err(InputError::new(key, format!("expected {base} to be a list of numbers in the file")))
+                        }
+                    }
+                }
+                Some(_) => return Err(InputError::new(key, format!("expected {base} to be a number or a list in the file"))),
+                None => match default_of(base, j) {
+                    Some(d) => d,
+                    None => {
+                        return Err(InputError::new(
+                            key,
+                            format!(
+                                "sets one joint of {base}, but the file does not give {base} (no default to keep for \
+                                 the other joints); write {base} = … (a number or a list of {n}) in the file"
+                            ),
+                        ))
+                    }
+                },
+            };
+            list[k] = value;
+            set_list(text, &segments, &list).map_err(|m| InputError::new(key, m))
+        }
+        _ => with_override(text, base, value),
+    }
+}
+
+/// The default of per-joint key `key` for every joint, when the file does not write it.
+fn default_of(key: &str, j: &OverrideJoints) -> Option<Vec<f64>> {
+    let n = j.names.len();
+    match key {
+        "initial.q" => Some(j.initial_q.clone()),
+        "initial.qd" | "disturbance.torque" | "disturbance.sine_amplitude" => Some(vec![0.0; n]),
+        "controller.tune.zeta" => Some(vec![super::DEFAULTS.zeta; n]),
+        "controller.tune.ki_margin" => Some(vec![super::DEFAULTS.ki_margin; n]),
+        _ => None,
+    }
+}
+
+fn lookup<'a>(t: &'a toml::Table, path: &[&str]) -> Option<&'a toml::Value> {
+    let (last, tables) = path.split_last()?;
+    let mut t = t;
+    for seg in tables {
+        t = t.get(*seg)?.as_table()?;
+    }
+    t.get(*last)
+}
+
+/// `text` with `drives = "FILE"` written as `drives = { file = "FILE" }` (so that drive
+/// fields can be added); any other text unchanged.
+fn drives_as_table(text: &str) -> Result<String, String> {
+    let doc: toml::Table = toml::from_str(text).map_err(|e| toml_error(text, &e, &[]).to_string())?;
+    let Some(toml::Value::String(file)) = doc.get("drives") else {
+        return Ok(text.to_string());
+    };
+    let mut expected = doc.clone();
+    let mut table = toml::Table::new();
+    table.insert("file".into(), toml::Value::String(file.clone()));
+    expected.insert("drives".into(), toml::Value::Table(table));
+    for (a, b) in value_spans(text, "drives") {
+        let candidate = format!("{}{{ file = {} }}{}", &text[..a], &text[a..b], &text[b..]);
+        if toml::from_str::<toml::Table>(&candidate).is_ok_and(|t| t == expected) {
+            return Ok(candidate);
+        }
+    }
+    Err("could not write drives = \"FILE\" as a [drives] table in this file's layout; write [drives] with \
+         file = \"FILE\" instead"
+        .into())
+}
+
+fn set_number(text: &str, path: &[&str], value: f64) -> Result<String, String> {
+    set_value(text, path, format!("{value:?}"), toml::Value::Float(value))
+}
+
+fn set_list(text: &str, path: &[&str], xs: &[f64]) -> Result<String, String> {
+    let literal = format!("[{}]", xs.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "));
+    set_value(text, path, literal, toml::Value::Array(xs.iter().map(|x| toml::Value::Float(*x)).collect()))
+}
+
+/// `text` with `path` set to `parsed`, written as `literal` (see [`with_override`]).
+fn set_value(text: &str, path: &[&str], literal: String, parsed: toml::Value) -> Result<String, String> {
+    let original: toml::Table = toml::from_str(text).map_err(|e| toml_error(text, &e, &[]).to_string())?;
+    let mut expected = original.clone();
+    set(&mut expected, path, parsed)?;
+    for candidate in candidates(text, path, &literal) {
+        if toml::from_str::<toml::Table>(&candidate).is_ok_and(|t| t == expected) {
+            return Ok(candidate);
+        }
+    }
+    Err("could not set the key in this file's layout; write the key once in the file (any value) and override it"
+        .into())
+}
 
 /// Keys of the schema that are not numbers (or are fixed-size lists), for the error.
 const OTHER_KEYS: &[(&str, &str)] = &[
@@ -84,11 +368,17 @@ const OTHER_KEYS: &[(&str, &str)] = &[
 /// list; a key the text does not have is added to its table (the table is added when
 /// missing). The rest of the text — comments, layout, line numbers — is kept.
 ///
+/// `KEY[N]` and the drive keys: see the module docs and [`with_override_for`] (here `KEY[N]`
+/// resolves the scenario, paths from the current directory, to name its joints).
+///
 /// Errors name the key: not a numeric key of the schema (the message lists them), a value
 /// that is not finite (or not an integer ≥ 0 for `samples` and `seed`), or a text that is
 /// not valid TOML (with the line). The edited text is not validated as a scenario here:
 /// [`super::parse_scenario`] does that, with lines that still match the original's.
 pub fn with_override(text: &str, key_path: &str, value: f64) -> Result<String, InputError> {
+    if key_path.contains('[') || key_kind(key_path)? == NumericKind::Drive {
+        return with_override_for(text, key_path, value, None);
+    }
     let kind = numeric_kind(key_path)?;
     if !value.is_finite() {
         return Err(InputError::new(key_path, format!("expected a finite number to set, found {value}")));

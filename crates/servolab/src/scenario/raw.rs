@@ -2,6 +2,7 @@
 //! required, with the line), every leaf value with its place in the text, unknown keys
 //! rejected by serde (whose message lists the allowed keys).
 
+use crate::model::drives::{Patch, DRIVE_FIELDS};
 use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -15,7 +16,10 @@ pub(super) type S<T> = Option<Spanned<T>>;
 pub(super) struct RawScenario {
     pub name: S<String>,
     pub model: S<String>,
-    pub drives: S<String>,
+    /// `[plant]`: a bare plant K / (J s² + B s) instead of a model.
+    pub plant: Option<RawPlant>,
+    /// A drives file's path, or a `[drives]` table.
+    pub drives: Option<RawDrives>,
     pub gravity: S<Vec<f64>>,
     pub inertia_check: S<String>,
     pub simulation: Option<RawSimulation>,
@@ -75,7 +79,7 @@ pub(super) struct RawTune {
     pub omega: S<PerJoint>,
     pub zeta: S<PerJoint>,
     pub inertia_at: S<String>,
-    pub ki_margin: S<f64>,
+    pub ki_margin: S<PerJoint>,
     pub samples: S<i64>,
     pub seed: S<i64>,
 }
@@ -122,6 +126,67 @@ pub(super) struct RawPayload {
     pub com: S<Vec<f64>>,
     pub inertia: S<Vec<f64>>,
     pub frame: S<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPlant {
+    pub inertia: S<f64>,
+    pub damping: S<f64>,
+    pub gain: S<f64>,
+    pub voltage_limit: S<f64>,
+    pub gear_ratio: S<f64>,
+}
+
+/// `drives = "FILE"` or a `[drives]` table.
+pub(super) enum RawDrives {
+    /// A drives file's path (its place is found in the text: a string has no span here).
+    File(String),
+    /// `[drives]`: fields for every joint, per-joint tables, a file, the Coulomb scale.
+    Table(RawDrivesTable),
+}
+
+/// The scenario's `[drives]` table as written.
+#[derive(Default)]
+pub(super) struct RawDrivesTable {
+    /// `file = "…"`: a drives file applied first.
+    pub file: S<String>,
+    /// `coulomb_scale = …`: a factor on every joint's T_c±.
+    pub coulomb_scale: S<f64>,
+    /// `FIELD = number or per-joint list`, in file order.
+    pub fields: Vec<(&'static str, Spanned<PerJoint>)>,
+    /// `[drives.JOINT]` tables (a joint's name or number), in file order.
+    pub joints: Vec<(Spanned<String>, Patch)>,
+}
+
+impl<'de> Deserialize<'de> for RawDrives {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawDrives;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a drives file's path or a [drives] table (file, coulomb_scale, drive fields, joint tables)")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawDrives, E> {
+                Ok(RawDrives::File(v.to_string()))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<RawDrives, A::Error> {
+                let mut t = RawDrivesTable::default();
+                while let Some(key) = map.next_key::<Spanned<String>>()? {
+                    match key.get_ref().as_str() {
+                        "file" => t.file = Some(map.next_value()?),
+                        "coulomb_scale" => t.coulomb_scale = Some(map.next_value()?),
+                        k => match DRIVE_FIELDS.iter().find(|f| **f == k) {
+                            Some(f) => t.fields.push((f, map.next_value()?)),
+                            None => t.joints.push((key, map.next_value()?)),
+                        },
+                    }
+                }
+                Ok(RawDrives::Table(t))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// A per-joint value: one number for every joint, or a list of one number per joint.

@@ -30,7 +30,7 @@
 use super::{design_warnings, summarize, JointSummary};
 use crate::error::InputError;
 pub use crate::format::format_sig;
-use crate::scenario::{parse_scenario, with_override, Scenario, NUMERIC_KEYS};
+use crate::scenario::{key_kind, parse_scenario, split_joint, with_override, with_override_for, OverrideJoints, Scenario};
 use crate::sim::{RunOutput, Setup, Simulator, Trace};
 use rayon::prelude::*;
 use std::path::Path;
@@ -165,16 +165,23 @@ fn range(a: f64, b: f64, n: usize, log: bool) -> impl Iterator<Item = f64> {
 }
 
 /// Checks the sweep's parameters against the scenario text before anything runs: each key
-/// one of [`NUMERIC_KEYS`] (the error lists them), given once, with at least one value, and
-/// every value one the key can be set to (finite; an integer ≥ 0 for the integer keys);
-/// at most [`MAX_VARIANTS`] variants. Whether the values make a valid scenario is each
-/// variant's own outcome.
+/// one of the numeric keys ([`crate::scenario::NUMERIC_KEYS`]; the error lists them) or a
+/// per-joint one with its joint, `KEY[N]` (N a joint number 1 … n or a joint name of the
+/// scenario's model), given once, with at least one value, and every value one the key can
+/// be set to (finite; an integer ≥ 0 for the integer keys); at most [`MAX_VARIANTS`]
+/// variants. Whether the values make a valid scenario is each variant's own outcome.
+/// Relative paths of the scenario are taken from the current directory (see
+/// [`check_params_in`]).
 pub fn check_params(text: &str, params: &[(String, Vec<f64>)]) -> Result<(), InputError> {
+    check_params_in(text, Path::new("."), params)
+}
+
+/// [`check_params`] with the scenario's relative paths taken from `base_dir` (its joints
+/// are resolved when a key names one).
+pub fn check_params_in(text: &str, base_dir: &Path, params: &[(String, Vec<f64>)]) -> Result<(), InputError> {
     for (i, (key, values)) in params.iter().enumerate() {
-        if !NUMERIC_KEYS.iter().any(|(k, _)| k == key) {
-            // with_override's error names the key and lists the numeric ones
-            with_override("", key, 0.0)?;
-        }
+        // the error names the key and lists the numeric ones
+        key_kind(key)?;
         if params[..i].iter().any(|(k, _)| k == key) {
             return Err(InputError::new(key.as_str(), "given twice as --param; give it once, with all its values"));
         }
@@ -189,15 +196,25 @@ pub fn check_params(text: &str, params: &[(String, Vec<f64>)]) -> Result<(), Inp
             return Err(InputError::new("--values", format!("the grid has {n} variants; at most {MAX_VARIANTS}")));
         }
     }
+    let joints = joints_for(text, base_dir, params)?;
     for (key, values) in params {
         // the file's layout takes the key; each value is one the key takes (on an empty
         // text, which is cheap)
-        with_override(text, key, values[0])?;
+        with_override_for(text, key, values[0], joints.as_ref())?;
+        let (base, _) = split_joint(key)?;
         for &v in values {
-            with_override("", key, v)?;
+            with_override("", base, v).map_err(|e| InputError::new(key.as_str(), e.message))?;
         }
     }
     Ok(())
+}
+
+/// The scenario's joints when a parameter names one (`KEY[N]`), else `None`.
+fn joints_for(text: &str, base_dir: &Path, params: &[(String, Vec<f64>)]) -> Result<Option<OverrideJoints>, InputError> {
+    match params.iter().find(|(k, _)| k.contains('[')) {
+        Some((key, _)) => OverrideJoints::resolve(text, base_dir, key).map(Some),
+        None => Ok(None),
+    }
 }
 
 /// The number of variants of the grid (the product of the lists' lengths), `None` on
@@ -263,11 +280,19 @@ fn value_labels(values: &[f64]) -> Vec<String> {
     labels
 }
 
-/// The scenario text of `variant`: `text` with each of its keys set.
+/// The scenario text of `variant`: `text` with each of its keys set (`KEY[N]` keys resolve
+/// `text`, paths from the current directory, to name the joints: see
+/// [`variant_text_for`]).
 pub fn variant_text(text: &str, variant: &Variant) -> Result<String, InputError> {
+    variant_text_for(text, variant, None)
+}
+
+/// [`variant_text`] with the scenario's joints given (for `KEY[N]` keys; `None`: resolved
+/// from `text` when needed).
+pub fn variant_text_for(text: &str, variant: &Variant, joints: Option<&OverrideJoints>) -> Result<String, InputError> {
     let mut t = text.to_string();
     for (key, value) in &variant.params {
-        t = with_override(&t, key, *value)?;
+        t = with_override_for(&t, key, *value, joints)?;
     }
     Ok(t)
 }
@@ -280,7 +305,9 @@ pub fn run_variant(
     variant: &Variant,
     keep_trace: bool,
 ) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
-    run_variant_cancellable(text, base_dir, variant, keep_trace, &AtomicBool::new(false))
+    let params: Vec<(String, Vec<f64>)> = variant.params.iter().map(|(k, v)| (k.clone(), vec![*v])).collect();
+    let joints = joints_for(text, base_dir, &params).map_err(|e| e.to_string())?;
+    run_variant_cancellable(text, base_dir, variant, keep_trace, joints.as_ref(), &AtomicBool::new(false))
 }
 
 /// [`run_variant`], its run stopped at the first control sample after `cancel` is set.
@@ -289,9 +316,10 @@ fn run_variant_cancellable(
     base_dir: &Path,
     variant: &Variant,
     keep_trace: bool,
+    joints: Option<&OverrideJoints>,
     cancel: &AtomicBool,
 ) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
-    let edited = variant_text(text, variant).map_err(|e| e.to_string())?;
+    let edited = variant_text_for(text, variant, joints).map_err(|e| e.to_string())?;
     let scenario = parse_scenario(&edited, base_dir).map_err(|e| e.to_string())?;
     // a numeric corner the validation let through must not take the other variants down
     let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -361,6 +389,19 @@ pub fn run_sweep_cancellable(
     progress: &(dyn Fn() + Sync),
     cancel: &AtomicBool,
 ) -> Vec<VariantResult> {
+    // the joints a KEY[N] names, resolved once for every variant
+    let params: Vec<(String, Vec<f64>)> =
+        variants.first().map(|v| v.params.iter().map(|(k, x)| (k.clone(), vec![*x])).collect()).unwrap_or_default();
+    let joints = match joints_for(text, base_dir, &params) {
+        Ok(j) => j,
+        Err(e) => {
+            let e = e.to_string();
+            return variants
+                .iter()
+                .map(|v| VariantResult { variant: v.clone(), outcome: Err(e.clone()), interrupted: false })
+                .collect();
+        }
+    };
     variants
         .par_iter()
         .enumerate()
@@ -368,7 +409,7 @@ pub fn run_sweep_cancellable(
             if cancel.load(Ordering::Relaxed) {
                 return VariantResult { variant: v.clone(), outcome: Err(NOT_RUN.to_string()), interrupted: true };
             }
-            let outcome = run_variant_cancellable(text, base_dir, v, keep(i), cancel);
+            let outcome = run_variant_cancellable(text, base_dir, v, keep(i), joints.as_ref(), cancel);
             let interrupted =
                 matches!(&outcome, Ok((_, out, _)) if out.failure.as_ref().is_some_and(|f| f.is_interruption()));
             progress();
@@ -475,6 +516,17 @@ pub fn joints_of_interest(s: &Setup, joint: Option<usize>) -> Result<Vec<usize>,
 /// against the scenario `text` by [`check_params`]. The error's text names the flag: a
 /// count mismatch, `--values 'LIST' of --param KEY: …`, `--param KEY: …` or `--values: …`.
 pub fn resolve_params(keys: &[String], specs: &[String], text: &str) -> Result<Vec<(String, Vec<f64>)>, InputError> {
+    resolve_params_in(keys, specs, text, Path::new("."))
+}
+
+/// [`resolve_params`] with the scenario's relative paths taken from `base_dir` (for the
+/// `KEY[N]` keys, which resolve the scenario to name its joints).
+pub fn resolve_params_in(
+    keys: &[String],
+    specs: &[String],
+    text: &str,
+    base_dir: &Path,
+) -> Result<Vec<(String, Vec<f64>)>, InputError> {
     if keys.len() != specs.len() {
         return Err(InputError::new(
             "",
@@ -491,7 +543,7 @@ pub fn resolve_params(keys: &[String], specs: &[String], text: &str) -> Result<V
             .map_err(|e| InputError::new(format!("--values '{spec}' of --param {key}"), e.message))?;
         params.push((key.clone(), values));
     }
-    check_params(text, &params).map_err(|e| {
+    check_params_in(text, base_dir, &params).map_err(|e| {
         let item = if e.item.starts_with("--") { e.item } else { format!("--param {}", e.item) };
         InputError::new(item, e.message)
     })?;
