@@ -214,9 +214,10 @@ fn a_dh_models_drives_are_overridden_only_where_the_file_says() {
     }] {
         for (i, j) in model.joints().iter().enumerate() {
             if j.name == "joint3" {
-                let mut want = Drive::with_gear(40.0);
+                // field by field: the table's N and J_m, the built-in's T_c±, B_m, K_t, …
+                let mut want = puma.joint(i).drive.clone().unwrap();
+                want.gear_ratio = 40.0;
                 want.rotor_inertia = 5e-4;
-                // the whole drive is replaced: the table's T_c± and B_m are not kept
                 assert_eq!(j.drive.as_ref(), Some(&want));
                 assert_eq!(model.armature()[i], 40.0 * 40.0 * 5e-4);
             } else {
@@ -360,15 +361,53 @@ fn impossible_values_are_rejected() {
 
 #[test]
 fn a_missing_gear_ratio_is_rejected() {
-    let says = ["gear ratio", "[default]", "found none"];
-    expect(
+    // a joint without a drive in the model needs one (the UR5's URDF has none); a joint
+    // with one keeps its ratio (see a_table_with_only_a_gear_ratio_modifies_the_drive)
+    let says = ["gear ratio", "[default]", "found none", "has no drive"];
+    expect_on_ur5(
         "[default]\nrotor_inertia = 1e-5\n\n[drives.elbow_joint]\nrotor_inertia = 2e-5\n",
         "drives.elbow_joint.gear_ratio",
         Some(4),
         &says,
     );
-    expect("[drives.wrist_1_joint]\n", "drives.wrist_1_joint.gear_ratio", Some(1), &says);
-    expect("[drives]\nwrist_1_joint = {}\n", "drives.wrist_1_joint.gear_ratio", Some(2), &says);
+    expect_on_ur5("[drives.wrist_1_joint]\n", "drives.wrist_1_joint.gear_ratio", Some(1), &says);
+    expect_on_ur5("[drives]\nwrist_1_joint = {}\n", "drives.wrist_1_joint.gear_ratio", Some(2), &says);
+}
+
+#[test]
+fn a_table_with_only_a_gear_ratio_modifies_the_drive() {
+    // issue 14: "a drives file with only gear_ratio is refused instead of modifying the
+    // model's drive"
+    let puma = builtin::load("puma560").unwrap();
+    let mut model = puma.clone();
+    apply_drives(&mut model, &parse_drives("[drives.joint2]\ngear_ratio = 20\n").unwrap()).unwrap();
+    let mut want = puma.joint(1).drive.clone().unwrap();
+    want.gear_ratio = 20.0;
+    assert_eq!(model.joint(1).drive.as_ref(), Some(&want));
+    // docs/theory.md §2: the armature is N² J_m with the new N
+    assert_eq!(model.armature()[1], 20.0 * 20.0 * want.rotor_inertia);
+    for k in [0, 2, 3, 4, 5] {
+        assert_eq!(model.joint(k).drive, puma.joint(k).drive);
+    }
+    // [default] fields are fields given too: every listed joint's resistance, nothing else
+    let mut model = puma.clone();
+    let text = "[default]\nresistance = 3.0\n[drives.joint1]\n[drives.joint4]\nvoltage_limit = 24\n";
+    apply_drives(&mut model, &parse_drives(text).unwrap()).unwrap();
+    let mut j1 = puma.joint(0).drive.clone().unwrap();
+    j1.resistance = Some(3.0);
+    let mut j4 = puma.joint(3).drive.clone().unwrap();
+    j4.resistance = Some(3.0);
+    j4.voltage_limit = Some(24.0);
+    assert_eq!((model.joint(0).drive.as_ref(), model.joint(3).drive.as_ref()), (Some(&j1), Some(&j4)));
+    assert_eq!(model.joint(1).drive, puma.joint(1).drive);
+    // a merged drive that is impossible is refused, naming the field and the line
+    // (J_m = 1e10 is possible with N = 107.8, N = 1e150 with J_m = 0; together N² J_m = inf)
+    let mut model = puma.clone();
+    apply_drives(&mut model, &parse_drives("[drives.joint2]\nrotor_inertia = 1e10\n").unwrap()).unwrap();
+    let before = model.clone();
+    let e = apply_drives(&mut model, &parse_drives("# N\n[drives.joint2]\ngear_ratio = 1e150\n").unwrap()).unwrap_err();
+    check(&e, "drives.joint2.gear_ratio", Some(2), &["finite"]);
+    assert_eq!(model.joints(), before.joints(), "untouched on error");
 }
 
 #[test]

@@ -12,8 +12,9 @@ use std::path::{Path, PathBuf};
 pub struct LoadOptions {
     /// Gravity in the base frame [m/s²]; `None`: the source's value, else (0, 0, −9.81).
     pub gravity: Option<Vec3>,
-    /// A drives file (TOML, schema in [`super::drives`]) whose drives replace those of the
-    /// joints it names, after the model is built; `None`: the source's drives only.
+    /// A drives file (TOML, schema in [`super::drives`]) whose tables modify, field by
+    /// field, the drives of the joints it names, after the model is built; `None`: the
+    /// source's drives only.
     pub drives: Option<PathBuf>,
     /// What to refuse, warn about or accept among the links' inertias (URDF and DH files;
     /// the built-ins are sound). Warnings land in [`Model::warnings`].
