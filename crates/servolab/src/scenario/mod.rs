@@ -351,6 +351,13 @@ fn resolve(
         Some(RawDrives::Table(t)) => (t.file.clone().map(|f| ("drives.file", f)), Some(t)),
         None => (None, None),
     };
+    // the model's file is checked first (before the drives file)
+    let model_path = match &raw.model {
+        Some(m) if !m.get_ref().starts_with("builtin:") && raw.plant.is_none() => {
+            Some(existing_file(&cx, "model", "model file", m, base_dir)?.to_string_lossy().into_owned())
+        }
+        _ => None,
+    };
     let drives = match &drives_path {
         Some((key, d)) => Some(existing_file(&cx, key, "drives file", d, base_dir)?),
         None => None,
@@ -387,12 +394,7 @@ fn resolve(
             (m, key)
         }
         (Some(model_spec), None) => {
-            let spec = model_spec.get_ref();
-            let spec = if spec.starts_with("builtin:") {
-                spec.clone()
-            } else {
-                existing_file(&cx, "model", "model file", model_spec, base_dir)?.to_string_lossy().into_owned()
-            };
+            let spec = model_path.unwrap_or_else(|| model_spec.get_ref().clone());
             let opts = LoadOptions { gravity, drives: drives.clone(), inertia_check };
             let m = model::load(&spec, &opts).map_err(|e| match e {
                 // errors inside the model's own file name that file; the rest are about the key
