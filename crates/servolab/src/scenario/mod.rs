@@ -13,10 +13,26 @@
 //!
 //! ```toml
 //! name = "puma-pd-step"            # optional; default: the file stem
-//! model = "builtin:puma560"        # required: builtin:NAME, or a .urdf / DH .toml path relative to this file
-//! drives = "drives.toml"           # optional drives file (model::drives), relative to this file
+//! model = "builtin:puma560"        # required (or [plant]): builtin:NAME, or a .urdf / DH .toml path relative to this file
+//! drives = "drives.toml"           # optional drives file (model::drives), relative to this file; or a [drives] table
 //! gravity = [0.0, 0.0, -9.81]      # optional [m/s²] in the base frame; default: the model's own
 //! inertia_check = "default"        # optional: "default" | "strict" | "warn" | "off" (model::inertia)
+//!
+//! [plant]                          # INSTEAD of model: a bare plant K / (J s² + B s), motor side (model::plant):
+//! inertia = 1.0                    # J [kg·m²] > 0, required here     one joint "plant" about a vertical axis, a
+//! damping = 1.0                    # B [N·m·s/rad] > 0, required here massless link and a DC motor with J_m = J,
+//! gain = 1.0                       # K [N·m/V] > 0, required here     K_t = K, R_a = 1, K_b = B / K: J_eff = J,
+//! voltage_limit = 40.0             # optional V_max [V] > 0           B_eff = B, K = K
+//! gear_ratio = 1.0                 # optional N ≠ 0 (default 1)
+//!
+//! [drives]                         # INSTEAD of drives = "…": modifies the model's drives field by field
+//! file = "drives.toml"             # optional drives file, applied first
+//! gear_ratio = 100.0               # any drive field (model::drives: rotor_inertia, viscous_friction, coulomb_pos,
+//!                                  # coulomb_neg, gear_ratio, torque_constant, back_emf, resistance, inductance,
+//!                                  # voltage_limit, current_limit): a number (every joint) or one per joint
+//! coulomb_scale = 0.0              # ≥ 0: a factor on every joint's T_c± (0: no Coulomb friction; 1: the model's)
+//! [drives.joint2]                  # one joint's fields (its name, or its number 1 … n: [drives.2]); win over the above
+//! gear_ratio = 50.0
 //!
 //! [simulation]
 //! duration = 2.0                   # [s] > 0, required
@@ -50,7 +66,7 @@
 //! omega = 40.0                     # [rad/s] > 0, number or per-joint list, required here
 //! zeta = 1.0                       # > 0, number or per-joint list
 //! inertia_at = "mean"              # "min" | "mean" | "max": which J_eff over the sampled workspace
-//! ki_margin = 10.0                 # > 0: K_i = Routh–Hurwitz bound / ki_margin
+//! ki_margin = 10.0                 # > 0: K_i = Routh–Hurwitz bound / ki_margin, number or per-joint list
 //! samples = 1000                   # 1 … 1000000 workspace samples for J_eff
 //! seed = 1                         # ≥ 0 seed of the workspace sampler
 //!
@@ -107,6 +123,8 @@
 //! |---|---|
 //! | `name` | the file stem ([`parse_scenario`] without a file: `"scenario"`) |
 //! | `drives` | none: the model's own drives |
+//! | `plant` | none (`model` instead); `plant.voltage_limit`: none; `plant.gear_ratio`: 1 |
+//! | `drives.coulomb_scale` | 1 (the model's Coulomb friction) |
 //! | `gravity` | the model's own ((0, 0, −9.81) m/s² unless its file says otherwise) |
 //! | `simulation.duration` | required |
 //! | `simulation.dt` | 1e-4 s (the duration, when that is shorter) |
@@ -152,10 +170,23 @@
 //! | `payload.inertia` | 0 (a point mass) |
 //! | `payload.frame` | the model's default tool frame |
 //!
+//! # Overrides and per-joint keys
+//!
+//! [`with_override`] (what `sweep --param` uses) sets one numeric key ([`NUMERIC_KEYS`]),
+//! or one joint of a per-joint key: `KEY[N]` with N the joint's number 1 … n or its name
+//! (`controller.kd[2]`, `controller.tune.omega[2]`, `controller.tune.ki_margin[2]`,
+//! `initial.q[3]`, `reference.target[2]`, `drives.gear_ratio[2]`, `drives.resistance[joint2]`):
+//! only that joint changes. Drive fields are keys too: `drives.FIELD` sets every joint's,
+//! `drives.FIELD[N]` joint N's (in `[drives.NAME]`), `drives.coulomb_scale` the factor on
+//! T_c±. Each variant is resolved afresh, so tuned gains are re-tuned for it (K_p depends on
+//! J_eff, which depends on N).
+//!
 //! # Resolution
 //!
-//! [`parse_scenario`] does, in order: load the model (with the drives file and gravity),
-//! weld the payload to it, read the simulation settings and the initial state (within the
+//! [`parse_scenario`] does, in order: load the model (with the drives file and gravity; or
+//! build the `[plant]`'s), apply the `[drives]` table (its `FIELD = …` keys, then its joint
+//! tables, then `coulomb_scale`; field by field, a joint without a drive getting one made of
+//! the fields given, which then needs a gear ratio), weld the payload to it, read the simulation settings and the initial state (within the
 //! limits), give every joint its actuator, resolve the reference (solving the IK for a
 //! Cartesian target, from `initial.q`, with the default [`IkOptions`]), then the controller
 //! (tuned with [`crate::control::tuning::design`] on the joint's plant) and the disturbance.

@@ -344,7 +344,7 @@ fn set_value(text: &str, path: &[&str], literal: String, parsed: toml::Value) ->
 const OTHER_KEYS: &[(&str, &str)] = &[
     ("name", "a string"),
     ("model", "a string"),
-    ("drives", "a string"),
+    ("drives", "a drives file's path, or a [drives] table whose fields are the drives.FIELD keys"),
     ("gravity", "a list of 3 numbers"),
     ("simulation.integrator", "a string"),
     ("controller.type", "a string"),
