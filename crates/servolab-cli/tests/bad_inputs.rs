@@ -644,20 +644,16 @@ fn bad_scenarios() {
         &format!("{ok}[drives]\nrotor_inertia = 1e-4\n"),
         &[":20", "drives.rotor_inertia", "gear_ratio", "no drive"],
     );
-    add(
-        "drives-table-no-kt.toml",
-        &format!("{ok}[drives]\ngear_ratio = 10\n"),
-        &["drives", "torque_constant"],
-    );
+    add("drives-table-no-kt.toml", &format!("{ok}[drives]\ngear_ratio = 10\n"), &["drives", "torque_constant"]);
     add(
         "plant-and-model.toml",
         &format!("{ok}[plant]\ninertia = 1\ndamping = 1\ngain = 1\n"),
         &[":2", "model", "[plant]", "both"],
     );
-    let plant = ok.replace("model = \"builtin:planar2\"\n", "").replace("q = [0.0, 0.0]", "q = 0.0").replace(
-        "target = [0.1, 0.2]",
-        "target = 0.1\n[plant]\ninertia = 1\ndamping = 0\ngain = 1\n",
-    );
+    let plant = ok
+        .replace("model = \"builtin:planar2\"\n", "")
+        .replace("q = [0.0, 0.0]", "q = 0.0")
+        .replace("target = [0.1, 0.2]", "target = 0.1\n[plant]\ninertia = 1\ndamping = 0\ngain = 1\n");
     add("plant-damping-zero.toml", &plant, &["plant.damping", "> 0"]);
     add("truncated.toml", &cut(&ok, "kd = 10.0", 4), &[":13", "controller.kd"]);
     add("truncated-header.toml", &cut(&ok, "[reference]", 6), &[":16"]);
@@ -782,10 +778,22 @@ fn bad_sweep_arguments() {
         // issue 14: per-joint keys KEY[N] and drive keys
         sweep("param-joint-range", &f, "controller.kd[3]", "1", &["--param controller.kd[3]", "1 … 2", "found 3"]),
         sweep("param-joint-name", &f, "controller.kd[knee]", "1", &["--param controller.kd[knee]", "joint1", "'knee'"]),
-        sweep("param-joint-not-per-joint", &f, "simulation.dt[1]", "1e-3", &["simulation.dt[1]", "not a per-joint key"]),
+        sweep(
+            "param-joint-not-per-joint",
+            &f,
+            "simulation.dt[1]",
+            "1e-3",
+            &["simulation.dt[1]", "not a per-joint key"],
+        ),
         sweep("param-joint-unclosed", &f, "controller.kd[1", "1", &["controller.kd[1", "KEY[N]"]),
         sweep("param-drive-range", &f, "drives.gear_ratio[5]", "10", &["drives.gear_ratio[5]", "1 … 2"]),
-        sweep("param-drive-scale-joint", &f, "drives.coulomb_scale[1]", "0", &["drives.coulomb_scale[1]", "not a per-joint"]),
+        sweep(
+            "param-drive-scale-joint",
+            &f,
+            "drives.coulomb_scale[1]",
+            "0",
+            &["drives.coulomb_scale[1]", "not a per-joint"],
+        ),
         sweep("param-drive-unknown", &f, "drives.gear", "1", &["--param drives.gear", "drives.gear_ratio"]),
         sweep("grid-too-large", &f, "controller.kp", "0:1:100000,0:1:100000", &["variants", "at most"]),
         sweep("scenario-broken", &bad, "controller.kp", "1,2", &["broken.toml:6", "simulation.dt", "> 0"]),

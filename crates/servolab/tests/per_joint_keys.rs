@@ -151,8 +151,12 @@ fn drive_keys_change_the_models_drives_field_by_field() {
     assert_eq!(s.model.joint(1).drive.as_ref().unwrap().coulomb_pos, 0.5 * d2.coulomb_pos);
     assert_eq!(s.model.joint(1).drive.as_ref().unwrap().coulomb_neg, 0.5 * d2.coulomb_neg);
     // both: the [drives] table gets both keys
-    let t = with_override(&with_override(PD_GIVEN, "drives.gear_ratio[joint2]", 20.0).unwrap(), "drives.coulomb_scale", 0.0)
-        .unwrap();
+    let t = with_override(
+        &with_override(PD_GIVEN, "drives.gear_ratio[joint2]", 20.0).unwrap(),
+        "drives.coulomb_scale",
+        0.0,
+    )
+    .unwrap();
     let s = parse(&t);
     assert_eq!(s.model.joint(1).drive.as_ref().unwrap().gear_ratio, 20.0);
     assert_eq!(s.model.joint(0).drive.as_ref().unwrap().coulomb_pos, 0.0);
@@ -182,7 +186,8 @@ fn a_drives_table_in_a_scenario_is_checked() {
     let s = parse(&format!("{PD_GIVEN}[drives.2]\ngear_ratio = 75.0\n"));
     assert_eq!(s.model.joint(1).drive.as_ref().unwrap().gear_ratio, 75.0);
     // a model with no drives: the fields make one; without K_t and R_a it is reported
-    let planar = "model = \"builtin:planar2\"\n[simulation]\nduration = 0.1\n[controller]\ntype = \"pd\"\nkp = 1\nkd = 1\n\
+    let planar =
+        "model = \"builtin:planar2\"\n[simulation]\nduration = 0.1\n[controller]\ntype = \"pd\"\nkp = 1\nkd = 1\n\
                   [reference]\ntarget = 0.1\n";
     let e = parse_scenario(&format!("{planar}[drives.1]\nrotor_inertia = 1e-4\n"), Path::new(".")).unwrap_err();
     assert!(e.to_string().contains("gear_ratio"), "{e}");
@@ -218,9 +223,12 @@ fn gear_reduction_shrinks_joint_2s_error_as_the_lecture_says() {
     // the issue's sweep: drives.gear_ratio[2] = 20, 50, 100, 200 with Coulomb friction off,
     // each variant re-tuned (K_p = ω² J_eff / K, J_eff = J_m + d_kk / N²)
     let text = with_override(&read("puma-pd-step.toml"), "simulation.duration", 0.6).unwrap();
-    let params =
-        resolve_params(&["drives.gear_ratio[2]".into(), "drives.coulomb_scale".into()], &["20,50,100,200".into(), "0".into()], &text)
-            .unwrap();
+    let params = resolve_params(
+        &["drives.gear_ratio[2]".into(), "drives.coulomb_scale".into()],
+        &["20,50,100,200".into(), "0".into()],
+        &text,
+    )
+    .unwrap();
     let variants = grid(&params);
     let results = run_sweep(&text, &scenarios(), &variants, &|| {});
     let mut last = f64::INFINITY;

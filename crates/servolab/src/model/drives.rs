@@ -287,7 +287,10 @@ pub fn apply_drives(model: &mut Model, file: &DrivesFile) -> Result<(), InputErr
             None => drive.clone(),
         };
         merged.validate().map_err(|(field, m)| {
-            at_line(InputError::new(format!("{key}.{field}"), format!("{m} (the model's drive with this table's fields)")))
+            at_line(InputError::new(
+                format!("{key}.{field}"),
+                format!("{m} (the model's drive with this table's fields)"),
+            ))
         })?;
         targets.push((i, merged));
     }

@@ -60,7 +60,10 @@ pub fn plant_model(p: &PlantSpec) -> Result<Model, InputError> {
         positive("voltage_limit", v)?;
     }
     if !(p.gear_ratio.is_finite() && p.gear_ratio != 0.0) {
-        return Err(InputError::new("gear_ratio", format!("expected a finite non-zero number, found {}", p.gear_ratio)));
+        return Err(InputError::new(
+            "gear_ratio",
+            format!("expected a finite non-zero number, found {}", p.gear_ratio),
+        ));
     }
     let drive = Drive {
         rotor_inertia: p.inertia,

@@ -274,7 +274,9 @@ mod reference;
 mod simulation;
 
 pub use defaults::{Defaults, DEFAULTS, MAX_STEPS, MAX_STEPS_PER_PERIOD, MAX_TRACE_BYTES};
-pub use overrides::{key_kind, split_joint, with_override, with_override_for, NumericKind, OverrideJoints, NUMERIC_KEYS};
+pub use overrides::{
+    key_kind, split_joint, with_override, with_override_for, NumericKind, OverrideJoints, NUMERIC_KEYS,
+};
 
 use self::check::{existing_file, non_negative, per_joint, unknown_key_path, vec3, within_limits, Ctx};
 use self::controller::{controller, replace_type, Robot};
@@ -283,8 +285,8 @@ use self::payload::payload;
 use self::raw::{RawDrives, RawScenario};
 use self::reference::reference;
 use self::simulation::simulation;
-use crate::error::{Error, InputError};
 use crate::actuator::Drive;
+use crate::error::{Error, InputError};
 use crate::model::drives::load_drives;
 use crate::model::toml_span::{key_segment, plain, toml_error, Source};
 use crate::model::{self, InertiaCheck, LoadOptions, Model};
@@ -632,7 +634,6 @@ fn drive_table(cx: &Ctx, model: &mut Model, t: &raw::RawDrivesTable) -> Result<V
             }
         }
     }
-    drop(set);
     if let Some(c) = &t.coulomb_scale {
         let scale = non_negative(cx, "drives.coulomb_scale", " (0: no Coulomb friction, 1: the model's)", c)?;
         for d in drives.iter_mut().flatten() {

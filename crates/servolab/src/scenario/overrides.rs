@@ -119,7 +119,10 @@ impl OverrideJoints {
         }
         match sel.parse::<usize>() {
             Ok(k) if (1..=n).contains(&k) => Ok(k - 1),
-            Ok(k) => Err(InputError::new(key, format!("expected a joint number 1 … {n} (the model has {n} joints), found {k}"))),
+            Ok(k) => Err(InputError::new(
+                key,
+                format!("expected a joint number 1 … {n} (the model has {n} joints), found {k}"),
+            )),
             Err(_) => Err(InputError::new(
                 key,
                 format!("expected a joint number 1 … {n} or a joint name ({}), found '{sel}'", self.names.join(", ")),
@@ -249,11 +252,16 @@ pub fn with_override_for(
                             ))
                         }
                         None => {
-                            return Err(InputError::new(key, format!("expected {base} to be a list of numbers in the file")))
+                            return Err(InputError::new(
+                                key,
+                                format!("expected {base} to be a list of numbers in the file"),
+                            ))
                         }
                     }
                 }
-                Some(_) => return Err(InputError::new(key, format!("expected {base} to be a number or a list in the file"))),
+                Some(_) => {
+                    return Err(InputError::new(key, format!("expected {base} to be a number or a list in the file")))
+                }
                 None => match default_of(base, j) {
                     Some(d) => d,
                     None => {

@@ -165,7 +165,9 @@ impl<'de> Deserialize<'de> for RawDrives {
         impl<'de> Visitor<'de> for V {
             type Value = RawDrives;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a drives file's path or a [drives] table (file, coulomb_scale, drive fields, joint tables)")
+                f.write_str(
+                    "a drives file's path or a [drives] table (file, coulomb_scale, drive fields, joint tables)",
+                )
             }
             fn visit_str<E: de::Error>(self, v: &str) -> Result<RawDrives, E> {
                 Ok(RawDrives::File(v.to_string()))

@@ -30,7 +30,9 @@
 use super::{design_warnings, summarize, JointSummary};
 use crate::error::InputError;
 pub use crate::format::format_sig;
-use crate::scenario::{key_kind, parse_scenario, split_joint, with_override, with_override_for, OverrideJoints, Scenario};
+use crate::scenario::{
+    key_kind, parse_scenario, split_joint, with_override, with_override_for, OverrideJoints, Scenario,
+};
 use crate::sim::{RunOutput, Setup, Simulator, Trace};
 use rayon::prelude::*;
 use std::path::Path;
@@ -210,7 +212,11 @@ pub fn check_params_in(text: &str, base_dir: &Path, params: &[(String, Vec<f64>)
 }
 
 /// The scenario's joints when a parameter names one (`KEY[N]`), else `None`.
-fn joints_for(text: &str, base_dir: &Path, params: &[(String, Vec<f64>)]) -> Result<Option<OverrideJoints>, InputError> {
+fn joints_for(
+    text: &str,
+    base_dir: &Path,
+    params: &[(String, Vec<f64>)],
+) -> Result<Option<OverrideJoints>, InputError> {
     match params.iter().find(|(k, _)| k.contains('[')) {
         Some((key, _)) => OverrideJoints::resolve(text, base_dir, key).map(Some),
         None => Ok(None),
