@@ -4,7 +4,7 @@ use crate::args::{load_model, parse_list, samples};
 use crate::output::print;
 use anyhow::{anyhow, bail, Result};
 use servolab::analysis::{StepInfoOptions, StepRule};
-use servolab::control::tuning::{Derivative, DesignOptions};
+use servolab::control::tuning::{Derivative, DesignOptions, Gains};
 use servolab::model::Model;
 use servolab::report::tune;
 use servolab::study::tune::{design_joint, DesignInertia, JointDesignRequest, JointSource, MoveRequest, PlantSource};
@@ -31,13 +31,23 @@ pub struct Args {
     /// Bare plant: gain K [N·m/V].
     #[arg(long, allow_hyphen_values = true)]
     pub gain: Option<f64>,
-    /// Closed-loop natural frequency ω [rad/s].
+    /// Closed-loop natural frequency ω [rad/s] to design for (needed unless --kp and --kd
+    /// are given; not together with them).
     #[arg(long, allow_hyphen_values = true)]
-    pub omega: f64,
-    /// Damping ratio ζ (default 1: critically damped).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    pub zeta: f64,
-    /// Integral gain of the PID loop (default: the Routh bound / --ki-margin).
+    pub omega: Option<f64>,
+    /// Damping ratio ζ to design for (default 1: critically damped; not with --kp/--kd).
+    #[arg(long, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Analyse this given proportional gain K_p [V/rad, motor side] instead of designing
+    /// (with --kd; --omega and --zeta are then refused: the loop's own ω_n and ζ are
+    /// reported).
+    #[arg(long, allow_hyphen_values = true)]
+    pub kp: Option<f64>,
+    /// The given derivative gain K_d [V·s/rad] (with --kp).
+    #[arg(long, allow_hyphen_values = true)]
+    pub kd: Option<f64>,
+    /// Integral gain of the PID loop (default: the Routh bound / --ki-margin), designed or
+    /// given gains alike.
     #[arg(long, allow_hyphen_values = true)]
     pub ki: Option<f64>,
     /// Margin of the default K_i below the Routh–Hurwitz bound.
@@ -63,9 +73,10 @@ pub struct Args {
     /// or measurement. The PD loop's derivative is always on the measurement.
     #[arg(long, default_value = "error")]
     pub derivative: String,
-    /// Step-metric rules: python-control (step_info on its default time grid) or exact
-    /// (crossings found on the continuous response).
-    #[arg(long, default_value = "python-control")]
+    /// Step-metric rules: exact (the default: rise, settling and peak found as crossings of
+    /// the continuous response) or python-control (step_info's rules on its default sampled
+    /// time grid, 1–3 % off; ζ = 0.7, ω = 35: rise 0.0607 s exact, 0.0598 s sampled).
+    #[arg(long, default_value = "exact")]
     pub rule: String,
     /// Settling band, a fraction of the final value.
     #[arg(long, default_value_t = 0.02)]
@@ -133,6 +144,8 @@ fn flag_error(e: InputError) -> anyhow::Error {
         DesignField::Gain => "--gain",
         DesignField::Zeta => "--zeta",
         DesignField::Omega => "--omega",
+        DesignField::Kp => "--kp",
+        DesignField::Kd => "--kd",
         DesignField::Ki => "--ki",
         DesignField::KiMargin => "--ki-margin",
         DesignField::Step => "--step",
@@ -156,7 +169,25 @@ pub fn run(a: Args) -> Result<()> {
 
 /// The design report of `a`: the text, or the JSON when `a.json`.
 fn report(a: &Args) -> Result<String> {
-    for (name, x) in [("--omega", a.omega), ("--zeta", a.zeta), ("--step", a.step), ("--ki-margin", a.ki_margin)] {
+    let given = match (a.kp, a.kd) {
+        (Some(kp), Some(kd)) => {
+            if a.omega.is_some() || a.zeta.is_some() {
+                bail!("--kp/--kd: give either given gains (--kp KP --kd KD) or a design (--omega W [--zeta Z]), not both");
+            }
+            Some((finite("--kp", kp)?, finite("--kd", kd)?))
+        }
+        (Some(_), None) => bail!("--kp: needs --kd too (the given PD gains K_p and K_d)"),
+        (None, Some(_)) => bail!("--kd: needs --kp too (the given PD gains K_p and K_d)"),
+        (None, None) => None,
+    };
+    let omega = match (a.omega, given) {
+        (Some(w), _) => w,
+        // not used by the analysis of given gains
+        (None, Some(_)) => 1.0,
+        (None, None) => bail!("--omega: expected the natural frequency ω [rad/s] to design for (or --kp KP --kd KD)"),
+    };
+    let zeta = a.zeta.unwrap_or(1.0);
+    for (name, x) in [("--omega", omega), ("--zeta", zeta), ("--step", a.step), ("--ki-margin", a.ki_margin)] {
         finite(name, x)?;
     }
     samples(a.samples)?;
@@ -178,8 +209,8 @@ fn report(a: &Args) -> Result<String> {
         bail!("--settling-threshold: expected a fraction in (0, 1), found {}", a.settling_threshold);
     }
     let options = DesignOptions {
-        zeta: a.zeta,
-        omega: a.omega,
+        zeta,
+        omega,
         ki: a.ki,
         ki_margin: a.ki_margin,
         step: a.step,
@@ -206,7 +237,8 @@ fn report(a: &Args) -> Result<String> {
             "a bare plant needs --inertia J and --gain K (and --damping B, default 0); or give a MODEL and --joint N"
         ),
     };
-    let d = design_joint(&JointDesignRequest { plant, options, voltage_limit: a.vmax }).map_err(flag_error)?;
+    let gains = given.map(|(kp, kd)| Gains { kp, kd, ki: 0.0 });
+    let d = design_joint(&JointDesignRequest { plant, options, voltage_limit: a.vmax, gains }).map_err(flag_error)?;
     if let Some(path) = &a.bode {
         crate::output::write_atomic(path, tune::bode_csv(&d.design).as_bytes())?;
     }

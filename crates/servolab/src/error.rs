@@ -40,6 +40,10 @@ pub enum DesignField {
     Zeta,
     /// The natural frequency ω.
     Omega,
+    /// A given proportional gain K_p.
+    Kp,
+    /// A given derivative gain K_d.
+    Kd,
     /// The PID's integral gain K_i.
     Ki,
     /// The margin of the default K_i below the Routh–Hurwitz bound.
@@ -62,7 +66,7 @@ pub enum DesignField {
 
 impl DesignField {
     /// The quantity's name in messages: `inertia`, `damping`, `gain`, `gear_ratio`,
-    /// `voltage_limit`, `zeta`, `omega`, `ki`, `ki_margin`, `step`, `joint`, `samples`,
+    /// `voltage_limit`, `zeta`, `omega`, `kp`, `kd`, `ki`, `ki_margin`, `step`, `joint`, `samples`,
     /// `inertia_at`, `move_from`, `move_to` or `move_time`.
     pub fn name(self) -> &'static str {
         match self {
@@ -73,6 +77,8 @@ impl DesignField {
             Self::VoltageLimit => "voltage_limit",
             Self::Zeta => "zeta",
             Self::Omega => "omega",
+            Self::Kp => "kp",
+            Self::Kd => "kd",
             Self::Ki => "ki",
             Self::KiMargin => "ki_margin",
             Self::Step => "step",

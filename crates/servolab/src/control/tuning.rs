@@ -268,7 +268,8 @@ pub struct DesignOptions {
     /// Derivative placement of the PID loop whose step metrics are reported (default
     /// [`Derivative::Error`], the lecture's form). The PD loop is always on the measurement.
     pub pid_derivative: Derivative,
-    /// Step-metric rules (default python-control's).
+    /// Step-metric rules (default [`StepRule::Exact`](crate::analysis::StepRule::Exact): the
+    /// crossings of the continuous response; python-control's sampled rules on request).
     pub step_options: StepInfoOptions,
 }
 
@@ -282,7 +283,7 @@ impl DesignOptions {
             ki_margin: 10.0,
             step: 1.0,
             pid_derivative: Derivative::Error,
-            step_options: StepInfoOptions::default(),
+            step_options: StepInfoOptions { rule: crate::analysis::StepRule::Exact, ..StepInfoOptions::default() },
         }
     }
 }
@@ -337,8 +338,68 @@ impl LoopReport {
 pub struct Warning {
     /// Which limit the design meets.
     pub limit: WarningKind,
+    /// The loop it is about: `"pd"`, `"pid"`, or `"plant"` (either controller: the holding
+    /// torque).
+    #[serde(rename = "loop")]
+    pub scope: WarningScope,
     /// One sentence: the value, the limit, the excess and what to change.
     pub message: String,
+}
+
+/// The loop a [`Warning`] is about, so that a front end says only the warnings of the
+/// controller in use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WarningScope {
+    /// The PD loop (also P, PD + gravity, feedforward: their loop at rest is the PD's).
+    Pd,
+    /// The PID loop.
+    Pid,
+    /// The plant itself, whatever controls it.
+    Plant,
+}
+
+impl WarningScope {
+    /// Whether a warning of this scope concerns a loop with (`integral`) or without integral
+    /// action.
+    pub fn concerns(self, integral: bool) -> bool {
+        match self {
+            Self::Plant => true,
+            Self::Pd => !integral,
+            Self::Pid => integral,
+        }
+    }
+}
+
+/// The relative tolerance of the limit checks: a value within it of its limit (the tool's own
+/// suggested ω, rounded) is at the limit, not past it.
+pub const LIMIT_TOLERANCE: f64 = 1e-6;
+
+/// The command that holds gravity alone at rest, r |g| / K [V or N·m]: the motor must give
+/// r |g| at its shaft (r = 1/N) through K = K_t / R_a.
+pub fn holding_command(plant: &Plant, gravity: f64) -> f64 {
+    (plant.reduction() * gravity).abs() / plant.gain
+}
+
+/// The holding-torque check: a [`WarningKind::Holding`] warning when r |g|max / K, the
+/// command needed just to hold the largest gravity torque `gravity_max` [N·m, joint side],
+/// exceeds the plant's voltage limit (beyond [`LIMIT_TOLERANCE`]); `None` within it or
+/// without a limit. `where_` says where g is largest ("over the sampled workspace").
+pub fn holding_warning(plant: &Plant, gravity_max: f64, where_: &str) -> Option<Warning> {
+    let vmax = plant.voltage_limit?;
+    let v = holding_command(plant, gravity_max);
+    (v > vmax * (1.0 + LIMIT_TOLERANCE)).then(|| Warning {
+        limit: WarningKind::Holding,
+        scope: WarningScope::Plant,
+        message: format!(
+            "holding gravity needs r·|g|max/K = {:.4} × {:.4} / {:.4e} = {v:.4} V, {:.1} % above V_max = {vmax} V \
+             (|g|max {where_}): the drive cannot hold the arm at rest; raise the gear ratio or the motor",
+            plant.reduction(),
+            gravity_max.abs(),
+            plant.gain,
+            100.0 * (v - vmax) / vmax
+        ),
+    })
 }
 
 /// The limit a design warning is about.
@@ -351,15 +412,18 @@ pub enum WarningKind {
     Voltage,
     /// The PD's K_d < 0: the plant's own damping exceeds 2ζωJ.
     Damping,
+    /// Holding gravity at rest needs more than the command limit.
+    Holding,
 }
 
 impl WarningKind {
-    /// `"stability"`, `"voltage"` or `"damping"`.
+    /// `"stability"`, `"voltage"`, `"damping"` or `"holding"`.
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Stability => "stability",
             Self::Voltage => "voltage",
             Self::Damping => "damping",
+            Self::Holding => "holding",
         }
     }
 }
@@ -371,10 +435,13 @@ crate::named::named_by_as_str!(WarningKind);
 pub struct Design {
     /// The plant designed for.
     pub plant: Plant,
-    /// ζ used.
+    /// ζ used; with given gains the PD loop's, (B + K K_d) / (2 √(J K K_p)) (NaN for
+    /// K_p ≤ 0).
     pub zeta: f64,
-    /// ω used [rad/s].
+    /// ω used [rad/s]; with given gains the PD loop's ω_n = √(K K_p / J) (NaN for K_p ≤ 0).
     pub omega: f64,
+    /// Whether K_p and K_d were given ([`analyze`]) rather than designed from ζ and ω.
+    pub given: bool,
     /// The PD loop (derivative on the measurement).
     pub pd: LoopReport,
     /// The PID loop (K_i given or default).
@@ -407,6 +474,31 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
     plant.validate()?;
     positive(DesignField::Zeta, opts.zeta)?;
     positive(DesignField::Omega, opts.omega)?;
+    check_common(opts)?;
+    let pd_g = pd_gains(plant, opts.zeta, opts.omega);
+    analyse(plant, pd_g, opts, false)
+}
+
+/// Analyses given PD gains `gains.kp`, `gains.kd` on `plant` (`gains.ki` is ignored): the PD
+/// loop with them, and the PID loop with K_i = `opts.ki` (or the Routh–Hurwitz bound /
+/// `opts.ki_margin`), each with its poles, ζ and ω_n, stability, step metrics (none when
+/// unstable), margins and voltage; the Routh table and bound; e_ss; the warnings (the Routh
+/// bound when either loop is unstable, K_d < 0, voltage). `opts.zeta` and `opts.omega` are not
+/// used: the design's ζ and ω are the PD loop's own.
+///
+/// Errors: a plant value, a gain or an option out of range ([`InputError::field`]).
+pub fn analyze(plant: &Plant, gains: &Gains, opts: &DesignOptions) -> Result<Design, InputError> {
+    plant.validate()?;
+    check_common(opts)?;
+    for (field, v) in [(DesignField::Kp, gains.kp), (DesignField::Kd, gains.kd)] {
+        if !v.is_finite() {
+            return Err(InputError::of(field, format!("expected a finite number, found {v}")));
+        }
+    }
+    analyse(plant, Gains { ki: 0.0, ..*gains }, opts, true)
+}
+
+fn check_common(opts: &DesignOptions) -> Result<(), InputError> {
     positive(DesignField::KiMargin, opts.ki_margin)?;
     if !opts.step.is_finite() || opts.step == 0.0 {
         return Err(InputError::of(DesignField::Step, format!("expected a finite non-zero step, found {}", opts.step)));
@@ -416,48 +508,106 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
             return Err(InputError::of(DesignField::Ki, format!("expected a finite number ≥ 0, found {ki}")));
         }
     }
+    Ok(())
+}
+
+/// ζ and ω_n of Ω = J s² + (B + K K_d) s + K K_p (NaN for K K_p ≤ 0).
+fn pd_mode(plant: &Plant, g: &Gains) -> (f64, f64) {
+    let (j, b, k) = (plant.inertia, plant.damping, plant.gain);
+    if k * g.kp > 0.0 {
+        let wn = (k * g.kp / j).sqrt();
+        ((b + k * g.kd) / (2.0 * j * wn), wn)
+    } else {
+        (f64::NAN, f64::NAN)
+    }
+}
+
+/// The analysis of the PD gains `pd_g` (designed, or `given`) and the PID made from them.
+fn analyse(plant: &Plant, pd_g: Gains, opts: &DesignOptions, given: bool) -> Result<Design, InputError> {
     let step_motor = plant.gear_ratio * opts.step;
-    let pd_g = pd_gains(plant, opts.zeta, opts.omega);
     let ki_max = ki_bound(plant, &pd_g);
-    let ki = opts.ki.unwrap_or(ki_max / opts.ki_margin);
+    let ki = opts.ki.unwrap_or(ki_max / opts.ki_margin).max(0.0);
     let pid_g = Gains { ki, ..pd_g };
     for g in [&pd_g, &pid_g] {
         if !loop_is_finite(plant, g) {
+            let (field, what) =
+                if given { (DesignField::Kp, "gains".to_string()) } else { (DesignField::Omega, format!("ω = {:e} rad/s", opts.omega)) };
             return Err(InputError::of(
-                DesignField::Omega,
+                field,
                 format!(
-                    "expected an ω whose gains and loop coefficients are finite numbers, found ω = {:e} rad/s \
+                    "expected {} whose loop coefficients are finite numbers, found {what} \
                      (K_p = {:e}, K_d = {:e}, K_i = {:e})",
-                    opts.omega, g.kp, g.kd, g.ki
+                    if given { "gains" } else { "an ω" },
+                    g.kp,
+                    g.kd,
+                    g.ki
                 ),
             ));
         }
     }
-    let pd = LoopReport::new(plant, pd_g, Derivative::Measurement, step_motor, &opts.step_options);
-    let pid = LoopReport::new(plant, pid_g, opts.pid_derivative, step_motor, &opts.step_options);
+    let (zeta, omega) = if given { pd_mode(plant, &pd_g) } else { (opts.zeta, opts.omega) };
+    let mut pd = LoopReport::new(plant, pd_g, Derivative::Measurement, step_motor, &opts.step_options);
+    let mut pid = LoopReport::new(plant, pid_g, opts.pid_derivative, step_motor, &opts.step_options);
+    for l in [&mut pd, &mut pid] {
+        if !l.stable {
+            // no step metrics for an unstable loop, whatever the rule could read off a grid
+            l.step = Err("the closed loop is unstable (a pole in the closed right half-plane)".into());
+        }
+    }
     let routh = crate::analysis::routh_table(&characteristic(plant, &pid_g));
+    let (j, b, k) = (plant.inertia, plant.damping, plant.gain);
+    let damping_sum = b + k * pd_g.kd;
 
     let mut warnings = Vec::new();
-    if pd_g.kd < 0.0 {
+    if !pd.stable {
         warnings.push(Warning {
-            limit: WarningKind::Damping,
+            limit: WarningKind::Stability,
+            scope: WarningScope::Pd,
             message: format!(
-                "K_d = {:.4e} < 0: the plant's damping B = {:.4e} exceeds 2ζωJ = {:.4e}; the loop is as designed \
-                 but needs positive velocity feedback; raise ω above B/(2ζJ) = {:.4e} rad/s or accept more damping",
-                pd_g.kd,
-                plant.damping,
-                2.0 * opts.zeta * opts.omega * plant.inertia,
-                plant.damping / (2.0 * opts.zeta * plant.inertia)
+                "the PD loop is unstable: Ω = J s² + (B + K K_d) s + K K_p needs K_p > 0 and B + K K_d > 0 \
+                 (Routh–Hurwitz), found K_p = {:.6e}, B + K K_d = {damping_sum:.6e}",
+                pd_g.kp
             ),
         });
     }
-    if ki > 0.0 && ki >= ki_max {
+    if pd_g.kd < 0.0 && damping_sum > 0.0 {
+        let message = if given {
+            format!(
+                "K_d = {:.4e} < 0: positive velocity feedback; the loop is stable only because the plant's \
+                 damping B = {b:.4e} exceeds −K K_d = {:.4e}",
+                pd_g.kd,
+                -k * pd_g.kd
+            )
+        } else {
+            format!(
+                "K_d = {:.4e} < 0: the plant's damping B = {:.4e} exceeds 2ζωJ = {:.4e}; the loop is as designed \
+                 but needs positive velocity feedback; raise ω above B/(2ζJ) = {:.4e} rad/s or accept more damping",
+                pd_g.kd,
+                b,
+                2.0 * opts.zeta * opts.omega * j,
+                b / (2.0 * opts.zeta * j)
+            )
+        };
+        warnings.push(Warning { limit: WarningKind::Damping, scope: WarningScope::Pd, message });
+    }
+    if pd.stable && ki > 0.0 && !pid.stable {
         warnings.push(Warning {
             limit: WarningKind::Stability,
+            scope: WarningScope::Pid,
             message: format!(
                 "K_i = {ki:.6e} is {:.1} % above the Routh–Hurwitz bound (B + K K_d) K_p / J = {ki_max:.6e}: \
                  the PID loop is unstable; lower K_i below the bound",
                 100.0 * (ki - ki_max) / ki_max
+            ),
+        });
+    } else if !pd.stable && ki > 0.0 {
+        warnings.push(Warning {
+            limit: WarningKind::Stability,
+            scope: WarningScope::Pid,
+            message: format!(
+                "the PID loop is unstable: with K_p = {:.6e} and B + K K_d = {damping_sum:.6e} no K_i > 0 is \
+                 stable (the Routh–Hurwitz bound (B + K K_d) K_p / J = {ki_max:.6e} needs both > 0)",
+                pd_g.kp
             ),
         });
     }
@@ -467,10 +617,14 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
         let n = plant.gear_ratio.abs();
         step_max = per_unit(&pd_g).map(|v| vmax / (v * n));
         pid_step_max = per_unit(&pid_g).map(|v| vmax / (v * n));
-        omega_max = largest_omega(plant, opts.zeta, step_motor.abs(), vmax);
-        for (name, report, smax) in [("PD", &pd, step_max), ("PID", &pid, pid_step_max)] {
+        if !given {
+            omega_max = largest_omega(plant, opts.zeta, step_motor.abs(), vmax);
+        }
+        for (name, scope, report, smax) in
+            [("PD", WarningScope::Pd, &pd, step_max), ("PID", WarningScope::Pid, &pid, pid_step_max)]
+        {
             if let Some(v) = report.peak_voltage {
-                if v > vmax {
+                if v > vmax * (1.0 + LIMIT_TOLERANCE) {
                     let mut message = format!(
                         "{name}: a step of {} rad needs a peak command of {v:.4} V, {:.1} % above V_max = {vmax} V",
                         opts.step,
@@ -482,15 +636,16 @@ pub fn design(plant: &Plant, opts: &DesignOptions) -> Result<Design, InputError>
                     if let (Some(w), "PD") = (omega_max, name) {
                         message.push_str(&format!(", or lower ω to {w:.4} rad/s"));
                     }
-                    warnings.push(Warning { limit: WarningKind::Voltage, message });
+                    warnings.push(Warning { limit: WarningKind::Voltage, scope, message });
                 }
             }
         }
     }
     Ok(Design {
         plant: plant.clone(),
-        zeta: opts.zeta,
-        omega: opts.omega,
+        zeta,
+        omega,
+        given,
         ess_per_unit_disturbance: ess_per_unit_disturbance(plant, &pd_g),
         pd,
         pid,

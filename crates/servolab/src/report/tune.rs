@@ -117,9 +117,11 @@ pub fn json(jd: &JointDesign) -> Value {
     let mut v = loop_json(&d.pd);
     let o = v.as_object_mut().expect("object");
     o.insert("ki_max".into(), json!(d.ki_max));
-    o.insert("ess_per_unit_disturbance".into(), json!(d.ess_per_unit_disturbance));
-    o.insert("zeta".into(), json!(d.zeta));
-    o.insert("omega".into(), json!(d.omega));
+    // no steady state for an unstable loop
+    o.insert("ess_per_unit_disturbance".into(), json_opt(Some(d.ess_per_unit_disturbance).filter(|_| d.pd.stable)));
+    o.insert("given".into(), json!(d.given));
+    o.insert("zeta".into(), json_opt(Some(d.zeta).filter(|x| x.is_finite())));
+    o.insert("omega".into(), json_opt(Some(d.omega).filter(|x| x.is_finite())));
     o.insert("step_size".into(), json!(d.step));
     o.insert("step_size_motor".into(), json!(d.step_motor));
     o.insert("omega_max".into(), json_opt(d.omega_max));
@@ -176,13 +178,17 @@ fn step_text(s: &Result<StepInfo, String>) -> String {
     match s {
         Ok(s) => {
             let t = |x: Option<f64>, never: &str| x.map_or(never.to_string(), |v| format!("{v:.4} s"));
+            // without overshoot the largest sample is the horizon's, below the final value: not a peak
+            let peak = if s.overshoot > 0.0 {
+                format!("peak {:.4} at {:.4} s", s.peak, s.peak_time)
+            } else {
+                "no peak (approaches the final value from below)".to_string()
+            };
             format!(
-                "rise {}, settling {}, overshoot {:.3} %, peak {:.4} at {:.4} s, final {:.4}",
+                "rise {}, settling {}, overshoot {:.3} %, {peak}, final {:.4}",
                 t(s.rise_time, "never reached"),
                 t(s.settling_time, "never settles (within the horizon)"),
                 s.overshoot,
-                s.peak,
-                s.peak_time,
                 s.steady_state
             )
         }
@@ -266,21 +272,39 @@ pub fn text(jd: &JointDesign) -> String {
         p.gain,
         p.voltage_limit.map_or(String::new(), |v| format!(", V_max = {v} V"))
     );
-    s += &format!("design: ζ = {}, ω = {} rad/s (step metrics: {rule} rules, unit step)\n\n", d.zeta, d.omega);
-    s += &format!(
-        "PD, derivative on the measurement: K_p = ω²J/K = {:.6e} {unit_v}/rad, K_d = (2ζωJ − B)/K = {:.6e} {unit_v}·s/rad\n",
-        d.pd.gains.kp, d.pd.gains.kd
-    );
+    if d.given {
+        s += &format!(
+            "given gains: the PD loop's ζ = (B + K K_d)/(2√(J K K_p)) = {:.4}, ω_n = √(K K_p/J) = {:.4} rad/s \
+             (step metrics: {rule} rules, unit step)\n\n",
+            d.zeta, d.omega
+        );
+        s += &format!(
+            "PD, derivative on the measurement: K_p = {:.6e} {unit_v}/rad, K_d = {:.6e} {unit_v}·s/rad (given) — {}\n",
+            d.pd.gains.kp,
+            d.pd.gains.kd,
+            if d.pd.stable { "stable" } else { "UNSTABLE" }
+        );
+    } else {
+        s += &format!("design: ζ = {}, ω = {} rad/s (step metrics: {rule} rules, unit step)\n\n", d.zeta, d.omega);
+        s += &format!(
+            "PD, derivative on the measurement: K_p = ω²J/K = {:.6e} {unit_v}/rad, K_d = (2ζωJ − B)/K = {:.6e} {unit_v}·s/rad\n",
+            d.pd.gains.kp, d.pd.gains.kd
+        );
+    }
     s += &format!("  poles: {}\n", poles_text(&d.pd));
     s += &margins_text(&d.pd);
     s += &format!("  step: {}\n", step_text(&d.pd.step));
-    s += &format!(
-        "  steady-state error per unit constant disturbance: r/(K K_p) = {:.6e} rad{}\n",
-        d.ess_per_unit_disturbance,
-        if ctx.is_some() { " (motor) per N·m at the joint" } else { " per N·m at the shaft" }
-    );
-    if let Some(c) = ctx {
-        s += &joint_errors(c, d);
+    if d.pd.stable {
+        s += &format!(
+            "  steady-state error per unit constant disturbance: r/(K K_p) = {:.6e} rad{}\n",
+            d.ess_per_unit_disturbance,
+            if ctx.is_some() { " (motor) per N·m at the joint" } else { " per N·m at the shaft" }
+        );
+        if let Some(c) = ctx {
+            s += &joint_errors(c, d);
+        }
+    } else {
+        s += "  steady-state error: none (the loop is unstable: no steady state)\n";
     }
     if let Some(v) = d.pd.peak_voltage {
         s += &format!("  peak voltage for a {} rad step: {:.4} {unit_v}\n", d.step, v);
@@ -289,10 +313,11 @@ pub fn text(jd: &JointDesign) -> String {
         s += &format!("  within V_max: ω ≤ {w:.4} rad/s for this step, or a step ≤ {st:.4} rad at this ω\n");
     }
     s += &format!(
-        "\nPID, derivative on the {}: K_i = {:.6e} {unit_v}/(rad·s); Routh–Hurwitz bound K_i < (B + K K_d) K_p / J = {:.6e}\n",
+        "\nPID, derivative on the {}: K_i = {:.6e} {unit_v}/(rad·s); Routh–Hurwitz bound K_i < (B + K K_d) K_p / J = {:.6e} — {}\n",
         d.pid.derivative.name(),
         d.pid.gains.ki,
-        d.ki_max
+        d.ki_max,
+        if d.pid.stable { "stable" } else { "UNSTABLE" }
     );
     s += &format!(
         "  Routh first column: [{}] — {}\n",
@@ -315,7 +340,11 @@ pub fn text(jd: &JointDesign) -> String {
     if let Some(v) = d.pid.peak_voltage {
         s += &format!("  peak voltage for a {} rad step (derivative on the measurement): {:.4} {unit_v}\n", d.step, v);
     }
-    s += "  steady-state error to a step or a constant disturbance: 0 (integral action)\n";
+    if d.pid.stable {
+        s += "  steady-state error to a step or a constant disturbance: 0 (integral action)\n";
+    } else {
+        s += "  steady-state error: none (the loop is unstable: no steady state)\n";
+    }
     if !d.warnings.is_empty() {
         s += "\n";
         for w in &d.warnings {

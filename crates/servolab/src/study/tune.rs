@@ -19,7 +19,7 @@
 //! ```
 
 use crate::analysis::StepRule;
-use crate::control::tuning::{design, Design, DesignOptions, Plant};
+use crate::control::tuning::{analyze, design, holding_warning, Design, DesignOptions, Gains, Plant};
 use crate::error::{DesignField, InputError};
 use crate::joint::{self, DisturbanceStats, InertiaStats, JointPlant};
 use crate::model::Model;
@@ -35,6 +35,9 @@ pub struct JointDesignRequest<'a> {
     pub options: DesignOptions,
     /// V_max [V]: overrides the plant's (a model joint's drive's) limit.
     pub voltage_limit: Option<f64>,
+    /// Given K_p and K_d (`ki` unused: the PID's K_i is `options.ki`) to analyse instead of
+    /// designing from `options.zeta` and `options.omega` ([`analyze`]).
+    pub gains: Option<Gains>,
 }
 
 impl<'a> JointDesignRequest<'a> {
@@ -48,6 +51,7 @@ impl<'a> JointDesignRequest<'a> {
             plant: PlantSource::Joint(JointSource::new(model, k)?),
             options: DesignOptions::new(omega),
             voltage_limit: None,
+            gains: None,
         })
     }
 
@@ -57,7 +61,16 @@ impl<'a> JointDesignRequest<'a> {
             plant: PlantSource::Bare { inertia, damping, gain },
             options: DesignOptions::new(omega),
             voltage_limit: None,
+            gains: None,
         }
+    }
+
+    /// The same, analysing the given K_p and K_d (and K_i when `ki` is `Some`) instead of
+    /// designing from ζ and ω (`servolab tune … --kp KP --kd KD [--ki KI]`).
+    pub fn with_gains(mut self, kp: f64, kd: f64, ki: Option<f64>) -> Self {
+        self.gains = Some(Gains { kp, kd, ki: 0.0 });
+        self.options.ki = ki;
+        self
     }
 }
 
@@ -198,7 +211,9 @@ pub struct MoveDisturbance {
     pub stats: DisturbanceStats,
 }
 
-/// Designs PD and PID gains for the requested plant and analyses both loops.
+/// Designs PD and PID gains for the requested plant (or takes the given ones) and analyses
+/// both loops; for a model joint, also checks that its drive can hold gravity
+/// ([`holding_warning`], |g|max over the sampled workspace).
 ///
 /// Errors: a value out of range ([`InputError::field`] says which: the plant's, an option's,
 /// [`DesignField::Joint`], [`DesignField::Samples`], [`DesignField::InertiaAt`], the move's),
@@ -214,7 +229,13 @@ pub fn design_joint(req: &JointDesignRequest<'_>) -> Result<JointDesign, InputEr
     if let Some(v) = req.voltage_limit {
         plant.voltage_limit = Some(v);
     }
-    let design = design(&plant, &req.options)?;
+    let mut design = match &req.gains {
+        Some(g) => analyze(&plant, g, &req.options)?,
+        None => design(&plant, &req.options)?,
+    };
+    if let Some(c) = &joint {
+        design.warnings.extend(holding_warning(&plant, c.stats.gravity_max, "over the sampled workspace"));
+    }
     Ok(JointDesign { design, rule: req.options.step_options.rule, joint })
 }
 
