@@ -88,11 +88,8 @@ pub fn run(a: Args) -> Result<()> {
     let html = report::report(&base, &results, &params, &joints, figures, shown).render();
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
 
-    if c.warned > 0 {
-        eprintln!(
-            "warning: {} of {done} variants' tuned designs have warnings (see summary.json, report.html)",
-            c.warned
-        );
+    for (w, which) in sweep::grouped_warnings(&results) {
+        eprintln!("warning: {w} ({})", sweep::variants_text(&which, ran));
     }
     if a.json {
         print(&summary_text);

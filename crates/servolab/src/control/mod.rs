@@ -20,4 +20,6 @@ pub use build::{build, independent_pid};
 pub use model_based::{DriveInverse, ModelBased};
 pub use pid::{AntiWindup, ControlInput, Controller, IndependentPid, JointPid};
 pub use spec::{tune, ControllerKind, ControllerSpec, InertiaAt, ModelError, TuneError, Tuning};
-pub use tuning::{design, Derivative, Design, DesignOptions, Gains, LoopReport, Plant, Warning, WarningKind};
+pub use tuning::{
+    analyze, design, Derivative, Design, DesignOptions, Gains, LoopReport, Plant, Warning, WarningKind, WarningScope,
+};

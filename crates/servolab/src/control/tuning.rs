@@ -355,7 +355,7 @@ pub enum WarningScope {
     Pd,
     /// The PID loop.
     Pid,
-    /// The plant itself, whatever controls it.
+    /// Either loop: the plant itself (the holding torque) or what both share (K_d < 0).
     Plant,
 }
 
@@ -374,6 +374,22 @@ impl WarningScope {
 /// The relative tolerance of the limit checks: a value within it of its limit (the tool's own
 /// suggested ω, rounded) is at the limit, not past it.
 pub const LIMIT_TOLERANCE: f64 = 1e-6;
+
+/// `x` (> 0) rounded down to 5 significant digits: a suggested limit as printed, so that
+/// using the printed value never passes the limit.
+pub fn floor_sig(x: f64) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return x;
+    }
+    let scale = 10f64.powi(4 - x.log10().floor() as i32);
+    let y = (x * scale).floor() / scale;
+    // the division may land a hair above: step down to the float below then
+    if y > x {
+        (x * scale - 1.0).ceil() / scale
+    } else {
+        y
+    }
+}
 
 /// The command that holds gravity alone at rest, r |g| / K [V or N·m]: the motor must give
 /// r |g| at its shaft (r = 1/N) through K = K_t / R_a.
@@ -588,7 +604,8 @@ fn analyse(plant: &Plant, pd_g: Gains, opts: &DesignOptions, given: bool) -> Res
                 b / (2.0 * opts.zeta * j)
             )
         };
-        warnings.push(Warning { limit: WarningKind::Damping, scope: WarningScope::Pd, message });
+        // K_d is shared by both loops
+        warnings.push(Warning { limit: WarningKind::Damping, scope: WarningScope::Plant, message });
     }
     if pd.stable && ki > 0.0 && !pid.stable {
         warnings.push(Warning {
@@ -627,14 +644,14 @@ fn analyse(plant: &Plant, pd_g: Gains, opts: &DesignOptions, given: bool) -> Res
                 if v > vmax * (1.0 + LIMIT_TOLERANCE) {
                     let mut message = format!(
                         "{name}: a step of {} rad needs a peak command of {v:.4} V, {:.1} % above V_max = {vmax} V",
-                        opts.step,
+                        crate::format::format_sig(opts.step, 6),
                         100.0 * (v - vmax) / vmax
                     );
                     if let Some(s) = smax {
-                        message.push_str(&format!("; largest step within V_max: {s:.4} rad"));
+                        message.push_str(&format!("; largest step within V_max: {} rad", floor_sig(s)));
                     }
                     if let (Some(w), "PD") = (omega_max, name) {
-                        message.push_str(&format!(", or lower ω to {w:.4} rad/s"));
+                        message.push_str(&format!(", or lower ω to {} rad/s", floor_sig(w)));
                     }
                     warnings.push(Warning { limit: WarningKind::Voltage, scope, message });
                 }

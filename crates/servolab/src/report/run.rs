@@ -33,8 +33,9 @@ use serde_json::{json, Value};
 
 /// One run's JSON object: `{name, model, duration, integrator, control_period, completed,
 /// failure, stats, joints: [{joint, controller, kp, kd, ki, ess_predicted, ess_simulated,
-/// overshoot, rise_time, settling_time, ess_friction_bound, peak_voltage, saturated_fraction,
-/// max_disturbance}, …]}`; non-finite numbers are null.
+/// overshoot, rise_time, settling_time, ess_friction_bound, status, linear_stable, peak_voltage,
+/// saturated_fraction, max_disturbance}, …]}`; non-finite numbers are null (e_ss predicted for
+/// an unstable loop, e_ss simulated and settling time unless `status` is `settled`).
 pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
     let joints: Vec<Value> = rows
         .iter()
@@ -44,6 +45,7 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
                 "ess_predicted": num(r.ess_predicted), "ess_simulated": num(r.ess_simulated),
                 "overshoot": opt(r.overshoot), "rise_time": opt(r.rise_time), "settling_time": opt(r.settling_time),
                 "ess_friction_bound": num(r.ess_friction_bound),
+                "status": r.status.as_str(), "linear_stable": r.linear_stable,
                 "peak_voltage": num(r.peak_voltage), "saturated_fraction": r.saturated_fraction,
                 "max_disturbance": num(r.max_disturbance),
             })
@@ -67,11 +69,13 @@ pub fn summary_json(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value 
     json!({"scenario": s.name, "runs": [run_json(&s.name, s, out, rows)]})
 }
 
-/// The summary table as text: a header line and one line per joint.
+/// The summary table as text: a header line and one line per joint (`-` where a value is not
+/// defined: no steady state, no settling, no step, a failed run).
 pub fn summary_text(rows: &[JointSummary]) -> String {
     let f = |x: Option<f64>, unit: &str| x.map_or("-".to_string(), |v| format!("{v:.4}{unit}"));
+    let e = |x: f64, w: usize, p: usize| if x.is_finite() { format!("{x:>w$.p$e}") } else { format!("{:>w$}", "-") };
     let mut s = format!(
-        "{:<12} {:>4} {:>11} {:>11} {:>11} {:>12} {:>11} {:>12} {:>9} {:>9} {:>10} {:>9} {:>6} {:>9}\n",
+        "{:<12} {:>4} {:>11} {:>11} {:>11} {:>12} {:>11} {:>12} {:>9} {:>9} {:>10} {:>11} {:>9} {:>6} {:>9}\n",
         "joint",
         "ctl",
         "kp",
@@ -83,28 +87,26 @@ pub fn summary_text(rows: &[JointSummary]) -> String {
         "overshoot",
         "rise",
         "settling",
+        "status",
         "peak u",
         "sat",
         "max |d|"
     );
     for r in rows {
         s += &format!(
-            "{:<12} {:>4} {:>11.4e} {:>11.4e} {:>11.4e} {:>12.4e} {:>11.3e} {:>12.4e} {:>9} {:>9} {:>10} {:>9.3} {:>5.1}% {:>9.3}\n",
+            "{:<12} {:>4} {:>11.4e} {:>11.4e} {:>11.4e} {} {} {} {:>9} {:>9} {:>10} {:>11} {:>9.3} {:>5.1}% {:>9.3}\n",
             r.joint,
             r.controller,
             r.kp,
             r.kd,
             r.ki,
-            r.ess_predicted,
-            r.ess_friction_bound,
-            r.ess_simulated,
+            e(r.ess_predicted, 12, 4),
+            e(r.ess_friction_bound, 11, 3),
+            e(r.ess_simulated, 12, 4),
             f(r.overshoot, "%"),
             f(r.rise_time, "s"),
-            match (r.settling_time, r.overshoot) {
-                (Some(v), _) => format!("{v:.4}s"),
-                (None, Some(_)) => "never".to_string(),
-                (None, None) => "-".to_string(), // the joint did not move
-            },
+            f(r.settling_time, "s"),
+            r.status.as_str(),
             r.peak_voltage,
             100.0 * r.saturated_fraction,
             r.max_disturbance,
@@ -152,7 +154,7 @@ pub fn charts(s: &Setup, out: &RunOutput) -> Vec<(usize, NamedChart)> {
 /// The report of a run: the summary and model tables, then one section per joint with its
 /// `figures` (each tagged with its joint, 0-based, as [`charts`] gives them).
 pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(usize, Figure)>) -> Report {
-    let g = |x: f64| format!("{x:.5e}");
+    let g = |x: f64| if x.is_finite() { format!("{x:.5e}") } else { "-".into() };
     let o = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.4}"));
     let summary = Table {
         caption: "Per joint: the linear design's prediction beside the simulation".into(),
@@ -168,6 +170,7 @@ pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(u
             "overshoot [%]",
             "rise [s]",
             "settling [s]",
+            "status",
             "peak command",
             "time saturated",
             "max |d_k| [N·m]",
@@ -189,11 +192,8 @@ pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(u
                     g(r.ess_simulated),
                     o(r.overshoot),
                     o(r.rise_time),
-                    match (r.settling_time, r.overshoot) {
-                        (Some(v), _) => format!("{v:.4}"),
-                        (None, Some(_)) => "never".into(),
-                        (None, None) => "-".into(),
-                    },
+                    o(r.settling_time),
+                    r.status.as_str().to_string(),
                     format!("{:.3}", r.peak_voltage),
                     format!("{:.1} %", 100.0 * r.saturated_fraction),
                     format!("{:.3}", r.max_disturbance),

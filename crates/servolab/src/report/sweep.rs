@@ -123,8 +123,8 @@ fn metrics(rows: Option<&JointSummary>) -> [String; 8] {
             cell(Some(r.ki), ""),
             cell(r.overshoot, "%"),
             cell(r.rise_time, "s"),
-            r.settling_time.map_or("never".into(), |t| format!("{}s", format_sig(t, 4))),
-            format!("{:.3e}", r.ess_simulated),
+            cell(r.settling_time, "s"),
+            if r.ess_simulated.is_finite() { format!("{:.3e}", r.ess_simulated) } else { "-".into() },
             format!("{:.2}", r.peak_voltage),
         ],
         None => std::array::from_fn(|_| "-".to_string()),
@@ -154,9 +154,21 @@ pub fn table_text(results: &[VariantResult], params: &[(String, Vec<f64>)], j: u
         for m in metrics(row) {
             s += &format!(" {m:>10}");
         }
-        s += &format!("  {}\n", status(r));
+        s += &format!("  {}\n", joint_status(r, j));
     }
     s
+}
+
+/// The status cell of variant `r`'s joint `j`: the joint's [`JointStatus`](crate::study::JointStatus)
+/// (`settled`, `not-settled`, `oscillating`) when the run completed, else the variant's
+/// [`status`] (`diverged at …`, `invalid: …`).
+pub fn joint_status(r: &VariantResult, j: usize) -> String {
+    match &r.outcome {
+        Ok((_, out, rows)) if out.failure.is_none() => {
+            rows.get(j).map_or_else(|| status(r), |row| row.status.as_str().to_string())
+        }
+        _ => status(r),
+    }
 }
 
 /// What the plots and the report say about thinning.
@@ -309,7 +321,7 @@ pub fn report(
                     row.extend(r.variant.params.iter().map(|(_, x)| format_sig(*x, 6)));
                     let js = r.outcome.as_ref().ok().and_then(|(_, _, rows)| rows.get(j));
                     row.extend(metrics(js).into_iter().map(|c| c.trim_end_matches(['%', 's']).to_string()));
-                    row.push(status(r));
+                    row.push(joint_status(r, j));
                     row
                 })
                 .collect(),
@@ -317,10 +329,8 @@ pub fn report(
         .collect();
     let mut sections = vec![Section { heading: "Sweep".into(), paragraphs, tables, figures: Vec::new() }];
     let failed: Vec<(usize, &VariantResult)> = finished(results).filter(|(_, r)| !r.completed()).collect();
-    let warned: Vec<(usize, &VariantResult, Vec<String>)> = finished(results)
-        .filter_map(|(i, r)| r.outcome.as_ref().ok().map(|(s, _, _)| (i, r, design_warnings(s))))
-        .filter(|(_, _, w)| !w.is_empty())
-        .collect();
+    let warned = crate::study::sweep::grouped_warnings(results);
+    let ran = c.ran;
     if !failed.is_empty() || !warned.is_empty() {
         let mut tables = Vec::new();
         if !failed.is_empty() {
@@ -335,11 +345,11 @@ pub fn report(
         }
         if !warned.is_empty() {
             tables.push(Table {
-                caption: "Design warnings of tuned variants".into(),
-                headers: vec!["#".into(), "variant".into(), "warnings".into()],
+                caption: "Design warnings of the loops the variants run, each once".into(),
+                headers: vec!["warning".into(), "variants".into()],
                 rows: warned
                     .iter()
-                    .map(|(i, r, w)| vec![(i + 1).to_string(), r.variant.label.clone(), w.join("; ")])
+                    .map(|(w, which)| vec![w.clone(), crate::study::sweep::variants_text(which, ran)])
                     .collect(),
             });
         }

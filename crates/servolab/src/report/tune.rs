@@ -310,7 +310,11 @@ pub fn text(jd: &JointDesign) -> String {
         s += &format!("  peak voltage for a {} rad step: {:.4} {unit_v}\n", d.step, v);
     }
     if let (Some(w), Some(st)) = (d.omega_max, d.step_max) {
-        s += &format!("  within V_max: ω ≤ {w:.4} rad/s for this step, or a step ≤ {st:.4} rad at this ω\n");
+        s += &format!(
+            "  within V_max: ω ≤ {} rad/s for this step, or a step ≤ {} rad at this ω\n",
+            crate::control::tuning::floor_sig(w),
+            crate::control::tuning::floor_sig(st)
+        );
     }
     s += &format!(
         "\nPID, derivative on the {}: K_i = {:.6e} {unit_v}/(rad·s); Routh–Hurwitz bound K_i < (B + K K_d) K_p / J = {:.6e} — {}\n",

@@ -1,16 +1,33 @@
 //! A run judged against its linear design: per joint, the gains, the steady-state error
 //! the independent-joint model predicts (with the band static friction leaves) beside the
 //! simulated one, the step metrics, the peak command and the time at its limit, the largest
-//! disturbance d_k. The one place that knows what each controller kind predicts. And the
-//! tuned designs' warnings ([`design_warnings`]).
+//! disturbance d_k, and how the joint ended up ([`JointStatus`]). The one place that knows
+//! what each controller kind predicts. And the linear checks of the loop each joint runs,
+//! tuned or given ([`linear_checks`], [`design_warnings`]).
+//!
+//! Step metrics are measured against the commanded step (from its start value to its
+//! target, [`commanded_step`]) over the window before a scheduled `[disturbance]` starts.
+//! The status judges that window and, when a disturbance comes on later, the rest of the run
+//! ([`judge`]); a joint that is not [`JointStatus::Settled`] gets no settling time and no
+//! simulated e_ss, a failed run no metrics at all.
 
-use crate::analysis::sampled::{step_metrics, SampledStep};
-use crate::control::ControllerKind;
+use crate::analysis::sampled::{commanded_step, judge, CommandedStep, JointStatus};
+use crate::control::tuning::{analyze, holding_warning, Design, DesignOptions, Gains, Plant, WarningKind};
+use crate::control::{ControllerKind, Tuning};
 use crate::dynamics;
+use crate::joint::{self, JointPlant};
 use crate::sim::setup::{ReferenceKind, Setup};
 use crate::sim::RunOutput;
 use crate::Data;
 use nalgebra::DMatrix;
+
+/// The settling band of the simulated step metrics: ±2 % of the commanded step.
+pub const SETTLING_THRESHOLD: f64 = 0.02;
+/// The rise-time levels of the simulated step metrics: 10 % and 90 % of the commanded step.
+pub const RISE_LIMITS: (f64, f64) = (0.1, 0.9);
+/// The band [rad or m] a joint is judged with when no joint of the run moves (otherwise a
+/// joint that does not move is judged with 2 % of the run's largest step).
+pub const REST_BAND: f64 = 1e-3;
 
 /// Per-joint results of a run, with the linear design's predictions beside them.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -40,7 +57,8 @@ pub struct JointSummary {
     ///   taken at the target, not where the arm rests.
     ///
     /// r = 1/N, K = K_t/R_a for a DC motor (r = K = 1 for a torque source); g, d at the
-    /// target and the run's end.
+    /// target and the run's end. NaN (null in JSON) when the linear loop the joint runs is
+    /// unstable ([`linear_checks`]): there is no steady state to predict.
     pub ess_predicted: f64,
     /// How far static (Coulomb) friction can hold the loop from that prediction, either way
     /// [rad]: r² c_k / (K K_p) with c_k = |N| max(T_c+, |T_c−|) for P/PD, PD + gravity and
@@ -48,16 +66,22 @@ pub struct JointSummary {
     /// for computed torque; 0 with integral action or no friction. The linear design does
     /// not see friction; a joint at rest may stop anywhere in this band.
     pub ess_friction_bound: f64,
-    /// The simulated final error q_d − q [rad].
+    /// The simulated final error q_d − q [rad]; NaN (null) unless `status` is settled.
     pub ess_simulated: f64,
-    /// Overshoot of the simulated step [%] (python-control's data rules), measured from the
-    /// start of the motion towards the target. This and the times below are `None` when the
-    /// joint does not move, and for a via path (which passes beyond its target on purpose).
+    /// Overshoot of the simulated step past the target [%] of the commanded step, over the
+    /// window before a scheduled disturbance ([`commanded_step`]). This and the times below
+    /// are `None` when the joint does not move, for a via path (which passes beyond its
+    /// target on purpose), and for a failed run.
     pub overshoot: Option<f64>,
-    /// 10–90 % rise time [s].
+    /// 10–90 % rise time [s] (of the commanded step).
     pub rise_time: Option<f64>,
-    /// 2 % settling time [s] (None: never settled within the run).
+    /// 2 % settling time [s]: `None` unless `status` is settled.
     pub settling_time: Option<f64>,
+    /// How the joint ended up: settled, not-settled, oscillating or failed.
+    pub status: JointStatus,
+    /// Whether the linear loop the joint runs is stable (`None`: no linear check, e.g.
+    /// computed torque or a plant it cannot be made for).
+    pub linear_stable: Option<bool>,
     /// Largest |command| [V or N·m].
     pub peak_voltage: f64,
     /// Share of samples at the command limit (0 … 1).
@@ -100,25 +124,66 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
         }
         _ => None,
     };
+    let checks = linear_checks(s);
+    let failed = out.failure.is_some();
+    let deltas: Vec<f64> = (0..n).map(|k| s.reference.target[k] - s.reference.start[k]).collect();
+    let largest = deltas.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+    // the step's window ends where a scheduled disturbance comes on
+    let d_start = s.disturbance.start;
+    let disturbed_later = !s.disturbance.is_zero() && d_start > step_at && d_start < t_end;
+    let window_end = if disturbed_later { d_start } else { f64::INFINITY };
     (0..n)
         .map(|k| {
             let g = c.gains[k];
             let lin = s.actuators[k].actuator().linear();
             let r = 1.0 / lin.gear_ratio;
-            let (ess_predicted, ess_friction_bound) = match (&ct, c.kind) {
+            let integral = c.kind == ControllerKind::Pid && g.ki != 0.0;
+            let linear_stable = checks[k].as_ref().map(|d| if integral { d.pid.stable } else { d.pd.stable });
+            let (mut ess_predicted, ess_friction_bound) = match (&ct, c.kind) {
                 (Some((e, band)), _) => (e[k], band[k]),
                 (None, ControllerKind::ComputedTorque) => (f64::NAN, f64::NAN),
                 _ if g.ki != 0.0 => (0.0, 0.0),
                 _ => (r * r * load[k] / (lin.gain * g.kp), r * r * coulomb[k] / (lin.gain * g.kp)),
             };
-            let ess_simulated = tr.error[k].last().copied().unwrap_or(f64::NAN);
+            if linear_stable == Some(false) {
+                ess_predicted = f64::NAN;
+            }
             let start = s.reference.start[k];
             let target = s.reference.target[k];
-            let m = if (target - start).abs() > 0.0 && s.reference.kind != ReferenceKind::Via {
-                step_metrics(&SampledStep { time: &tr.time, y: &tr.q[k], start, t0: step_at }, 0.02, (0.1, 0.9))
+            let band = if deltas[k] != 0.0 {
+                SETTLING_THRESHOLD * deltas[k].abs()
+            } else if largest > 0.0 {
+                SETTLING_THRESHOLD * largest
+            } else {
+                REST_BAND
+            };
+            let (time, q) = (&tr.time[..], &tr.q[k][..]);
+            let m = if !failed && deltas[k] != 0.0 && s.reference.kind != ReferenceKind::Via {
+                commanded_step(
+                    &CommandedStep { time, y: q, start, target, t0: step_at, t1: window_end },
+                    SETTLING_THRESHOLD,
+                    RISE_LIMITS,
+                )
             } else {
                 None
             };
+            let status = if failed {
+                JointStatus::Failed
+            } else {
+                // the step's window (from the motion's start), then the rest of the run after a
+                // later disturbance, each judged at its end
+                let from = time.iter().position(|&t| t >= step_at - 1e-12).unwrap_or(time.len());
+                let split = time.iter().position(|&t| t >= window_end).unwrap_or(time.len()).max(from);
+                let first = m.as_ref().map_or_else(|| judge(&time[from..split], &q[from..split], band), |m| m.status);
+                if split < time.len() {
+                    first.worst(judge(&time[split..], &q[split..], band))
+                } else {
+                    first
+                }
+            };
+            let settled = status == JointStatus::Settled;
+            let ess_simulated =
+                if settled { tr.error[k].last().copied().unwrap_or(f64::NAN) } else { f64::NAN };
             let cmd = &tr.command[k];
             let peak = cmd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let saturated = match lin.command_limit {
@@ -138,7 +203,9 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
                 ess_simulated,
                 overshoot: m.as_ref().map(|m| m.overshoot),
                 rise_time: m.as_ref().and_then(|m| m.rise_time),
-                settling_time: m.as_ref().and_then(|m| m.settling_time),
+                settling_time: m.as_ref().and_then(|m| m.settling_time).filter(|_| settled),
+                status,
+                linear_stable,
                 peak_voltage: peak,
                 saturated_fraction: saturated,
                 max_disturbance: out.max_disturbance.get(k).copied().unwrap_or(0.0),
@@ -147,15 +214,80 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
         .collect()
 }
 
-/// The tuned designs' warnings (saturation, stability, K_d < 0), one line each:
-/// `joint N 'NAME': LIMIT: MESSAGE`.
+/// The linear loop each joint runs, analysed on its independent-joint plant
+/// ([`analyze`]): for P, PD, PID, and the PD loop of PD + gravity and feedforward (gravity
+/// compensated, the loop at rest is the PD's). The plant is the tuned design's (J_eff as
+/// tuned) or, for given gains, J_eff at the mean over [`Tuning::DEFAULT_SAMPLES`] workspace
+/// samples (seed [`Tuning::DEFAULT_SEED`]), as `servolab tune` takes it; the voltage check's
+/// step is the joint's reference step (1 rad where it does not move). A tuned design whose
+/// gains are the running ones is kept as it is. `None` for computed torque and for a joint
+/// whose plant cannot be analysed (no J_eff > 0).
+pub fn linear_checks(s: &Setup) -> Vec<Option<Design>> {
+    let c = &s.controller;
+    let n = s.model.nv();
+    if c.kind == ControllerKind::ComputedTorque {
+        return vec![None; n];
+    }
+    let mut means: Option<Vec<f64>> = None;
+    (0..n)
+        .map(|k| {
+            let g = c.gains[k];
+            let ki = if c.kind == ControllerKind::Pid { g.ki } else { 0.0 };
+            if let Some(d) = &c.designs[k] {
+                let designed = if ki != 0.0 { d.pid.gains } else { d.pd.gains };
+                if designed == (Gains { ki, ..g }) {
+                    return Some(d.clone());
+                }
+            }
+            let plant = match &c.designs[k] {
+                Some(d) => d.plant.clone(),
+                None => {
+                    let d_kk = means.get_or_insert_with(|| {
+                        let mut data = Data::new(&s.model);
+                        joint::inertia_stats(&s.model, &mut data, Tuning::DEFAULT_SAMPLES, Tuning::DEFAULT_SEED)
+                            .iter()
+                            .map(|st| st.link_mean)
+                            .collect()
+                    })[k];
+                    Plant::from_joint(&JointPlant::new(&s.model, k, s.actuators[k].actuator(), d_kk))
+                }
+            };
+            let step = s.reference.target[k] - s.reference.start[k];
+            let mut opts = DesignOptions::new(1.0);
+            opts.ki = Some(ki);
+            opts.step = if step != 0.0 { step } else { 1.0 };
+            opts.pid_derivative = c.derivative;
+            analyze(&plant, &g, &opts).ok()
+        })
+        .collect()
+}
+
+/// The warnings of the loop each joint runs, tuned or given ([`linear_checks`]), one line
+/// each, `joint N 'NAME': LIMIT: MESSAGE`: only the controller in use's (a PD run says no PID
+/// warning), the voltage of a step only for joints whose reference moves, and for every
+/// joint with a command limit the holding-torque check r·|g|max/K against it (|g|max the
+/// larger of |g_k| at the reference's start and target).
 pub fn design_warnings(s: &Setup) -> Vec<String> {
     let mut out = Vec::new();
-    for (k, d) in s.controller.designs.iter().enumerate() {
-        if let Some(d) = d {
+    let c = &s.controller;
+    let mut data = Data::new(&s.model);
+    let g_start = dynamics::gravity(&s.model, &mut data, &s.reference.start).to_vec();
+    let g_target = dynamics::gravity(&s.model, &mut data, &s.reference.target).to_vec();
+    for (k, d) in linear_checks(s).into_iter().enumerate() {
+        let name = &s.model.joint(k).name;
+        let moves = s.reference.target[k] != s.reference.start[k];
+        let integral = c.kind == ControllerKind::Pid && c.gains[k].ki != 0.0;
+        if let Some(d) = &d {
             for w in &d.warnings {
-                out.push(format!("joint {} '{}': {}: {}", k + 1, s.model.joint(k).name, w.limit, w.message));
+                if w.scope.concerns(integral) && (moves || w.limit != WarningKind::Voltage) {
+                    out.push(format!("joint {} '{name}': {}: {}", k + 1, w.limit, w.message));
+                }
             }
+        }
+        let plant = Plant::from_joint(&JointPlant::new(&s.model, k, s.actuators[k].actuator(), 0.0));
+        let g = g_start[k].abs().max(g_target[k].abs());
+        if let Some(w) = holding_warning(&plant, g, "at the reference's start and target") {
+            out.push(format!("joint {} '{name}': {}: {}", k + 1, w.limit, w.message));
         }
     }
     out

@@ -453,6 +453,35 @@ pub fn finished(results: &[VariantResult]) -> impl Iterator<Item = (usize, &Vari
     results.iter().enumerate().filter(|(_, r)| r.finished())
 }
 
+/// The design warnings of the finished variants that ran ([`design_warnings`]), each
+/// distinct line once with the variants (0-based, in order) that have it, in the order first
+/// met: a warning every variant shares is said once, not once per variant.
+pub fn grouped_warnings(results: &[VariantResult]) -> Vec<(String, Vec<usize>)> {
+    let mut out: Vec<(String, Vec<usize>)> = Vec::new();
+    for (i, r) in finished(results) {
+        if let Ok((s, _, _)) = &r.outcome {
+            for w in design_warnings(s) {
+                match out.iter_mut().find(|(x, _)| *x == w) {
+                    Some((_, v)) => v.push(i),
+                    None => out.push((w, vec![i])),
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Which variants a grouped warning concerns, for a reader: `all 7 variants` or
+/// `variants 5, 6, 7` (1-based, as the tables number them) out of `ran`.
+pub fn variants_text(which: &[usize], ran: usize) -> String {
+    if which.len() == ran && ran > 1 {
+        format!("all {ran} variants")
+    } else {
+        let list: Vec<String> = which.iter().map(|i| (i + 1).to_string()).collect();
+        format!("variant{} {}", if which.len() == 1 { "" } else { "s" }, list.join(", "))
+    }
+}
+
 /// How the variants of a sweep ended, counted over the grid.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SweepCounts {
