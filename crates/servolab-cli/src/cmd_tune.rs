@@ -172,7 +172,9 @@ fn report(a: &Args) -> Result<String> {
     let given = match (a.kp, a.kd) {
         (Some(kp), Some(kd)) => {
             if a.omega.is_some() || a.zeta.is_some() {
-                bail!("--kp/--kd: give either given gains (--kp KP --kd KD) or a design (--omega W [--zeta Z]), not both");
+                bail!(
+                    "--kp/--kd: give either given gains (--kp KP --kd KD) or a design (--omega W [--zeta Z]), not both"
+                );
             }
             Some((finite("--kp", kp)?, finite("--kd", kd)?))
         }

@@ -13,7 +13,20 @@ fn f(v: &serde_json::Value) -> f64 {
 fn tune_analyses_given_gains_past_the_routh_bound() {
     // J = B = K = 1, K_p = 100, K_d = 19: the Routh bound (B + K K_d) K_p / J = 20 · 100 = 2000
     let out = servolab(&[
-        "tune", "--inertia", "1", "--damping", "1", "--gain", "1", "--kp", "100", "--kd", "19", "--ki", "5000", "--json",
+        "tune",
+        "--inertia",
+        "1",
+        "--damping",
+        "1",
+        "--gain",
+        "1",
+        "--kp",
+        "100",
+        "--kd",
+        "19",
+        "--ki",
+        "5000",
+        "--json",
     ]);
     let v = json_of(&out);
     assert_eq!(f(&v["ki_max"]), 2000.0);
@@ -33,7 +46,21 @@ fn tune_analyses_given_gains_past_the_routh_bound() {
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("Routh–Hurwitz bound"));
     // the text names it too, and prints no step metrics for the PID
-    let text = servolab(&["tune", "--inertia", "1", "--damping", "1", "--gain", "1", "--kp", "100", "--kd", "19", "--ki", "5000"]);
+    let text = servolab(&[
+        "tune",
+        "--inertia",
+        "1",
+        "--damping",
+        "1",
+        "--gain",
+        "1",
+        "--kp",
+        "100",
+        "--kd",
+        "19",
+        "--ki",
+        "5000",
+    ]);
     assert!(text.status.success());
     let t = String::from_utf8_lossy(&text.stdout);
     assert!(t.contains("UNSTABLE") && t.contains("no step metrics") && t.contains("warning: stability"), "{t}");
@@ -53,7 +80,8 @@ fn given_gains_and_a_design_do_not_mix() {
 /// 10–90 % rise time of the second-order step 1 − e^{−ζωt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t).
 fn exact_rise(zeta: f64, w: f64) -> f64 {
     let wd = w * (1.0 - zeta * zeta).sqrt();
-    let y = |t: f64| 1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
+    let y =
+        |t: f64| 1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
     let cross = |level: f64| {
         let (mut lo, mut hi) = (0.0, std::f64::consts::PI / wd);
         for _ in 0..100 {
@@ -144,4 +172,18 @@ fn a_sweep_says_a_shared_warning_once() {
     assert_eq!(lines.len(), 1, "{err}");
     assert!(lines[0].contains("(all 2 variants)"), "{err}");
     assert!(!err.contains("PID"), "a PD sweep says no PID warning: {err}");
+}
+
+#[test]
+fn joints_shows_the_voltage_that_holds_gravity() {
+    // r·|g|max/K per joint; the Puma's joint 2 at its 107.8:1 gearbox needs ~3.9 V, N times
+    // that (~424 V) in direct drive, against its 40 V drive
+    let v = json_of(&servolab(&["joints", "builtin:puma560", "--json"]));
+    let j = &v["joints"][1];
+    let (g, n, k) = (f(&j["gravity_max"]), f(&j["gear_ratio"]), f(&j["k"]));
+    let hold = f(&j["holding_voltage"]);
+    assert!((hold - g / n / k).abs() < 1e-12 * hold, "{j}");
+    assert!(hold < 40.0 && (hold * n - 424.0).abs() < 5.0, "{hold} V, direct drive {} V", hold * n);
+    let text = String::from_utf8_lossy(&servolab(&["joints", "builtin:puma560"]).stdout).to_string();
+    assert!(text.contains("hold [V]"), "{text}");
 }

@@ -88,7 +88,8 @@ fn sweep_writes_summary_families_and_report() {
     assert!(ess(0) * ess(1) < 0.0);
     // the table: a row per variant with its params and status
     assert!(stdout.contains("joint 1 'joint1'"), "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.trim_end().ends_with(" ok")).count(), 6, "{stdout}");
+    // (the status column reads each run's joint status: at rest at the end)
+    assert_eq!(stdout.lines().filter(|l| l.trim_end().ends_with(" settled")).count(), 6, "{stdout}");
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert!(html.contains("controller.tune.zeta = 0.75"), "legends name the swept values");
     assert!(html.matches("<figure").count() >= 3);

@@ -7,8 +7,8 @@ use servolab::control::tuning::{
     analyze, floor_sig, holding_command, holding_warning, DesignOptions, Gains, Plant, WarningScope,
 };
 use servolab::scenario::parse_scenario;
-use servolab::study::{design_warnings, linear_checks, summarize};
 use servolab::study::tune::{design_joint, JointDesignRequest};
+use servolab::study::{design_warnings, linear_checks, summarize};
 use std::path::Path;
 
 fn opts(ki: Option<f64>) -> DesignOptions {

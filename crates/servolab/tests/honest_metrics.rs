@@ -36,7 +36,8 @@ fn single_joint_overshoot_is_the_steps_not_the_loads() {
 /// The 10–90 % rise time of y = 1 − e^{−ζωt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t), by bisection.
 fn second_order_rise(zeta: f64, w: f64) -> f64 {
     let wd = w * (1.0 - zeta * zeta).sqrt();
-    let y = |t: f64| 1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
+    let y =
+        |t: f64| 1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
     let cross = |level: f64| {
         let (mut lo, mut hi) = (0.0, std::f64::consts::PI / wd); // y rises monotonically to its peak
         for _ in 0..100 {
@@ -62,7 +63,9 @@ fn puma_ki(margin: &str) -> servolab::scenario::Scenario {
 fn the_ki_family_past_the_routh_bound_oscillates() {
     // puma-ki-sweep.toml: K_i = bound / ki_margin; past the bound (ki_margin < 1) the PID
     // loop is unstable and the 40 V limit holds its oscillation in a limit cycle
-    for (margin, want) in [("0.5", JointStatus::Oscillating), ("0.8", JointStatus::Oscillating), ("10.0", JointStatus::Settled)] {
+    for (margin, want) in
+        [("0.5", JointStatus::Oscillating), ("0.8", JointStatus::Oscillating), ("10.0", JointStatus::Settled)]
+    {
         let s = puma_ki(margin);
         let out = Simulator::new(&s).run();
         assert!(out.failure.is_none());
@@ -93,7 +96,8 @@ fn a_failed_run_prints_no_metrics() {
     let dir = std::env::temp_dir().join(format!("servolab-honest-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("one.toml"), UNLIMITED).unwrap();
-    let text = "model = \"one.toml\"\n[simulation]\nduration = 10.0\n[controller]\ntype = \"pd\"\nkp = 1.0\nkd = -1.0\n\
+    let text =
+        "model = \"one.toml\"\n[simulation]\nduration = 10.0\n[controller]\ntype = \"pd\"\nkp = 1.0\nkd = -1.0\n\
                 [reference]\ntarget = 0.1\n";
     let s = parse_scenario(text, &dir).unwrap();
     let out = Simulator::new(&s).run();

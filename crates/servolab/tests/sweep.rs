@@ -127,19 +127,20 @@ fn ki_sweep_across_the_routh_bound_settles_below_and_does_not_above() {
         );
         if ratio < 1.0 {
             assert!(out.failure.is_none(), "{}: {:?}", r.variant.label, out.failure);
-            assert!(row.settling_time.is_some(), "{}: stable, it settles", r.variant.label);
+            // at rest by the end (the step's own settling time is read before the load at
+            // 0.5 s; at 0.6 × the bound the PID's pair has ζ ≈ 0.14 and rings past it)
+            assert_eq!(row.status, servolab::study::JointStatus::Settled, "{}: stable, it settles", r.variant.label);
             assert!(row.ess_simulated.abs() < 1e-4, "{}: integral action removes the load's error", r.variant.label);
         }
         if ratio >= 1.5 {
-            // the step metrics take the last sample as the final value, so an oscillation
-            // that the voltage limit bounds "settles" at the last samples at the earliest
-            let settled_early = row.settling_time.is_some_and(|t| t < 0.9 * s.simulation.duration);
+            // past the bound: a limit cycle the voltage limit holds, or a failed run; never settled
             assert!(
-                out.failure.is_some() || !settled_early,
-                "{}: beyond the Routh bound the error must not settle, settling {:?}",
+                matches!(row.status, servolab::study::JointStatus::Oscillating | servolab::study::JointStatus::Failed),
+                "{}: beyond the Routh bound the error must not settle, status {}",
                 r.variant.label,
-                row.settling_time
+                row.status
             );
+            assert!(row.settling_time.is_none() && row.ess_predicted.is_nan());
             assert!(tail_err > 1e-3, "{}: still oscillating or diverging at the end", r.variant.label);
         }
     }

@@ -268,8 +268,10 @@ pub struct DesignOptions {
     /// Derivative placement of the PID loop whose step metrics are reported (default
     /// [`Derivative::Error`], the lecture's form). The PD loop is always on the measurement.
     pub pid_derivative: Derivative,
-    /// Step-metric rules (default [`StepRule::Exact`](crate::analysis::StepRule::Exact): the
-    /// crossings of the continuous response; python-control's sampled rules on request).
+    /// Step-metric rules (default python-control's sampled rules, the cheaper ones a
+    /// scenario's tuning uses; [`crate::study::tune`] — `servolab tune`, Python, the lab —
+    /// defaults to [`StepRule::Exact`](crate::analysis::StepRule::Exact), the crossings of the
+    /// continuous response).
     pub step_options: StepInfoOptions,
 }
 
@@ -283,7 +285,7 @@ impl DesignOptions {
             ki_margin: 10.0,
             step: 1.0,
             pid_derivative: Derivative::Error,
-            step_options: StepInfoOptions { rule: crate::analysis::StepRule::Exact, ..StepInfoOptions::default() },
+            step_options: StepInfoOptions::default(),
         }
     }
 }
@@ -546,8 +548,11 @@ fn analyse(plant: &Plant, pd_g: Gains, opts: &DesignOptions, given: bool) -> Res
     let pid_g = Gains { ki, ..pd_g };
     for g in [&pd_g, &pid_g] {
         if !loop_is_finite(plant, g) {
-            let (field, what) =
-                if given { (DesignField::Kp, "gains".to_string()) } else { (DesignField::Omega, format!("ω = {:e} rad/s", opts.omega)) };
+            let (field, what) = if given {
+                (DesignField::Kp, "gains".to_string())
+            } else {
+                (DesignField::Omega, format!("ω = {:e} rad/s", opts.omega))
+            };
             return Err(InputError::of(
                 field,
                 format!(

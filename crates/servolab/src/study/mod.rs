@@ -16,6 +16,6 @@ pub mod sweep;
 pub mod tracking;
 pub mod tune;
 
-pub use summary::{design_warnings, linear_checks, summarize, JointSummary};
 pub use crate::analysis::sampled::JointStatus;
+pub use summary::{design_warnings, linear_checks, summarize, JointSummary};
 pub use tracking::{tracking_metrics, TrackingMetrics};

@@ -8,8 +8,8 @@
 //! Step metrics are measured against the commanded step (from its start value to its
 //! target, [`commanded_step`]) over the window before a scheduled `[disturbance]` starts.
 //! The status judges that window and, when a disturbance comes on later, the rest of the run
-//! ([`judge`]); a joint that is not [`JointStatus::Settled`] gets no settling time and no
-//! simulated e_ss, a failed run no metrics at all.
+//! ([`judge`], band ±2 % of the step); a joint that is not [`JointStatus::Settled`] gets no
+//! settling time and no simulated e_ss, a failed run no metrics at all.
 
 use crate::analysis::sampled::{commanded_step, judge, CommandedStep, JointStatus};
 use crate::control::tuning::{analyze, holding_warning, Design, DesignOptions, Gains, Plant, WarningKind};
@@ -75,9 +75,13 @@ pub struct JointSummary {
     pub overshoot: Option<f64>,
     /// 10–90 % rise time [s] (of the commanded step).
     pub rise_time: Option<f64>,
-    /// 2 % settling time [s]: `None` unless `status` is settled.
+    /// 2 % settling time [s] of the step, inside its window: `None` unless the step came to
+    /// rest before the window ends and `status` is settled.
     pub settling_time: Option<f64>,
-    /// How the joint ended up: settled, not-settled, oscillating or failed.
+    /// How the joint ended up: `failed` when the run stopped early; `oscillating` when the
+    /// step's window or, after a later disturbance, the rest of the run holds a sustained
+    /// oscillation ([`judge`]); else `settled` or `not-settled` by whether the run's end is at
+    /// rest.
     pub status: JointStatus,
     /// Whether the linear loop the joint runs is stable (`None`: no linear check, e.g.
     /// computed torque or a plant it cannot be made for).
@@ -170,20 +174,25 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
             let status = if failed {
                 JointStatus::Failed
             } else {
-                // the step's window (from the motion's start), then the rest of the run after a
-                // later disturbance, each judged at its end
+                // the step's window (from the motion's start) and, after a later disturbance,
+                // the rest of the run: an oscillation in either counts; at rest or not is the
+                // run's end, where e_ss is read
                 let from = time.iter().position(|&t| t >= step_at - 1e-12).unwrap_or(time.len());
                 let split = time.iter().position(|&t| t >= window_end).unwrap_or(time.len()).max(from);
                 let first = m.as_ref().map_or_else(|| judge(&time[from..split], &q[from..split], band), |m| m.status);
                 if split < time.len() {
-                    first.worst(judge(&time[split..], &q[split..], band))
+                    match (first, judge(&time[split..], &q[split..], band)) {
+                        (JointStatus::Oscillating, _) => JointStatus::Oscillating,
+                        (_, end) => end,
+                    }
                 } else {
                     first
                 }
             };
             let settled = status == JointStatus::Settled;
-            let ess_simulated =
-                if settled { tr.error[k].last().copied().unwrap_or(f64::NAN) } else { f64::NAN };
+            // the step's own settling, inside its window
+            let step_settled = m.as_ref().is_some_and(|m| m.status == JointStatus::Settled);
+            let ess_simulated = if settled { tr.error[k].last().copied().unwrap_or(f64::NAN) } else { f64::NAN };
             let cmd = &tr.command[k];
             let peak = cmd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let saturated = match lin.command_limit {
@@ -203,7 +212,7 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
                 ess_simulated,
                 overshoot: m.as_ref().map(|m| m.overshoot),
                 rise_time: m.as_ref().and_then(|m| m.rise_time),
-                settling_time: m.as_ref().and_then(|m| m.settling_time).filter(|_| settled),
+                settling_time: m.as_ref().and_then(|m| m.settling_time).filter(|_| settled && step_settled),
                 status,
                 linear_stable,
                 peak_voltage: peak,

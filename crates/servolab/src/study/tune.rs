@@ -31,7 +31,8 @@ use crate::Data;
 pub struct JointDesignRequest<'a> {
     /// A bare plant or a model's joint.
     pub plant: PlantSource<'a>,
-    /// ζ, ω, K_i, the step of the voltage check, the PID's derivative, the step-metric rules.
+    /// ζ, ω, K_i, the step of the voltage check, the PID's derivative, the step-metric rules
+    /// ([`JointDesignRequest::for_joint`] and [`JointDesignRequest::bare`]: exact).
     pub options: DesignOptions,
     /// V_max [V]: overrides the plant's (a model joint's drive's) limit.
     pub voltage_limit: Option<f64>,
@@ -49,7 +50,7 @@ impl<'a> JointDesignRequest<'a> {
     pub fn for_joint(model: &'a Model, k: usize, omega: f64) -> Result<Self, InputError> {
         Ok(Self {
             plant: PlantSource::Joint(JointSource::new(model, k)?),
-            options: DesignOptions::new(omega),
+            options: exact(DesignOptions::new(omega)),
             voltage_limit: None,
             gains: None,
         })
@@ -59,7 +60,7 @@ impl<'a> JointDesignRequest<'a> {
     pub fn bare(inertia: f64, damping: f64, gain: f64, omega: f64) -> Self {
         Self {
             plant: PlantSource::Bare { inertia, damping, gain },
-            options: DesignOptions::new(omega),
+            options: exact(DesignOptions::new(omega)),
             voltage_limit: None,
             gains: None,
         }
@@ -72,6 +73,12 @@ impl<'a> JointDesignRequest<'a> {
         self.options.ki = ki;
         self
     }
+}
+
+/// `o` with exact step metrics ([`StepRule::Exact`]), the study's default.
+fn exact(mut o: DesignOptions) -> DesignOptions {
+    o.step_options.rule = StepRule::Exact;
+    o
 }
 
 /// Where the plant comes from.
