@@ -322,7 +322,9 @@ fn ctrl_c_writes_the_variants_that_finished_and_exits_130() {
         "stderr says so: {err}"
     );
     assert!(out.contains(&format!("interrupted: {finished} of 200 variants finished")), "{out}");
-    assert_eq!(out.lines().filter(|l| l.trim_end().ends_with(" ok")).count(), finished, "{out}");
+    // a row per finished variant, its status column the joint's status
+    let row = |l: &str| [" settled", " not-settled", " oscillating"].iter().any(|s| l.trim_end().ends_with(s));
+    assert_eq!(out.lines().filter(|l| row(l)).count(), finished, "{out}");
     let html = std::fs::read_to_string(out_dir.join("report.html")).unwrap();
     assert!(html.contains("INTERRUPTED"), "the report says so");
     assert!(out_dir.join("family_q_joint1.svg").is_file());

@@ -48,6 +48,8 @@ fn bare_plant_json_agrees_with_python_control_within_one_percent() {
         let (j, b, k, w, z) = (s("inertia"), s("damping"), s("gain"), s("omega"), s("zeta"));
         let mut args =
             vec!["tune", "--inertia", &j, "--damping", &b, "--gain", &k, "--omega", &w, "--zeta", &z, "--json"];
+        // python-control's sampled rules (the default is now exact)
+        args.extend(["--rule", "python-control"]);
         let ki = r["ki"].as_f64().map(|x| format!("{x}"));
         if let Some(ki) = &ki {
             args.extend(["--ki", ki]);

@@ -106,12 +106,12 @@ fn a_failed_run_prints_no_metrics() {
     assert_eq!(r.status, JointStatus::Failed);
     assert!(r.overshoot.is_none() && r.rise_time.is_none() && r.settling_time.is_none());
     assert!(r.ess_simulated.is_nan() && r.ess_predicted.is_nan());
-    let table = servolab::report::run::summary_text(&[r.clone()]);
+    let table = servolab::report::run::summary_text(std::slice::from_ref(r));
     let row = table.lines().nth(1).unwrap();
     assert!(row.contains("failed"), "{row}");
     // the overshoot, rise and settling cells are '-'
     assert!(row.split_whitespace().filter(|c| *c == "-").count() >= 5, "{row}");
-    let json = servolab::report::run::run_json(&s.name, &s, &out, &[r.clone()]);
+    let json = servolab::report::run::run_json(&s.name, &s, &out, std::slice::from_ref(r));
     let j = &json["joints"][0];
     assert_eq!(j["status"], "failed");
     for key in ["overshoot", "rise_time", "settling_time", "ess_simulated", "ess_predicted"] {

@@ -49,7 +49,8 @@ fn the_code_built_setup_is_the_scenario_files() {
         assert!(ra.failure.is_none(), "{:?}", ra.failure);
         assert_eq!(ra.trace.q, rb.trace.q, "the same run, bit for bit");
         assert_eq!(ra.trace.command, rb.trace.command);
-        assert_eq!(summarize(&a, &ra), summarize(&b, &rb));
+        // compared as printed: a joint that is not at rest has e_ss simulated NaN, and NaN ≠ NaN
+        assert_eq!(format!("{:?}", summarize(&a, &ra)), format!("{:?}", summarize(&b, &rb)));
     }
 }
 

@@ -208,7 +208,8 @@ fn a_puma_run_is_finite_and_agrees_with_summarize() {
         assert!(m.saturated_fraction >= r.saturated_fraction);
         let max_e = out.trace.error[k].iter().fold(0.0f64, |a, e| a.max(e.abs()));
         assert_eq!(m.max_error_joint[k], max_e);
-        assert!(r.ess_simulated.abs() <= m.final_error);
+        // e_ss simulated is read only for a joint at rest (NaN otherwise)
+        assert!(r.ess_simulated.is_nan() || r.ess_simulated.abs() <= m.final_error);
     }
     assert!(m.saturated_fraction <= rows.iter().map(|r| r.saturated_fraction).sum::<f64>() + 1e-12);
     // orderings that hold for any trace

@@ -222,6 +222,7 @@ fn the_json_keeps_the_keys_of_tune_json() {
     let mut top: Vec<&str> = loop_keys.to_vec();
     top.extend([
         "ess_per_unit_disturbance",
+        "given",
         "joint",
         "ki_max",
         "omega",
@@ -241,7 +242,7 @@ fn the_json_keeps_the_keys_of_tune_json() {
     pid.extend(["ki_max", "routh_first_column", "routh_sign_changes", "step_max"]);
     pid.sort();
     assert_eq!(keys(&v["pid"]), pid);
-    assert_eq!(v["rule"], "python-control");
+    assert_eq!(v["rule"], "exact"); // the study's default (issue 14)
     assert_eq!(v["joint"]["inertia_at"], "mean");
     assert_eq!(v["joint"]["number"], 2);
     assert_eq!(
