@@ -34,7 +34,7 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, rows: &[JointSum
     let summary = report::summary_json(s, out, rows);
     write_atomic(&dir.join("summary.json"), format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes())?;
     let mut figures = Vec::new();
-    for (j, c) in report::charts(s, out) {
+    for (j, c) in report::charts_with(s, out, rows) {
         let svg = write_chart(dir, &c)?;
         figures.push((j, Figure { caption: c.caption, svg }));
     }

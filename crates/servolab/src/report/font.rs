@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use plotters::style::FontStyle;
 
 /// DejaVu Sans, as shipped by Debian's fonts-dejavu-core, unmodified.
-static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+pub(crate) static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 /// The family name charts use. It is registered under this exact string, and the SVG backend
 /// writes it as the `font-family` attribute, so an SVG viewer uses DejaVu Sans where installed

@@ -9,6 +9,7 @@
 
 pub use super::decimate::decimate;
 use super::render::{draw_chart, draw_range_chart, render_png, render_svg, Joins};
+use crate::sim::setup::ReferenceKind;
 use crate::sim::Trace;
 
 /// Default SVG width [px] used by [`Chart::svg`] and [`RangeChart::svg`].
@@ -161,6 +162,31 @@ fn joint_name(trace: &Trace, j: usize) -> String {
     trace.joint_names.get(j).cloned().unwrap_or_else(|| format!("#{j}"))
 }
 
+/// How a title names joint `j` (0-based) called `name`: "joint 2", and its name when that
+/// says more than the number ("joint 2 (shoulder)"; a name `joint2` or `j2` is not repeated).
+pub fn joint_label(j: usize, name: &str) -> String {
+    let n = j + 1;
+    let plain = name.to_ascii_lowercase().replace(['_', ' ', '-'], "");
+    if name.is_empty() || plain == format!("joint{n}") || plain == format!("j{n}") || plain == format!("#{j}") {
+        format!("joint {n}")
+    } else {
+        format!("joint {n} ({name})")
+    }
+}
+
+/// The title of a response chart for a reference of this kind: "Step response", "Response
+/// to a quintic move", …
+pub fn response_title(kind: ReferenceKind) -> &'static str {
+    match kind {
+        ReferenceKind::Step { .. } => "Step response",
+        ReferenceKind::Cubic => "Response to a cubic move",
+        ReferenceKind::Quintic => "Response to a quintic move",
+        ReferenceKind::Lspb => "Response to an LSPB move (trapezoidal velocity)",
+        ReferenceKind::Via => "Response along a via-point path",
+        ReferenceKind::Program => "Response to a played-back program",
+    }
+}
+
 /// Signal `sig[j]` against `trace.time` (empty if joint `j` was not recorded).
 fn signal_series(trace: &Trace, sig: &[Vec<f64>], j: usize, label: String, dashed: bool) -> Series {
     Series { label, x: trace.time.clone(), y: sig.get(j).cloned().unwrap_or_default(), dashed }
@@ -205,14 +231,14 @@ fn limit_lines(trace: &Trace, j: usize) -> Vec<HLine> {
 pub fn step_response(trace: &Trace, j: usize) -> Chart {
     let name = joint_name(trace, j);
     Chart {
-        title: with_missing(format!("Step response, joint {name}"), trace, j),
+        title: with_missing(format!("Step response, {}", joint_label(j, &name)), trace, j),
         x_label: "time t [s]".to_string(),
         y_label: "position q [rad]".to_string(),
         series: present(
             trace,
             j,
             vec![
-                signal_series(trace, &trace.q, j, format!("q ({name}, measured)"), false),
+                signal_series(trace, &trace.q, j, "q (simulated)".to_string(), false),
                 signal_series(trace, &trace.reference, j, "q_d (reference)".to_string(), true),
             ],
         ),
@@ -225,10 +251,10 @@ pub fn step_response(trace: &Trace, j: usize) -> Chart {
 pub fn error(trace: &Trace, j: usize) -> Chart {
     let name = joint_name(trace, j);
     Chart {
-        title: with_missing(format!("Tracking error, joint {name}"), trace, j),
+        title: with_missing(format!("Tracking error, {}", joint_label(j, &name)), trace, j),
         x_label: "time t [s]".to_string(),
         y_label: "error e = q_d \u{2212} q [rad]".to_string(),
-        series: present(trace, j, vec![signal_series(trace, &trace.error, j, format!("e ({name})"), false)]),
+        series: present(trace, j, vec![signal_series(trace, &trace.error, j, "e (simulated)".to_string(), false)]),
         hlines: Vec::new(),
         ..Chart::default()
     }
@@ -239,10 +265,10 @@ pub fn error(trace: &Trace, j: usize) -> Chart {
 pub fn command(trace: &Trace, j: usize) -> Chart {
     let name = joint_name(trace, j);
     Chart {
-        title: with_missing(format!("Actuator command, joint {name}"), trace, j),
+        title: with_missing(format!("Actuator command, {}", joint_label(j, &name)), trace, j),
         x_label: "time t [s]".to_string(),
         y_label: command_axis(trace, j),
-        series: present(trace, j, vec![signal_series(trace, &trace.command, j, format!("u ({name})"), false)]),
+        series: present(trace, j, vec![signal_series(trace, &trace.command, j, "u (after saturation)".to_string(), false)]),
         hlines: limit_lines(trace, j),
         ..Chart::default()
     }

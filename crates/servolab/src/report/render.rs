@@ -3,6 +3,7 @@
 
 use super::decimate::{decimate, finite_range};
 use super::font;
+use super::text::{self, GlyphBackend};
 use super::plot::{Chart, HLine, Marker, RangeChart, VLine, MAX_SIDE, MIN_SIDE};
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, KeyPointWeight, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
@@ -51,20 +52,24 @@ pub(super) fn render_svg(
         draw(&root)?;
         root.present().map_err(|e| format!("SVG rendering failed: {e}"))?;
     }
-    Ok(out)
+    Ok(text::svg_subscripts(&out))
 }
+
+/// The backend PNGs are drawn on: the RGB bitmap, with text drawn by [`GlyphBackend`].
+pub(super) type PngBackend<'a> = GlyphBackend<BitMapBackend<'a>>;
 
 /// Runs `draw` on an RGB bitmap backend and encodes the pixels as PNG.
 pub(super) fn render_png(
     w: u32,
     h: u32,
-    draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+    draw: impl FnOnce(&DrawingArea<PngBackend, Shift>) -> Result<(), String>,
 ) -> Result<Vec<u8>, String> {
     check_size(w, h)?;
     font::ensure_registered()?;
     let mut pixels = vec![0u8; w as usize * h as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+        let inner = BitMapBackend::with_buffer(&mut pixels, (w, h));
+        let root = GlyphBackend { inner }.into_drawing_area();
         draw(&root)?;
         root.present().map_err(|e| format!("PNG rendering failed: {e}"))?;
     }
@@ -351,9 +356,13 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
     let segments: Vec<Vec<Vec<(f64, f64)>>> = chart.series.iter().map(|s| decimate(&s.x, &s.y, columns)).collect();
     let mut colors = Vec::with_capacity(chart.series.len());
     let mut next = 0;
+    let mut reference_drawn = false;
     for s in &chart.series {
-        if s.dashed && next > 0 {
+        // The first dashed series after a solid one is the reference (dark grey); later
+        // dashed ones (predictions, predicted levels) take the next palette colour.
+        if s.dashed && next > 0 && !reference_drawn {
             colors.push(REFERENCE);
+            reference_drawn = true;
         } else {
             colors.push(PALETTE[next % PALETTE.len()]);
             next += 1;

@@ -27,7 +27,10 @@ use super::plot::{self, NamedChart};
 use crate::actuator::ActuatorSpec;
 use crate::format::{file_safe, json_num as num, json_opt as opt};
 use crate::sim::setup::ReferenceKind;
-use crate::sim::{RunOutput, Setup};
+use crate::control::spec::ControllerKind;
+use crate::control::tuning::closed_loop;
+use crate::format::format_sig;
+use crate::sim::{RunOutput, Setup, Trace};
 use crate::study::JointSummary;
 use serde_json::{json, Value};
 
@@ -115,26 +118,103 @@ pub fn summary_text(rows: &[JointSummary]) -> String {
     s
 }
 
-/// Joint `j`'s position and reference: "Step response" for a step, else named by the motion
-/// ("Tracking a ptp reference").
+/// Joint `j`'s position and reference, titled by the reference ([`plot::response_title`]).
+/// For a step of a P/PD/PID loop whose design is known, the linear prediction is drawn
+/// over it: the designed loop's exact step response Θ/Θ_d (docs/theory.md §4) from the
+/// step's start to its target, and the predicted rest position q_d − e_ss (± the friction
+/// band when there is Coulomb friction).
 pub fn response_chart(s: &Setup, out: &RunOutput, j: usize) -> plot::Chart {
+    response_chart_with(s, out, j, None)
+}
+
+/// [`response_chart`] with the predicted rest position from `row` (the joint's summary).
+pub fn response_chart_with(s: &Setup, out: &RunOutput, j: usize, row: Option<&JointSummary>) -> plot::Chart {
     let mut c = plot::step_response(&out.trace, j);
-    if !matches!(s.reference.kind, ReferenceKind::Step { .. }) {
-        c.title = c.title.replacen("Step response", &format!("Tracking a {} reference", s.reference.kind.name()), 1);
+    c.title = c.title.replacen("Step response", plot::response_title(s.reference.kind), 1);
+    if let Some(p) = predicted_step(s, out, j) {
+        c.series.push(p);
+    }
+    if let (Some(r), Some(&target)) = (row, s.reference.target.get(j)) {
+        if matches!(s.reference.kind, ReferenceKind::Step { .. }) {
+            c.series.extend(ess_lines(&out.trace, target, -1.0, r));
+        }
     }
     c
+}
+
+/// Joint `j`'s tracking error, with the predicted e_ss (± the friction band) from `row`.
+pub fn error_chart(s: &Setup, out: &RunOutput, j: usize, row: Option<&JointSummary>) -> plot::Chart {
+    let mut c = plot::error(&out.trace, j);
+    if let Some(r) = row {
+        if matches!(s.reference.kind, ReferenceKind::Step { .. }) {
+            c.series.extend(ess_lines(&out.trace, 0.0, 1.0, r));
+        }
+    }
+    c
+}
+
+/// Horizontal lines at `base + sign · e_ss` and, when the friction band is not 0, at its
+/// edges, over the trace's time span; none when e_ss is not finite.
+fn ess_lines(trace: &Trace, base: f64, sign: f64, r: &JointSummary) -> Vec<plot::Series> {
+    let (Some(&t0), Some(&t1)) = (trace.time.first(), trace.time.last()) else { return Vec::new() };
+    if !r.ess_predicted.is_finite() {
+        return Vec::new();
+    }
+    let line = |y: f64, label: String| plot::Series { label, x: vec![t0, t1], y: vec![y, y], dashed: true };
+    let centre = base + sign * r.ess_predicted;
+    let what = if sign < 0.0 { "q_d \u{2212} e_ss" } else { "e_ss" };
+    let mut v = vec![line(centre, format!("{what}, e_ss = {} rad (design)", format_sig(r.ess_predicted, 3)))];
+    let band = r.ess_friction_bound;
+    if band.is_finite() && band > 0.0 {
+        v.push(line(centre + band, format!("\u{b1} friction ({} rad)", format_sig(band, 3))));
+        v.push(line(centre - band, String::new()));
+    }
+    v
+}
+
+/// The designed loop's step response for joint `j` of a step reference, scaled from the
+/// step's start to its target, on the trace's time span (at most 2000 points); `None` for
+/// another reference, a model-based controller, a joint without a design or that does not move.
+fn predicted_step(s: &Setup, out: &RunOutput, j: usize) -> Option<plot::Series> {
+    let ReferenceKind::Step { at } = s.reference.kind else { return None };
+    if !matches!(s.controller.kind, ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid) {
+        return None;
+    }
+    let design = s.controller.designs.get(j)?.as_ref()?;
+    let gains = s.controller.gains.get(j)?;
+    let (q0, q1) = (*s.reference.start.get(j)?, *s.reference.target.get(j)?);
+    if q1 == q0 {
+        return None;
+    }
+    let cl = closed_loop(&design.plant, gains, s.controller.derivative);
+    if !cl.is_stable() {
+        return None;
+    }
+    let (t0, t1) = (*out.trace.time.first()?, *out.trace.time.last()?);
+    let n = 2000;
+    let t: Vec<f64> = (0..=n).map(|k| t0 + (t1 - t0) * k as f64 / n as f64).collect();
+    let tau: Vec<f64> = t.iter().map(|&t| (t - at).max(0.0)).collect();
+    let y = cl.step_response(&tau).ok()?;
+    let y = t.iter().zip(y).map(|(&t, y)| if t < at { q0 } else { q0 + (q1 - q0) * y }).collect();
+    Some(plot::Series { label: "linear design".into(), x: t, y, dashed: true })
 }
 
 /// The run's charts, each with its joint (0-based): per joint the response
 /// (`step_NAME`), the tracking error (`error_NAME`) and the command (`voltage_NAME`), NAME
 /// the joint's [`file_safe`] name.
 pub fn charts(s: &Setup, out: &RunOutput) -> Vec<(usize, NamedChart)> {
+    charts_with(s, out, &[])
+}
+
+/// [`charts`] with the design's predictions drawn on the step and error charts (see
+/// [`response_chart_with`], [`error_chart`]); `rows` are the run's summaries, one per joint.
+pub fn charts_with(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Vec<(usize, NamedChart)> {
     let mut charts = Vec::new();
     for j in 0..s.model.nv() {
         let name = &out.trace.joint_names[j];
         for (kind, chart) in [
-            ("step", response_chart(s, out, j)),
-            ("error", plot::error(&out.trace, j)),
+            ("step", response_chart_with(s, out, j, rows.get(j))),
+            ("error", error_chart(s, out, j, rows.get(j))),
             ("voltage", plot::command(&out.trace, j)),
         ] {
             charts.push((
