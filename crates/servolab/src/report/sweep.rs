@@ -205,32 +205,60 @@ pub fn family_charts(
     j: usize,
     name: &str,
 ) -> Vec<NamedChart> {
-    let ran: Vec<(&VariantResult, &RunOutput, &JointSummary)> = plotted
+    let ran: Vec<(&VariantResult, &Setup, &RunOutput, &JointSummary)> = plotted
         .iter()
         .filter(|&&i| results[i].finished())
         .filter_map(|&i| match &results[i].outcome {
-            Ok((_, out, rows)) => rows.get(j).map(|row| (&results[i], out, row)),
+            Ok((s, out, rows)) => rows.get(j).map(|row| (&results[i], s, out, row)),
             Err(_) => None,
         })
         .collect();
+    let Some(&(_, first_setup, _, first_row)) = ran.first() else { return Vec::new() };
     // gains that a swept key changes without naming them (controller.tune.*), in the legend
     let gains: [(&str, &str, GainOf); 3] = [("kp", "K_p", |r| r.kp), ("kd", "K_d", |r| r.kd), ("ki", "K_i", |r| r.ki)];
     let varying: Vec<(&str, GainOf)> = gains
         .iter()
         .filter(|(key, _, g)| {
             !params.iter().any(|(k, _)| k == &format!("controller.{key}"))
-                && ran.iter().any(|(_, _, row)| g(row) != g(ran[0].2))
+                && ran.iter().any(|(_, _, _, row)| g(row) != g(first_row))
         })
         .map(|&(_, name, g)| (name, g))
         .collect();
+    // The Routh bound of a K_i family (K_p, K_d the same in every run): its value, when
+    // every plotted run's design has the same one.
+    let ki_family = params.iter().any(|(k, _)| is_ki_key(k));
+    let bound = |s: &Setup| s.controller.designs.get(j).and_then(|d| d.as_ref()).map(|d| d.ki_max);
+    let ki_max = bound(first_setup).filter(|b| {
+        ki_family && b.is_finite() && ran.iter().all(|(_, s, _, _)| bound(s).is_some_and(|x| (x - b).abs() <= 1e-9 * b.abs()))
+    });
     let runs: Vec<(String, &Trace)> = ran
         .iter()
-        .map(|(r, out, row)| {
-            let mut label = r.variant.label.clone();
-            if !varying.is_empty() {
-                let g: Vec<String> =
-                    varying.iter().map(|(name, g)| format!("{name} = {}", format_sig(g(row), 3))).collect();
-                label += &format!(" ({})", g.join(", "));
+        .map(|(r, _, out, row)| {
+            // "K_i = 94.6 (bound/5)" says a K_i margin: the margin's own key is left out.
+            let mut parts: Vec<String> = r
+                .variant
+                .params
+                .iter()
+                .filter(|(k, _)| !(ki_max.is_some() && k.starts_with("controller.tune.ki_margin")))
+                .map(|(k, x)| short_param(k, *x))
+                .collect();
+            if ki_max.is_some() && !parts.iter().any(|p| p.starts_with("K_i")) {
+                parts.insert(0, format!("K_i = {}", format_sig(row.ki, 3)));
+            }
+            parts.extend(
+                varying
+                    .iter()
+                    .filter(|(name, _)| !(ki_max.is_some() && *name == "K_i"))
+                    .map(|(name, g)| format!("{name} = {}", format_sig(g(row), 3))),
+            );
+            let mut label = parts.join(", ");
+            if let Some(b) = ki_max {
+                let ratio = row.ki / b;
+                label += &if ratio >= 1.0 {
+                    format!(" ({} \u{d7} bound: unstable)", format_sig(ratio, 2))
+                } else {
+                    format!(" (bound/{})", format_sig(1.0 / ratio, 3))
+                };
             }
             if let Some(f) = &out.failure {
                 label += &format!(", diverged at {} s", format_sig(f.time, 3));
@@ -238,20 +266,55 @@ pub fn family_charts(
             (label, &out.trace)
         })
         .collect();
-    if runs.is_empty() {
-        return Vec::new();
-    }
     let note = shown_note(runs.len(), finished(results).count());
-    let keys = keys_text(params);
-    [("q", "q", "Step response"), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
+    let keys = short_keys(params);
+    let joint = plot::joint_label(j, name);
+    let bound_note = ki_max.map_or(String::new(), |b| format!("; Routh bound K_i,max = {}", format_sig(b, 3)));
+    let response = plot::response_title(first_setup.reference.kind);
+    [("q", "q", response), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
         .into_iter()
         .map(|(file, signal, what)| NamedChart {
             stem: format!("family_{file}_{}", file_safe(name)),
-            caption: format!("{name} — {what} for each {keys}{note}"),
+            caption: format!("{name} — {what} for each {}{note}{bound_note}", keys_text(params)),
             what: format!("family {file} {name}"),
-            chart: plot::family(&format!("{what}, joint {name}, as {keys} varies{note}"), &runs, j, signal),
+            chart: plot::family(&format!("{what}, {joint}, as {keys} varies{note}{bound_note}"), &runs, j, signal),
         })
         .collect()
+}
+
+/// Whether a swept key sets K_i (directly or through its margin below the Routh bound).
+fn is_ki_key(key: &str) -> bool {
+    let base = key.split('[').next().unwrap_or(key);
+    base == "controller.ki" || base == "controller.tune.ki_margin"
+}
+
+/// A swept key as a legend or title says it: the symbol for the controller's keys (`K_i`,
+/// `ζ`, `ω`), else the key's last part (`drives.gear_ratio[2]` → `gear_ratio[2]`).
+fn short_key(key: &str) -> String {
+    let (base, index) = match key.find('[') {
+        Some(k) => (&key[..k], &key[k..]),
+        None => (key, ""),
+    };
+    let sym = match base {
+        "controller.kp" => "K_p",
+        "controller.kd" => "K_d",
+        "controller.ki" => "K_i",
+        "controller.tune.zeta" => "\u{3b6}",
+        "controller.tune.omega" => "\u{3c9}",
+        _ => base.rsplit('.').next().unwrap_or(base),
+    };
+    format!("{sym}{index}")
+}
+
+/// One swept value for a legend: `K_i = 94.6`, `ζ = 0.7`, `ω = 30 rad/s`, `ki_margin = 5`.
+fn short_param(key: &str, x: f64) -> String {
+    let unit = if key.starts_with("controller.tune.omega") { " rad/s" } else { "" };
+    format!("{} = {}{unit}", short_key(key), format_sig(x, 4))
+}
+
+/// The swept keys, short, for titles: `K_i`, `K_d × ki_margin`.
+fn short_keys(params: &[(String, Vec<f64>)]) -> String {
+    params.iter().map(|(k, _)| short_key(k)).collect::<Vec<_>>().join(" \u{d7} ")
 }
 
 /// The report of a sweep of `base`: what was swept, every run's metrics per joint of

@@ -1,0 +1,87 @@
+//! Plots a student puts in a report (issue 14): titles that name the joint once and say the
+//! reference, the linear design drawn over the simulated step, the predicted e_ss, short
+//! sweep legends with the value and the Routh bound, subscripts in the SVG.
+
+use servolab::report::{plot, run, sweep};
+use servolab::scenario::{load_scenario, parse_scenario};
+use servolab::sim::Simulator;
+use servolab::study::summarize;
+use servolab::study::sweep::{grid, run_sweep};
+use std::path::PathBuf;
+
+fn scenarios() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenarios")
+}
+
+/// single-joint.toml (PD, ζ = 0.7, derivative on the measurement: Θ/Θ_d = K K_p / Ω(s) has
+/// no zero): the linear design drawn over the step peaks at the closed form
+/// exp(−πζ/√(1 − ζ²)) = 4.60 % overshoot, and the e_ss line sits at the summary's prediction.
+#[test]
+fn run_step_chart_draws_the_linear_design_and_the_predicted_ess() {
+    let s = load_scenario(&scenarios().join("single-joint.toml")).unwrap();
+    let out = Simulator::new(&s).run();
+    let rows = summarize(&s, &out);
+    let charts = run::charts_with(&s, &out, &rows);
+    let step = &charts.iter().find(|(_, c)| c.stem == "step_joint1").unwrap().1.chart;
+    assert_eq!(step.title, "Step response, joint 1", "the joint is named once");
+    let design = step.series.iter().find(|x| x.label == "linear design").expect("the design's step response");
+    let target = s.reference.target[0];
+    let peak = design.y.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let zeta: f64 = 0.7;
+    let expected = (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+    assert!(((peak / target - 1.0) - expected).abs() < 1e-3, "peak {peak}, overshoot expected {expected}");
+    assert!((design.y.last().unwrap() / target - 1.0).abs() < 1e-6, "Θ/Θ_d has DC gain 1");
+    let ess = step.series.iter().find(|x| x.label.starts_with("q_d \u{2212} e_ss")).expect("the rest line");
+    assert!((ess.y[0] - (target - rows[0].ess_predicted)).abs() < 1e-15);
+
+    let error = &charts.iter().find(|(_, c)| c.stem == "error_joint1").unwrap().1.chart;
+    let line = error.series.iter().find(|x| x.label.starts_with("e_ss")).expect("the e_ss line");
+    assert_eq!(line.y, vec![rows[0].ess_predicted; 2]);
+    // e_ss = r D / (K K_p) at the joint side r² D/(K K_p): the summary's figure, printed.
+    assert!(line.label.contains(&servolab::format::format_sig(rows[0].ess_predicted, 3)));
+
+    let svg = step.svg().unwrap();
+    assert!(svg.contains("q<tspan baseline-shift=\"sub\" font-size=\"70%\">d</tspan>"), "q_d as a subscript");
+}
+
+/// A quintic move is not titled "Step response".
+#[test]
+fn response_chart_is_titled_by_its_reference() {
+    let text = std::fs::read_to_string(scenarios().join("single-joint.toml"))
+        .unwrap()
+        .replace("type = \"step\"\nat = 0.0", "type = \"quintic\"\nduration = 0.3")
+        .replace("duration = 1.0 ", "duration = 0.4 ");
+    let s = parse_scenario(&text, &scenarios()).unwrap();
+    let out = Simulator::new(&s).run();
+    let c = run::response_chart(&s, &out, 0);
+    assert_eq!(c.title, "Response to a quintic move, joint 1");
+}
+
+#[test]
+fn joint_label_names_a_joint_once() {
+    assert_eq!(plot::joint_label(1, "joint2"), "joint 2");
+    assert_eq!(plot::joint_label(0, "shoulder_pan_joint"), "joint 1 (shoulder_pan_joint)");
+}
+
+/// A K_i family over ki_margin: each legend says K_i and its share of the Routh bound
+/// K_i,max = B_eff K K_d … (the design's `ki_max`), and the title gives the bound.
+#[test]
+fn ki_family_legends_give_k_i_and_the_routh_bound() {
+    let text = std::fs::read_to_string(scenarios().join("single-joint.toml"))
+        .unwrap()
+        .replace("type = \"pd\"", "type = \"pid\"")
+        .replace("duration = 1.0 ", "duration = 0.2 ");
+    let variants = grid(&[("controller.tune.ki_margin".into(), vec![5.0, 0.5])]);
+    let results = run_sweep(&text, &scenarios(), &variants, &|| {});
+    let (s, _, rows) = results[0].outcome.as_ref().unwrap();
+    let bound = s.controller.designs[0].as_ref().unwrap().ki_max;
+    assert!((rows[0].ki - bound / 5.0).abs() < 1e-9 * bound);
+    let params = vec![("controller.tune.ki_margin".to_string(), vec![5.0, 0.5])];
+    let charts = sweep::family_charts(&results, &[0, 1], &params, 0, "joint1");
+    let q = &charts[0].chart;
+    let fmt = |x: f64| servolab::format::format_sig(x, 3);
+    assert_eq!(q.series[0].label, format!("K_i = {} (bound/5)", fmt(bound / 5.0)));
+    assert_eq!(q.series[1].label, format!("K_i = {} (2 \u{d7} bound: unstable)", fmt(bound * 2.0)));
+    assert!(q.title.contains(&format!("Routh bound K_i,max = {}", fmt(bound))), "{}", q.title);
+    assert!(q.title.starts_with("Step response, joint 1, as ki_margin varies"), "{}", q.title);
+}
