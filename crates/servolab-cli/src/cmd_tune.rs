@@ -109,6 +109,11 @@ pub struct Args {
     /// (ki, then re/im of each closed-loop pole).
     #[arg(long)]
     pub root_locus: Option<PathBuf>,
+    /// Write the design's plots into this directory, each as SVG and PNG: the Bode gain and
+    /// phase (bode_gain, bode_phase), the root locus over K_i (root_locus) and the predicted
+    /// step responses (step).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
 fn finite(name: &str, x: f64) -> Result<f64> {
@@ -243,6 +248,9 @@ fn report(a: &Args) -> Result<String> {
     let d = design_joint(&JointDesignRequest { plant, options, voltage_limit: a.vmax, gains }).map_err(flag_error)?;
     if let Some(path) = &a.bode {
         crate::output::write_atomic(path, tune::bode_csv(&d.design).as_bytes())?;
+    }
+    if let Some(dir) = &a.plot {
+        crate::output::write_charts(dir, &tune::plots(&d.design))?;
     }
     if let Some(path) = &a.root_locus {
         crate::output::write_atomic(path, tune::root_locus_csv(&d.design).as_bytes())?;

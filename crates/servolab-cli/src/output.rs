@@ -80,6 +80,15 @@ pub fn progress_bar(n: usize, items: &str) -> ProgressBar {
 
 /// Writes `c`'s chart into `dir` as STEM.svg and STEM.png (900 × 500 px); returns the SVG,
 /// for the report. An error names the chart (`plot WHAT: …`).
+/// Creates `dir` and writes each chart into it ([`write_chart`]).
+pub fn write_charts(dir: &Path, charts: &[NamedChart]) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
+    for c in charts {
+        write_chart(dir, c)?;
+    }
+    Ok(())
+}
+
 pub fn write_chart(dir: &Path, c: &NamedChart) -> Result<String> {
     let svg = c.chart.svg().map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
     let png = c.chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;

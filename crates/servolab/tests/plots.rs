@@ -85,3 +85,13 @@ fn ki_family_legends_give_k_i_and_the_routh_bound() {
     assert!(q.title.contains(&format!("Routh bound K_i,max = {}", fmt(bound))), "{}", q.title);
     assert!(q.title.starts_with("Step response, joint 1, as ki_margin varies"), "{}", q.title);
 }
+
+/// single-joint.toml: one vertical joint (no gravity, no coupling, C q̇ = 0 for one joint), so
+/// d_k is the `[disturbance]` load alone: max |d| = 10 N·m (it read 0 before).
+#[test]
+fn max_disturbance_includes_the_external_load() {
+    let s = load_scenario(&scenarios().join("single-joint.toml")).unwrap();
+    let out = Simulator::new(&s).run();
+    assert!((out.max_disturbance[0] - 10.0).abs() < 1e-9, "{:?}", out.max_disturbance);
+    assert!((summarize(&s, &out)[0].max_disturbance - 10.0).abs() < 1e-9);
+}

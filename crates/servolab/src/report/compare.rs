@@ -13,7 +13,7 @@ use crate::sim::Trace;
 use crate::study::compare::{error_finding, saturation_findings, Comparison, Run};
 use crate::study::design_warnings;
 use crate::study::sweep;
-use crate::study::tracking::TrackingMetrics;
+use crate::study::tracking::{TrackedRun, TrackingMetrics};
 use serde_json::{json, Value};
 
 /// Why the comparison's files could not be made.
@@ -59,6 +59,7 @@ fn metric_cells(r: &Run) -> Vec<String> {
                 sig_or_dash(m.energy),
                 sig_or_dash(m.saturated_time),
                 format!("{:.1}", 100.0 * m.saturated_fraction),
+                max_disturbance(t).map_or("-".into(), |d| format!("{d:.2}")),
                 if m.completed { "yes".into() } else { r.status() },
             ]
         }
@@ -71,7 +72,7 @@ fn metric_cells(r: &Run) -> Vec<String> {
 }
 
 /// The metric columns (the peak command's unit filled in by [`headers`]).
-const METRIC_HEADERS: [&str; 10] = [
+const METRIC_HEADERS: [&str; 11] = [
     "rms error [rad]",
     "max error [rad]",
     "rms tool error [mm]",
@@ -81,8 +82,15 @@ const METRIC_HEADERS: [&str; 10] = [
     "energy [J]",
     "time saturated [s]",
     "saturated [%]",
+    "max |d| [N·m]",
     "completed",
 ];
+
+/// The largest |d_k| over the joints and the run (coupling + velocity + gravity + the
+/// external load, [`RunOutput::max_disturbance`](crate::sim::RunOutput)) [N·m].
+fn max_disturbance(t: &TrackedRun) -> Option<f64> {
+    t.output.max_disturbance.iter().copied().filter(|d| d.is_finite()).reduce(f64::max)
+}
 
 fn headers(unit: &str, first: &[&str]) -> Vec<String> {
     first
@@ -249,13 +257,13 @@ fn traces(c: &Comparison) -> Vec<(String, &Trace)> {
 /// Joint `j`'s tracking error under every controller, at speed 1.
 pub fn error_overlay(c: &Comparison, j: usize) -> Chart {
     let name = &c.base().model.joint(j).name;
-    plot::family(&format!("Tracking error, joint {name}, each controller"), &traces(c), j, "error")
+    plot::family(&format!("Tracking error, {}, each controller", plot::joint_label(j, name)), &traces(c), j, "error")
 }
 
 /// Joint `j`'s command under every controller, at speed 1, with the ±limit lines.
 pub fn voltage_overlay(c: &Comparison, j: usize) -> Chart {
     let name = &c.base().model.joint(j).name;
-    plot::family(&format!("Actuator command, joint {name}, each controller"), &traces(c), j, "command")
+    plot::family(&format!("Actuator command, {}, each controller", plot::joint_label(j, name)), &traces(c), j, "command")
 }
 
 /// One series per controller of `f(metrics)` against the speed factor.
@@ -272,6 +280,32 @@ fn speed_series(c: &Comparison, f: impl Fn(&TrackingMetrics) -> f64) -> Vec<Seri
             }
         })
         .collect()
+}
+
+/// The largest |d_k| (coupling + velocity + gravity + external load) of each joint against
+/// its number 1 … n, one series (with markers) per controller, at speed 1.
+pub fn disturbance_chart(c: &Comparison) -> Chart {
+    let series = c
+        .at_one()
+        .iter()
+        .filter_map(|r| {
+            let t = r.outcome.as_ref().ok()?;
+            let d = &t.output.max_disturbance;
+            Some(Series {
+                label: r.kind.name().to_string(),
+                x: (1..=d.len()).map(|k| k as f64).collect(),
+                y: d.clone(),
+                dashed: false,
+            })
+        })
+        .collect();
+    Chart {
+        title: "Largest disturbance |d_k| per joint, each controller".into(),
+        x_label: "joint number k".into(),
+        y_label: "max |d_k| over the run [N\u{b7}m]".into(),
+        series,
+        ..Chart::default()
+    }
 }
 
 /// log10 of the largest joint error against the speed factor, one series per controller.
@@ -364,6 +398,9 @@ pub fn run_object(r: &Run) -> Value {
         m.insert("failure".into(), json!(failure));
         m.insert("error".into(), json!(r.outcome.as_ref().err()));
         m.insert("interrupted".into(), json!(r.interrupted));
+        let t = r.outcome.as_ref().ok();
+        m.insert("max_disturbance".into(), json!(t.and_then(max_disturbance)));
+        m.insert("max_disturbance_joint".into(), json!(t.map(|t| &t.output.max_disturbance)));
     }
     obj
 }
@@ -508,8 +545,8 @@ fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: &Chart) -> 
 /// Every file of the comparison, as (file name, contents) in the order to write them:
 /// compare.json (see [`compare_json`]), the traces
 /// at speed 1 (`trace_CONTROLLER.csv`), the error and command overlays of each joint
-/// (`error_JOINT`, `voltage_JOINT`) and the speed charts (`speed_max_error`,
-/// `speed_peak_voltage`) as SVG and PNG, then report.html.
+/// (`error_JOINT`, `voltage_JOINT`), the speed charts (`speed_max_error`,
+/// `speed_peak_voltage`) and the largest |d_k| per joint (`max_disturbance`) as SVG and PNG, then report.html.
 pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
     let mut files = Vec::new();
     let text = format!("{}\n", serde_json::to_string_pretty(&compare_json(c)).map_err(std::io::Error::from)?);
@@ -541,6 +578,10 @@ pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
         Figure {
             caption: "Peak command vs the speed factor, the drives' limit as a line".into(),
             svg: push_chart(&mut files, "speed_peak_voltage", &speed_voltage_chart(c))?,
+        },
+        Figure {
+            caption: "Largest |d_k| of each joint under each controller, at speed 1".into(),
+            svg: push_chart(&mut files, "max_disturbance", &disturbance_chart(c))?,
         },
     ];
     files.push(("report.html".to_string(), html_report(c, &figures, speed_figures).render().into_bytes()));

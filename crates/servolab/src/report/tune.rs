@@ -4,7 +4,8 @@
 
 use crate::analysis::{Complex, StepInfo};
 use crate::control::tuning::{bode_table, ki_root_locus, Design, LoopReport};
-use crate::format::json_opt;
+use crate::format::{format_sig, json_opt};
+use crate::report::plot::{Chart, HLine, Marker, NamedChart, Series, VLine};
 use crate::study::tune::{JointContext, JointDesign};
 use serde_json::{json, Value};
 
@@ -356,4 +357,137 @@ pub fn text(jd: &JointDesign) -> String {
         }
     }
     s
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plots
+
+/// The design's figures (`servolab tune --plot DIR`, and reports that show a design), each
+/// with its file stem: the Bode magnitude (`bode_gain`) and phase (`bode_phase`) of both loop
+/// gains C(s)·K/(Js² + Bs) and both closed loops Θ/Θ_d against log10 ω; the PID's root locus
+/// over K_i from 0 to twice the Routh bound (`root_locus`), the design's K_i and the bound
+/// marked; and the exact predicted unit-step responses of the PD and PID loops (`step`).
+pub fn plots(d: &Design) -> Vec<NamedChart> {
+    let rows = bode_table(d);
+    let x: Vec<f64> = rows.iter().map(|r| r.omega.log10()).collect();
+    let names = ["PD loop gain", "PD closed loop \u{398}/\u{398}_d", "PID loop gain", "PID closed loop \u{398}/\u{398}_d"];
+    let pick = |r: &crate::control::tuning::BodeRow, k: usize| [r.pd_loop, r.pd_closed, r.pid_loop, r.pid_closed][k];
+    let bode = |db: bool| -> Vec<Series> {
+        (0..4)
+            .map(|k| Series {
+                label: names[k].to_string(),
+                x: x.clone(),
+                y: rows.iter().map(|r| if db { pick(r, k).magnitude_db } else { pick(r, k).phase_deg }).collect(),
+                dashed: k % 2 == 1,
+            })
+            .collect()
+    };
+    let design_w = VLine { x: d.omega.log10(), label: format!("\u{3c9} = {} rad/s", format_sig(d.omega, 3)) };
+    let gain = Chart {
+        title: format!("Bode diagram, gain (\u{3b6} = {}, \u{3c9} = {} rad/s)", format_sig(d.zeta, 3), format_sig(d.omega, 3)),
+        x_label: "frequency log10 \u{3c9} [log10 rad/s]".into(),
+        y_label: "magnitude [dB]".into(),
+        series: bode(true),
+        hlines: vec![HLine { y: 0.0, label: "0 dB".into() }],
+        vlines: vec![design_w.clone()],
+        ..Chart::default()
+    };
+    let phase = Chart {
+        title: "Bode diagram, phase".into(),
+        x_label: gain.x_label.clone(),
+        y_label: "phase [deg]".into(),
+        series: bode(false),
+        hlines: vec![HLine { y: -180.0, label: "\u{2212}180\u{b0}".into() }],
+        vlines: vec![design_w],
+        ..Chart::default()
+    };
+    // Root locus: each pole as dots (branches may be sorted differently from row to row).
+    let locus = ki_root_locus(d);
+    let dots = |k: usize, part: fn(&Complex) -> f64| -> Vec<f64> {
+        locus.iter().flat_map(|r| [r.poles.get(k).map_or(f64::NAN, part), f64::NAN]).collect()
+    };
+    let series: Vec<Series> = (0..3)
+        .map(|k| Series {
+            label: if k == 0 { format!("poles, K_i = 0 \u{2026} {}", format_sig(2.0 * d.ki_max, 3)) } else { String::new() },
+            x: dots(k, |c| c.re),
+            y: dots(k, |c| c.im),
+            dashed: false,
+        })
+        .collect();
+    let mut markers: Vec<Marker> = d
+        .pid
+        .poles
+        .iter()
+        .enumerate()
+        .map(|(k, p)| Marker {
+            x: p.re,
+            y: p.im,
+            label: if k == 0 { format!("design K_i = {}", format_sig(d.pid.gains.ki, 3)) } else { String::new() },
+        })
+        .collect();
+    // at the bound: the pair on the imaginary axis, s = ± j √(K K_p / J)
+    let w_cross = (d.plant.gain * d.pd.gains.kp / d.plant.inertia).sqrt();
+    markers.push(Marker { x: 0.0, y: w_cross, label: format!("Routh bound K_i = {}", format_sig(d.ki_max, 3)) });
+    markers.push(Marker { x: 0.0, y: -w_cross, label: String::new() });
+    let root_locus = Chart {
+        title: "Root locus of the PID loop over K_i (K_p, K_d of the design)".into(),
+        x_label: "real part [1/s]".into(),
+        y_label: "imaginary part [rad/s]".into(),
+        series: one_colour(series),
+        vlines: vec![VLine { x: 0.0, label: String::new() }],
+        markers,
+        ..Chart::default()
+    };
+    // Predicted steps, exact (the library's response of each closed loop).
+    let horizon = [&d.pd, &d.pid]
+        .iter()
+        .filter_map(|l| l.step.as_ref().ok().map(|s| s.t_final))
+        .fold(0.0f64, f64::max)
+        .max(8.0 / d.omega);
+    let t: Vec<f64> = (0..=1000).map(|k| horizon * k as f64 / 1000.0).collect();
+    let step_series = |l: &LoopReport, name: &str| Series {
+        label: match &l.step {
+            Ok(s) => format!("{name}: overshoot {} %", format_sig(s.overshoot, 3)),
+            Err(_) => format!("{name}: unstable"),
+        },
+        x: t.clone(),
+        y: if l.stable { l.closed_loop.step_response(&t).unwrap_or_default() } else { Vec::new() },
+        dashed: false,
+    };
+    let step = Chart {
+        title: "Predicted unit-step responses of the designed loops".into(),
+        x_label: "time t [s]".into(),
+        y_label: "\u{398}/\u{398}_d step response [1]".into(),
+        series: vec![step_series(&d.pd, "PD"), step_series(&d.pid, "PID")],
+        hlines: vec![HLine { y: 1.0, label: String::new() }],
+        ..Chart::default()
+    };
+    [
+        ("bode_gain", "Bode diagram: gain of the loop gains and closed loops", gain),
+        ("bode_phase", "Bode diagram: phase", phase),
+        ("root_locus", "Root locus of the PID loop over K_i from 0 to twice the Routh bound", root_locus),
+        ("step", "Predicted step responses (exact, linear design)", step),
+    ]
+    .into_iter()
+    .map(|(stem, caption, chart)| NamedChart {
+        stem: stem.to_string(),
+        caption: caption.to_string(),
+        what: stem.replace('_', " "),
+        chart,
+    })
+    .collect()
+}
+
+/// The root locus's branches as one series (NaN-separated), so they share a colour and a
+/// legend entry.
+fn one_colour(series: Vec<Series>) -> Vec<Series> {
+    let mut it = series.into_iter();
+    let Some(mut first) = it.next() else { return Vec::new() };
+    for s in it {
+        first.x.push(f64::NAN);
+        first.y.push(f64::NAN);
+        first.x.extend(s.x);
+        first.y.extend(s.y);
+    }
+    vec![first]
 }

@@ -114,8 +114,8 @@ pub struct RunOutput {
     pub failure: Option<Failure>,
     /// Integrator steps, rejections, rhs evaluations, events.
     pub stats: StepStats,
-    /// Largest |d_k| (coupling + velocity + gravity, docs/theory.md §3) over the recorded samples, per
-    /// joint [N·m].
+    /// Largest |d_k| (coupling + velocity + gravity, docs/theory.md §3, + the external load of
+    /// `[disturbance]`) over the recorded samples, per joint [N·m].
     pub max_disturbance: Vec<f64>,
 }
 
@@ -423,8 +423,9 @@ impl<'m> Simulator<'m> {
         self.plant.rhs(self.t, &self.x, &mut self.dx);
         let (q, qd, qdd) = (&self.x[..n], &self.x[n..2 * n], &self.dx[n..2 * n]);
         joint::disturbance_totals(model, data, q, qd, qdd, &mut self.d_buf);
-        for (m, d) in max_d.iter_mut().zip(&self.d_buf) {
-            *m = m.max(d.abs());
+        // + the external load of `[disturbance]`, on the same side as (C q̇ + g)_k
+        for (k, (m, d)) in max_d.iter_mut().zip(&self.d_buf).enumerate() {
+            *m = m.max((d + self.setup.disturbance.at(self.t, k)).abs());
         }
     }
 
