@@ -34,6 +34,7 @@ pub fn summary_json(model: &Model) -> Value {
         .map(|(i, j)| {
             json!({
                 "index": i,
+                "number": i + 1,
                 "name": j.name,
                 "type": if j.continuous { "continuous" } else { match j.kind {
                     servolab::model::JointKind::Revolute => "revolute",
@@ -121,7 +122,7 @@ pub fn summary_text(model: &Model) -> String {
         };
         s += &format!(
             "{:>3}  {:<24} {:<10} {:>10} {:>10} {:>9} {:>9}  {:<20} {:>9}\n",
-            i,
+            i + 1,
             j.name,
             kind,
             fmt_limit(j.limits.lower),
@@ -135,12 +136,51 @@ pub fn summary_text(model: &Model) -> String {
     if model.nv() == 0 {
         s += "     (no moving joint: every joint is fixed)\n";
     }
+    s += &drives_text(model);
     s += "\nlinks:";
     for f in model.frames().iter().filter(|f| f.kind == servolab::model::FrameKind::Link) {
         s += &format!(" {} ({:.4} kg)", f.name, f.mass);
     }
     s += "\n";
     s
+}
+
+/// The drives as a table, one row per joint that has one (numbered 1 … n): gear ratio N,
+/// rotor inertia J_m, viscous friction B_m, torque constant K_t, back-EMF constant K_b,
+/// armature resistance R_a and inductance L_a, voltage limit V_max (`-` where not given);
+/// empty when no joint has a drive.
+pub fn drives_text(model: &Model) -> String {
+    let f = |x: Option<f64>| x.filter(|v| v.is_finite()).map_or("-".to_string(), |v| format!("{v:.4e}"));
+    let rows: Vec<String> = model
+        .joints()
+        .iter()
+        .enumerate()
+        .filter_map(|(i, j)| {
+            let d = j.drive.as_ref()?;
+            Some(format!(
+                "{:>3}  {:<24} {:>9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n",
+                i + 1,
+                j.name,
+                format!("{:.3}", d.gear_ratio),
+                f(Some(d.rotor_inertia)),
+                f(Some(d.viscous_friction)),
+                f(d.torque_constant),
+                f(d.back_emf),
+                f(d.resistance),
+                f(d.inductance),
+                d.voltage_limit.filter(|v| v.is_finite()).map_or("-".to_string(), |v| format!("{v}")),
+            ))
+        })
+        .collect();
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("\ndrives (motor side):\n");
+    s += &format!(
+        "{:>3}  {:<24} {:>9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n",
+        "#", "joint", "gear N", "J_m kg·m²", "B_m N·m·s", "K_t N·m/A", "K_b V·s", "R_a Ω", "L_a H", "V_max V"
+    );
+    s + &rows.concat()
 }
 
 pub fn run(a: Args) -> Result<()> {
