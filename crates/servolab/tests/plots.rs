@@ -95,3 +95,28 @@ fn max_disturbance_includes_the_external_load() {
     assert!((out.max_disturbance[0] - 10.0).abs() < 1e-9, "{:?}", out.max_disturbance);
     assert!((summarize(&s, &out)[0].max_disturbance - 10.0).abs() < 1e-9);
 }
+
+/// A log axis over less than two decades is labelled at 1, 2, 5 × 10^k, not at two decades only.
+#[test]
+fn log_axis_has_intermediate_ticks() {
+    let rc = plot::RangeChart {
+        title: "J_eff".into(),
+        y_label: "J_eff [kg·m²]".into(),
+        categories: vec!["joint 1".into(), "joint 2".into()],
+        min: vec![3e-4, 1e-3],
+        mean: vec![5e-4, 2e-3],
+        max: vec![8e-4, 4e-3],
+        log_y: true,
+    };
+    let svg = rc.svg().unwrap();
+    std::fs::write(std::env::temp_dir().join("servolab-log-axis.png"), rc.png(900, 500).unwrap()).unwrap();
+    let texts: Vec<String> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t[t.find('>')? + 1..t.find("</text>")?].trim().to_string()))
+        .collect();
+    // padded range 2.25e-4 … 5.3e-3: the decade 1e-3 and 2e-3, 5e-3, 5e-4 between
+    for label in ["0.001", "0.002", "0.005", "5e-4"] {
+        assert!(texts.iter().any(|t| t == label), "no tick {label}: {texts:?}");
+    }
+}

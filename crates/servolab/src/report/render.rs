@@ -486,7 +486,7 @@ pub(super) fn draw_range_chart<DB: DrawingBackend>(
             let pad = ((hi - lo) * 0.05).max(0.15);
             (10f64.powf(lo - pad), 10f64.powf(hi + pad))
         };
-        draw_ranges(rc, &plot_area, LogCoord::<f64>::from((lo..hi).log_scale()), m, &shown)?;
+        draw_ranges(rc, &plot_area, LogAxis { lo, hi }, m, &shown)?;
     } else {
         let (lo, hi) = finite_range(values.into_iter());
         let (lo, hi) = padded(lo, hi, 0.08);
@@ -596,6 +596,65 @@ impl Ranged for CategoryAxis {
 
     fn range(&self) -> std::ops::Range<f64> {
         -0.5..self.n as f64 - 0.5
+    }
+}
+
+/// A logarithmic axis from `lo` to `hi` (both > 0) whose labels are the decades, with 2× and
+/// 5× between them when the range spans fewer than three decades (and every 1…9 × 10^k when
+/// it spans less than one); light grid lines at every 1…9 × 10^k.
+#[derive(Clone)]
+pub(super) struct LogAxis {
+    /// Lower end (> 0).
+    lo: f64,
+    /// Upper end (> lo).
+    hi: f64,
+}
+
+impl LogAxis {
+    /// The values m × 10^k (m in `mantissas`) inside the range, ascending.
+    fn ticks(&self, mantissas: &[f64]) -> Vec<f64> {
+        let (k0, k1) = (self.lo.log10().floor() as i32, self.hi.log10().ceil() as i32);
+        let mut v = Vec::new();
+        for k in k0..=k1 {
+            for &m in mantissas {
+                let x = m * 10f64.powi(k);
+                if x >= self.lo * (1.0 - 1e-12) && x <= self.hi * (1.0 + 1e-12) {
+                    v.push(x);
+                }
+            }
+        }
+        v
+    }
+}
+
+impl Ranged for LogAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        let (a, b) = (self.lo.log10(), self.hi.log10());
+        let frac = if b > a { (value.max(f64::MIN_POSITIVE).log10() - a) / (b - a) } else { 0.5 };
+        (f64::from(limit.0) + frac * f64::from(limit.1 - limit.0)).round() as i32
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        let all = self.ticks(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+        if matches!(hint.weight(), KeyPointWeight::Any) {
+            return all;
+        }
+        let max = hint.max_num_points().max(2);
+        for mantissas in [&[1.0][..], &[1.0, 2.0, 5.0][..], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0][..]] {
+            let t = self.ticks(mantissas);
+            if t.len() >= 3 || t.len() >= max {
+                let step = t.len().div_ceil(max);
+                return t.into_iter().step_by(step).collect();
+            }
+        }
+        all
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.lo..self.hi
     }
 }
 
