@@ -47,3 +47,20 @@ fn model_numbers_joints_from_one_and_prints_the_drives() {
     assert_eq!(j["joints"][0]["index"], 0);
     assert_eq!(j["joints"][0]["number"], 1);
 }
+
+/// `tune --json` gives the design's poles and ζ across J_eff's range: with K_p, K_d fixed,
+/// Ω = J s² + (B + K K_d) s + K K_p has ζ = (B + K K_d) / (2 √(J K K_p)) ∝ 1/√J, so
+/// ζ(J) = ζ_design √(J_design / J); at the mean (the J designed for) the poles are the design's.
+#[test]
+fn tune_json_gives_poles_and_zeta_across_the_j_eff_range() {
+    let j = json_of(&servolab(&["tune", "builtin:puma560", "--joint", "2", "--omega", "30", "--zeta", "0.7", "--json"]));
+    let r = j["inertia_range"].as_array().expect("inertia_range");
+    assert_eq!(r.iter().map(|x| x["at"].as_str().unwrap()).collect::<Vec<_>>(), ["min", "mean", "max"]);
+    let jm = r[1]["j_eff"].as_f64().unwrap();
+    for x in r {
+        let z = x["pd"]["zeta_min"].as_f64().unwrap();
+        let want = 0.7 * (jm / x["j_eff"].as_f64().unwrap()).sqrt();
+        assert!((z - want).abs() < 1e-9, "{}: ζ {z}, want {want}", x["at"]);
+    }
+    assert_eq!(r[1]["pd"]["poles"], j["poles"]);
+}

@@ -146,6 +146,7 @@ pub fn json(jd: &JointDesign) -> Value {
     o.insert("warnings".into(), serde_json::to_value(&d.warnings).expect("serializable"));
     if let Some(c) = &jd.joint {
         o.insert("joint".into(), joint_json(c, d));
+        o.insert("inertia_range".into(), inertia_range_json(c, d));
     }
     v
 }
@@ -350,6 +351,9 @@ pub fn text(jd: &JointDesign) -> String {
     } else {
         s += "  steady-state error: none (the loop is unstable: no steady state)\n";
     }
+    if let Some(c) = ctx {
+        s += &inertia_range_text(c, d);
+    }
     if !d.warnings.is_empty() {
         s += "\n";
         for w in &d.warnings {
@@ -490,4 +494,65 @@ fn one_colour(series: Vec<Series>) -> Vec<Series> {
         first.y.extend(s.y);
     }
     vec![first]
+}
+
+// ---------------------------------------------------------------------------------------------
+// One design across the J_eff range
+
+/// The design's gains (K_p, K_d and K_i fixed) on the plant with J_eff at the sampled
+/// workspace's `min`, `mean` and `max` (B, K as designed): the PD loop's and the PID loop's
+/// closed-loop poles, their smallest ζ, and whether each loop is stable. The design holds
+/// exactly at the J_eff it was made for; elsewhere the poles move (docs/theory.md §3, §4).
+pub fn inertia_range(c: &JointContext, d: &Design) -> Vec<(&'static str, f64, LoopReport, LoopReport)> {
+    let opts = crate::analysis::StepInfoOptions::default();
+    [("min", c.stats.min), ("mean", c.stats.mean), ("max", c.stats.max)]
+        .into_iter()
+        .filter(|(_, j)| j.is_finite() && *j > 0.0)
+        .map(|(at, j)| {
+            let plant = crate::control::Plant { inertia: j, ..d.plant };
+            let pd = LoopReport::analyse(&plant, d.pd.gains, d.pd.derivative, d.step_motor, &opts);
+            let pid = LoopReport::analyse(&plant, d.pid.gains, d.pid.derivative, d.step_motor, &opts);
+            (at, j, pd, pid)
+        })
+        .collect()
+}
+
+/// The smallest ζ of a loop's modes (NaN with none).
+fn min_zeta(l: &LoopReport) -> f64 {
+    l.modes.iter().map(|m| m.zeta).fold(f64::NAN, f64::min)
+}
+
+/// `inertia_range` of `servolab tune --json`: `[{at, j_eff, pd: {poles, zeta_min, stable},
+/// pid: {poles, zeta_min, stable}}]` for `min`, `mean`, `max`.
+pub fn inertia_range_json(c: &JointContext, d: &Design) -> Value {
+    let lp = |l: &LoopReport| {
+        json!({
+            "poles": l.poles.iter().map(pair).collect::<Vec<_>>(),
+            "zeta_min": json_opt(Some(min_zeta(l)).filter(|z| z.is_finite())),
+            "stable": l.stable,
+        })
+    };
+    inertia_range(c, d)
+        .iter()
+        .map(|(at, j, pd, pid)| json!({"at": at, "j_eff": j, "pd": lp(pd), "pid": lp(pid)}))
+        .collect()
+}
+
+/// The same as text: one line per J_eff with the poles and ζ of each loop.
+pub fn inertia_range_text(c: &JointContext, d: &Design) -> String {
+    let poles = |l: &LoopReport| {
+        l.poles.iter().map(|p| format!("{:.4}{:+.4}j", p.re, p.im)).collect::<Vec<_>>().join(", ")
+    };
+    let mut s = String::from("\nthe same gains across J_eff's range (poles; smallest ζ):\n");
+    for (at, j, pd, pid) in inertia_range(c, d) {
+        s += &format!(
+            "  J_eff {at:<4} = {j:.4e}: PD {} (ζ {}); PID {} (ζ {}){}\n",
+            poles(&pd),
+            format_sig(min_zeta(&pd), 3),
+            poles(&pid),
+            format_sig(min_zeta(&pid), 3),
+            if pid.stable { "" } else { ", PID unstable" }
+        );
+    }
+    s
 }
