@@ -32,11 +32,27 @@ fn step_trace(n: usize) -> Trace {
     t
 }
 
-/// All text content of an SVG, after checking that it parses as XML with an `<svg>` root.
+/// All text content of an SVG, one line per `<text>` element, after checking that it parses
+/// as XML with an `<svg>` root; a subscript (`<tspan baseline-shift="sub">`) reads as `_` and
+/// its text, as the chart's label spelled it (`q_d`).
 fn svg_text(svg: &str) -> String {
     let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("SVG is not well-formed XML: {e}"));
     assert_eq!(doc.root_element().tag_name().name(), "svg");
-    doc.descendants().filter(|n| n.is_text()).filter_map(|n| n.text()).collect::<Vec<_>>().join("\n")
+    doc.descendants()
+        .filter(|n| n.tag_name().name() == "text")
+        .map(|t| {
+            t.children()
+                .map(|c| match (c.is_text(), c.attribute("baseline-shift")) {
+                    (true, _) => c.text().unwrap_or("").to_string(),
+                    (false, Some("sub")) => format!("_{}", c.text().unwrap_or("")),
+                    (false, _) => c.text().unwrap_or("").to_string(),
+                })
+                .collect::<String>()
+                .trim()
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 fn assert_contains_all(text: &str, needles: &[&str]) {
@@ -64,21 +80,21 @@ fn svg_is_well_formed_and_has_title_axes_and_legend() {
     assert_contains_all(
         &text,
         &[
-            "Step response, joint shoulder",
+            "Step response, joint 1 (shoulder)",
             "time t [s]",
             "position q [rad]",
-            "q (shoulder, measured)",
+            "q (simulated)",
             "q_d (reference)",
         ],
     );
 
     let text = svg_text(&plot::error(&trace, 1).svg().unwrap());
-    assert_contains_all(&text, &["Tracking error, joint elbow", "error e = q_d \u{2212} q [rad]", "e (elbow)"]);
+    assert_contains_all(&text, &["Tracking error, joint 2 (elbow)", "error e = q_d \u{2212} q [rad]", "e (simulated)"]);
 
     let c = plot::command(&trace, 0);
     assert_eq!(c.hlines.len(), 2, "±24 V limit lines");
     let text = svg_text(&c.svg().unwrap());
-    assert_contains_all(&text, &["voltage u [V]", "u (shoulder)", "+limit 24 V"]);
+    assert_contains_all(&text, &["voltage u [V]", "u (after saturation)", "+limit 24 V"]);
     assert!(plot::command(&trace, 1).hlines.is_empty(), "joint without a limit has no limit lines");
 
     let fast = step_trace(1500);

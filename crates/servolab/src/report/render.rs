@@ -416,13 +416,22 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
 
     // (vertical lines) => dotted grey, behind the series, labelled at the top
     let width = m.px(2.0) as u32;
+    // labels of close lines are stacked: each goes one line lower than one it would overlap
+    let mut vplaced: Vec<(i32, i32, i32)> = Vec::new(); // (x0, x1, row)
     for l in &vlines {
         let pieces = dash_pieces(&ctx, &[(l.x, y_lo), (l.x, y_hi)], f64::from(m.px(2.0)), f64::from(m.px(4.0)));
         let style = RGBColor(150, 150, 150).stroke_width(m.px(1.0) as u32);
         ctx.draw_series(pieces.into_iter().map(|p| PathElement::new(p, style))).map_err(e)?;
         if !l.label.is_empty() {
-            let style = m.font(11.0).color(&RGBColor(90, 90, 90));
-            ctx.draw_series(std::iter::once(Text::new(l.label.clone(), (l.x, y_hi), style))).map_err(e)?;
+            let style = TextStyle::from(m.font(11.0)).color(&RGBColor(90, 90, 90));
+            let (x, y) = ctx.backend_coord(&(l.x, y_hi));
+            let tw = root.estimate_text_size(&l.label, &style).map_or(0, |(w, _)| w as i32);
+            let (x0, x1) = (x + m.px(2.0), x + m.px(2.0) + tw + m.px(3.0));
+            let row = (0..)
+                .find(|r| !vplaced.iter().any(|&(a, b, q)| q == *r && a < x1 && x0 < b))
+                .unwrap_or(0);
+            vplaced.push((x0, x1, row));
+            root.draw(&Text::new(l.label.clone(), (x0, y + row * m.px(13.0)), style)).map_err(e)?;
         }
     }
 
@@ -451,10 +460,49 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
     for p in &markers {
         let dot = Circle::new((p.x, p.y), m.px(4.0), BLACK.filled());
         ctx.draw_series(std::iter::once(dot)).map_err(e)?;
-        if !p.label.is_empty() {
-            let text = Text::new(format!("  {}", p.label), (p.x, p.y), m.font(12.0).color(&BLACK));
-            ctx.draw_series(std::iter::once(text)).map_err(e)?;
+    }
+    // Marker labels: points within a few pixels of each other share one label ("a, b"); a
+    // label that would overlap one already placed moves right, left, below or above its
+    // point, else a line further down.
+    let label_font = m.font(12.0);
+    let text_style = TextStyle::from(label_font.clone()).color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+    let mut groups: Vec<((i32, i32), Vec<String>)> = Vec::new();
+    for p in markers.iter().filter(|p| !p.label.is_empty()) {
+        let at = ctx.backend_coord(&(p.x, p.y));
+        let near = m.px(4.0);
+        match groups.iter_mut().find(|(c, _)| (c.0 - at.0).abs() <= near && (c.1 - at.1).abs() <= near) {
+            Some((_, names)) if !names.contains(&p.label) => names.push(p.label.clone()),
+            Some(_) => {}
+            None => groups.push((at, vec![p.label.clone()])),
         }
+    }
+    let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
+    let overlaps = |a: (i32, i32, i32, i32), b: &(i32, i32, i32, i32)| a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3;
+    for ((x, y), names) in groups {
+        let label = names.join(", ");
+        let (tw, _) = root.estimate_text_size(&label, &text_style).unwrap_or((0, 0));
+        let (tw, th, gap) = (tw as i32, m.px(14.0), m.px(7.0));
+        let candidates = [
+            (x + gap, y),
+            (x - gap - tw, y),
+            (x - tw / 2, y + th),
+            (x - tw / 2, y - th),
+            (x + gap, y + th),
+            (x + gap, y - th),
+            (x + gap, y + 2 * th),
+            (x + gap, y - 2 * th),
+        ];
+        let boxed = |(cx, cy): (i32, i32)| (cx, cy - th / 2, cx + tw, cy + th / 2);
+        let spot = candidates
+            .iter()
+            .copied()
+            .find(|&c| {
+                let b = boxed(c);
+                b.0 >= 0 && b.2 <= w as i32 && !placed.iter().any(|q| overlaps(b, q))
+            })
+            .unwrap_or(candidates[0]);
+        placed.push(boxed(spot));
+        root.draw(&Text::new(label, spot, text_style.clone())).map_err(e)?;
     }
     if let Some(panel) = legend {
         draw_legend(&panel, &entries, m)?;

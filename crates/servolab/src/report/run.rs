@@ -207,7 +207,9 @@ pub fn charts(s: &Setup, out: &RunOutput) -> Vec<(usize, NamedChart)> {
 }
 
 /// [`charts`] with the design's predictions drawn on the step and error charts (see
-/// [`response_chart_with`], [`error_chart`]); `rows` are the run's summaries, one per joint.
+/// [`response_chart_with`], [`error_chart`]) and, for a tuned P/PD/PID joint, its design's
+/// Bode gain (`bode_gain_NAME`) and root locus (`root_locus_NAME`); `rows` are the run's
+/// summaries, one per joint.
 pub fn charts_with(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Vec<(usize, NamedChart)> {
     let mut charts = Vec::new();
     for j in 0..s.model.nv() {
@@ -226,6 +228,21 @@ pub fn charts_with(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Vec<(us
                     chart,
                 },
             ));
+        }
+        // a tuned P/PD/PID joint: its design's Bode gain and root locus
+        let tuned = matches!(s.controller.kind, ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid);
+        if let (true, false, Some(Some(d))) = (tuned, rows.is_empty(), s.controller.designs.get(j)) {
+            for c in super::tune::plots(d).into_iter().filter(|c| c.stem == "bode_gain" || c.stem == "root_locus") {
+                charts.push((
+                    j,
+                    NamedChart {
+                        stem: format!("{}_{}", c.stem, file_safe(name)),
+                        caption: format!("{name} — the design: {}", c.caption),
+                        what: format!("{} {name}", c.what),
+                        chart: c.chart,
+                    },
+                ));
+            }
         }
     }
     charts
