@@ -91,7 +91,7 @@ fn sweep_writes_summary_families_and_report() {
     // (the status column reads each run's joint status: at rest at the end)
     assert_eq!(stdout.lines().filter(|l| l.trim_end().ends_with(" settled")).count(), 6, "{stdout}");
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    assert!(html.contains("controller.tune.zeta = 0.75"), "legends name the swept values");
+    assert!(html.contains("\u{3b6} = 0.75"), "legends name the swept values, short (ζ for controller.tune.zeta)");
     assert!(html.matches("<figure").count() >= 3);
 }
 

@@ -255,7 +255,10 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         runs.push(run);
         let mut figures = Vec::new();
         for (kind, chart) in
-            [("step", plot::step_response(&s.out.trace, 1)), ("voltage", plot::command(&s.out.trace, 1))]
+            [
+                ("step", crate::report::run::response_chart_with(&s.scenario, &s.out, 1, s.rows.get(1))),
+                ("voltage", plot::command(&s.out.trace, 1)),
+            ]
         {
             let svg = chart.svg().map_err(DemoError::Plot)?;
             let png = chart.png(900, 500).map_err(DemoError::Plot)?;
