@@ -11,7 +11,18 @@ fn tune_plot_writes_bode_root_locus_and_step() {
     let dir = tmpdir("tune-plot");
     let d = dir.join("plots");
     let out = servolab(&[
-        "tune", "--inertia", "1", "--damping", "1", "--gain", "1", "--omega", "10", "--zeta", "0.7", "--plot",
+        "tune",
+        "--inertia",
+        "1",
+        "--damping",
+        "1",
+        "--gain",
+        "1",
+        "--omega",
+        "10",
+        "--zeta",
+        "0.7",
+        "--plot",
         d.to_str().unwrap(),
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -53,7 +64,8 @@ fn model_numbers_joints_from_one_and_prints_the_drives() {
 /// ζ(J) = ζ_design √(J_design / J); at the mean (the J designed for) the poles are the design's.
 #[test]
 fn tune_json_gives_poles_and_zeta_across_the_j_eff_range() {
-    let j = json_of(&servolab(&["tune", "builtin:puma560", "--joint", "2", "--omega", "30", "--zeta", "0.7", "--json"]));
+    let j =
+        json_of(&servolab(&["tune", "builtin:puma560", "--joint", "2", "--omega", "30", "--zeta", "0.7", "--json"]));
     let r = j["inertia_range"].as_array().expect("inertia_range");
     assert_eq!(r.iter().map(|x| x["at"].as_str().unwrap()).collect::<Vec<_>>(), ["min", "mean", "max"]);
     let jm = r[1]["j_eff"].as_f64().unwrap();

@@ -79,13 +79,7 @@ fn svg_is_well_formed_and_has_title_axes_and_legend() {
     let text = svg_text(&c.svg().unwrap());
     assert_contains_all(
         &text,
-        &[
-            "Step response, joint 1 (shoulder)",
-            "time t [s]",
-            "position q [rad]",
-            "q (simulated)",
-            "q_d (reference)",
-        ],
+        &["Step response, joint 1 (shoulder)", "time t [s]", "position q [rad]", "q (simulated)", "q_d (reference)"],
     );
 
     let text = svg_text(&plot::error(&trace, 1).svg().unwrap());

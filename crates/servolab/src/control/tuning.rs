@@ -319,7 +319,13 @@ pub struct LoopReport {
 impl LoopReport {
     /// The loop of `gains` on `plant` analysed as a design's loops are (poles, modes, zeros,
     /// stability, the unit step with `opts`, the peak command of a `step_motor` step, margins).
-    pub fn analyse(plant: &Plant, gains: Gains, derivative: Derivative, step_motor: f64, opts: &StepInfoOptions) -> Self {
+    pub fn analyse(
+        plant: &Plant,
+        gains: Gains,
+        derivative: Derivative,
+        step_motor: f64,
+        opts: &StepInfoOptions,
+    ) -> Self {
         Self::new(plant, gains, derivative, step_motor, opts)
     }
 

@@ -263,7 +263,12 @@ pub fn error_overlay(c: &Comparison, j: usize) -> Chart {
 /// Joint `j`'s command under every controller, at speed 1, with the ±limit lines.
 pub fn voltage_overlay(c: &Comparison, j: usize) -> Chart {
     let name = &c.base().model.joint(j).name;
-    plot::family(&format!("Actuator command, {}, each controller", plot::joint_label(j, name)), &traces(c), j, "command")
+    plot::family(
+        &format!("Actuator command, {}, each controller", plot::joint_label(j, name)),
+        &traces(c),
+        j,
+        "command",
+    )
 }
 
 /// One series per controller of `f(metrics)` against the speed factor.

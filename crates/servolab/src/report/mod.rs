@@ -51,7 +51,7 @@ pub mod joints;
 pub mod playback;
 pub mod plot;
 mod render;
-mod text;
 pub mod run;
 pub mod sweep;
+mod text;
 pub mod tune;

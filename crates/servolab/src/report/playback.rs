@@ -91,7 +91,7 @@ fn joint_chart(out: &PlaybackOutput, program: &Program, j: usize) -> Chart {
     let tr = &out.run.trace;
     let name = &tr.joint_names[j];
     let mut c = plot::step_response(tr, j);
-    c.title = format!("Joint {} ({name}): position and reference, points marked", j + 1);
+    c.title = format!("Position and reference, {}, points marked", plot::joint_label(j, name));
     c.vlines = arrival_lines(out);
     c.markers = out
         .points

@@ -268,7 +268,11 @@ pub fn command(trace: &Trace, j: usize) -> Chart {
         title: with_missing(format!("Actuator command, {}", joint_label(j, &name)), trace, j),
         x_label: "time t [s]".to_string(),
         y_label: command_axis(trace, j),
-        series: present(trace, j, vec![signal_series(trace, &trace.command, j, "u (after saturation)".to_string(), false)]),
+        series: present(
+            trace,
+            j,
+            vec![signal_series(trace, &trace.command, j, "u (after saturation)".to_string(), false)],
+        ),
         hlines: limit_lines(trace, j),
         ..Chart::default()
     }

@@ -3,8 +3,8 @@
 
 use super::decimate::{decimate, finite_range};
 use super::font;
-use super::text::{self, GlyphBackend};
 use super::plot::{Chart, HLine, Marker, RangeChart, VLine, MAX_SIDE, MIN_SIDE};
+use super::text::{self, GlyphBackend};
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, KeyPointWeight, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -427,9 +427,7 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
             let (x, y) = ctx.backend_coord(&(l.x, y_hi));
             let tw = root.estimate_text_size(&l.label, &style).map_or(0, |(w, _)| w as i32);
             let (x0, x1) = (x + m.px(2.0), x + m.px(2.0) + tw + m.px(3.0));
-            let row = (0..)
-                .find(|r| !vplaced.iter().any(|&(a, b, q)| q == *r && a < x1 && x0 < b))
-                .unwrap_or(0);
+            let row = (0..).find(|r| !vplaced.iter().any(|&(a, b, q)| q == *r && a < x1 && x0 < b)).unwrap_or(0);
             vplaced.push((x0, x1, row));
             root.draw(&Text::new(l.label.clone(), (x0, y + row * m.px(13.0)), style)).map_err(e)?;
         }

@@ -25,11 +25,11 @@
 use super::html::{Figure, Report, Section, Table};
 use super::plot::{self, NamedChart};
 use crate::actuator::ActuatorSpec;
-use crate::format::{file_safe, json_num as num, json_opt as opt};
-use crate::sim::setup::ReferenceKind;
 use crate::control::spec::ControllerKind;
 use crate::control::tuning::closed_loop;
 use crate::format::format_sig;
+use crate::format::{file_safe, json_num as num, json_opt as opt};
+use crate::sim::setup::ReferenceKind;
 use crate::sim::{RunOutput, Setup, Trace};
 use crate::study::JointSummary;
 use serde_json::{json, Value};

@@ -229,7 +229,9 @@ pub fn family_charts(
     let ki_family = params.iter().any(|(k, _)| is_ki_key(k));
     let bound = |s: &Setup| s.controller.designs.get(j).and_then(|d| d.as_ref()).map(|d| d.ki_max);
     let ki_max = bound(first_setup).filter(|b| {
-        ki_family && b.is_finite() && ran.iter().all(|(_, s, _, _)| bound(s).is_some_and(|x| (x - b).abs() <= 1e-9 * b.abs()))
+        ki_family
+            && b.is_finite()
+            && ran.iter().all(|(_, s, _, _)| bound(s).is_some_and(|x| (x - b).abs() <= 1e-9 * b.abs()))
     });
     let runs: Vec<(String, &Trace)> = ran
         .iter()

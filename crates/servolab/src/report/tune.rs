@@ -374,7 +374,8 @@ pub fn text(jd: &JointDesign) -> String {
 pub fn plots(d: &Design) -> Vec<NamedChart> {
     let rows = bode_table(d);
     let x: Vec<f64> = rows.iter().map(|r| r.omega.log10()).collect();
-    let names = ["PD loop gain", "PD closed loop \u{398}/\u{398}_d", "PID loop gain", "PID closed loop \u{398}/\u{398}_d"];
+    let names =
+        ["PD loop gain", "PD closed loop \u{398}/\u{398}_d", "PID loop gain", "PID closed loop \u{398}/\u{398}_d"];
     let pick = |r: &crate::control::tuning::BodeRow, k: usize| [r.pd_loop, r.pd_closed, r.pid_loop, r.pid_closed][k];
     let bode = |db: bool| -> Vec<Series> {
         (0..4)
@@ -388,7 +389,11 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
     };
     let design_w = VLine { x: d.omega.log10(), label: format!("\u{3c9} = {} rad/s", format_sig(d.omega, 3)) };
     let gain = Chart {
-        title: format!("Bode diagram, gain (\u{3b6} = {}, \u{3c9} = {} rad/s)", format_sig(d.zeta, 3), format_sig(d.omega, 3)),
+        title: format!(
+            "Bode diagram, gain (\u{3b6} = {}, \u{3c9} = {} rad/s)",
+            format_sig(d.zeta, 3),
+            format_sig(d.omega, 3)
+        ),
         x_label: "frequency log10 \u{3c9} [log10 rad/s]".into(),
         y_label: "magnitude [dB]".into(),
         series: bode(true),
@@ -412,7 +417,11 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
     };
     let series: Vec<Series> = (0..3)
         .map(|k| Series {
-            label: if k == 0 { format!("poles, K_i = 0 \u{2026} {}", format_sig(2.0 * d.ki_max, 3)) } else { String::new() },
+            label: if k == 0 {
+                format!("poles, K_i = 0 \u{2026} {}", format_sig(2.0 * d.ki_max, 3))
+            } else {
+                String::new()
+            },
             x: dots(k, |c| c.re),
             y: dots(k, |c| c.im),
             dashed: false,
@@ -540,9 +549,8 @@ pub fn inertia_range_json(c: &JointContext, d: &Design) -> Value {
 
 /// The same as text: one line per J_eff with the poles and ζ of each loop.
 pub fn inertia_range_text(c: &JointContext, d: &Design) -> String {
-    let poles = |l: &LoopReport| {
-        l.poles.iter().map(|p| format!("{:.4}{:+.4}j", p.re, p.im)).collect::<Vec<_>>().join(", ")
-    };
+    let poles =
+        |l: &LoopReport| l.poles.iter().map(|p| format!("{:.4}{:+.4}j", p.re, p.im)).collect::<Vec<_>>().join(", ");
     let mut s = String::from("\nthe same gains across J_eff's range (poles; smallest ζ):\n");
     for (at, j, pd, pid) in inertia_range(c, d) {
         s += &format!(

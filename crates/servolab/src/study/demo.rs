@@ -254,12 +254,10 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         run["trace"] = json!(trace_file);
         runs.push(run);
         let mut figures = Vec::new();
-        for (kind, chart) in
-            [
-                ("step", crate::report::run::response_chart_with(&s.scenario, &s.out, 1, s.rows.get(1))),
-                ("voltage", plot::command(&s.out.trace, 1)),
-            ]
-        {
+        for (kind, chart) in [
+            ("step", crate::report::run::response_chart_with(&s.scenario, &s.out, 1, s.rows.get(1))),
+            ("voltage", plot::command(&s.out.trace, 1)),
+        ] {
             let svg = chart.svg().map_err(DemoError::Plot)?;
             let png = chart.png(900, 500).map_err(DemoError::Plot)?;
             let stem = format!("{}_{kind}_joint2", s.scenario.name);
