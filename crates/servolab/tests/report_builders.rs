@@ -113,7 +113,10 @@ fn a_three_variant_sweep_has_a_family_chart_per_signal_and_joint_of_interest_wit
         for c in &charts {
             let runs = c.chart.series.iter().filter(|s| !s.dashed).count();
             assert_eq!(runs, 3, "{}: one series per variant", c.stem);
-            assert!(c.chart.series.iter().all(|s| s.dashed || s.label.starts_with("controller.tune.omega = ")));
+            assert!(
+                c.chart.series.iter().all(|s| s.dashed || s.label.starts_with("\u{3c9} = ")),
+                "short legends: ω = …"
+            );
         }
         // the position chart adds the reference once
         assert_eq!(charts[0].chart.series.len(), 4);

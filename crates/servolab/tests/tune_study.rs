@@ -223,6 +223,7 @@ fn the_json_keeps_the_keys_of_tune_json() {
     top.extend([
         "ess_per_unit_disturbance",
         "given",
+        "inertia_range",
         "joint",
         "ki_max",
         "omega",
