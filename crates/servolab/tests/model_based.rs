@@ -60,8 +60,9 @@ const PUMA_TARGET: &str = "[0.4, 1.1, -2.7, 0.5, 1.2, 0.5]";
 
 /// Writes into `dir` the drives file `puma-frictionless.toml`: the built-in Puma 560's own
 /// drives (examples/puma560.toml: the Robotics Toolbox's J_m, B_m, N and the header's K_t, K_b,
-/// R_a, V_max), each repeated without its Coulomb friction (T_c± = 0), and returns the
-/// scenario head that loads the Puma with it.
+/// R_a, V_max), each repeated with its Coulomb friction set to 0 (a drives file modifies the
+/// model's drive field by field: T_c± = 0 must be written), and returns the scenario head
+/// that loads the Puma with it.
 fn frictionless_puma(dir: &TempDir) -> String {
     let m = servolab::model::load("builtin:puma560", &Default::default()).unwrap();
     let mut t = String::from("# the built-in Puma 560's drives without Coulomb friction\n");
@@ -70,7 +71,7 @@ fn frictionless_puma(dir: &TempDir) -> String {
         assert!(d.coulomb_pos > 0.0 && d.coulomb_neg < 0.0, "the Puma's own drives have Coulomb friction");
         t += &format!(
             "[drives.{}]\nrotor_inertia = {:?}\nviscous_friction = {:?}\ngear_ratio = {:?}\ntorque_constant = {:?}\n\
-             back_emf = {:?}\nresistance = {:?}\nvoltage_limit = {:?}\n\n",
+             back_emf = {:?}\nresistance = {:?}\nvoltage_limit = {:?}\ncoulomb_pos = 0.0\ncoulomb_neg = 0.0\n\n",
             j.name,
             d.rotor_inertia,
             d.viscous_friction,
