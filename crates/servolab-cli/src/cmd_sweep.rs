@@ -94,10 +94,17 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         print(&summary_text);
     } else {
+        // the variants' own durations: a swept simulation.duration shows as its range
+        let durations = results.iter().filter_map(|r| r.outcome.as_ref().ok().map(|o| o.0.simulation.duration));
+        let (lo, hi) = durations.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| (a.min(d), b.max(d)));
+        let duration = if lo < hi {
+            format!("{lo}–{hi}")
+        } else {
+            format!("{}", if lo.is_finite() { lo } else { base.simulation.duration })
+        };
         let mut out = format!(
-            "{}: {n} variants of {} s of {} ({}), {} on {} threads in {elapsed:.2} s\n\n",
+            "{}: {n} variants of {duration} s of {} ({}), {} on {} threads in {elapsed:.2} s\n\n",
             base.name,
-            base.simulation.duration,
             base.model.name(),
             base.simulation.integrator.name(),
             report::keys_text(&params),

@@ -330,3 +330,21 @@ fn ctrl_c_writes_the_variants_that_finished_and_exits_130() {
     assert!(out_dir.join("family_q_joint1.svg").is_file());
     assert_outputs_whole(&out_dir);
 }
+
+#[test]
+fn the_header_says_the_variants_own_durations() {
+    let dir = tmpdir("durations");
+    let out = servolab(&[
+        "sweep",
+        &example("single-joint.toml"),
+        "--param",
+        "simulation.duration",
+        "--values",
+        "0.5,1.5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.lines().next().unwrap().contains("2 variants of 0.5–1.5 s"), "{text}");
+}

@@ -352,7 +352,17 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                     let mut v = run_json(&r.variant.label, setup, out, summary);
                     v["label"] = json!(r.variant.label);
                     variants_json.push(v);
-                    runs_plot.push((format!("{} (K_d {:.3}, K_i {:.1})", r.variant.label, j.kd, j.ki), out));
+                    // short legends with the value: "ζ = 0.7 (K_d = 0.0601)", "K_i = 94.6 (bound/5)"
+                    let sig = crate::format::format_sig;
+                    let ki_max = setup.controller.designs[j2_index()].as_ref().map_or(f64::NAN, |d| d.ki_max);
+                    let label = if key.ends_with("zeta") {
+                        format!("ζ = {} (K_d = {})", sig(r.variant.params[0].1, 3), sig(j.kd, 3))
+                    } else if j.ki >= ki_max {
+                        format!("K_i = {} ({} × bound: unstable)", sig(j.ki, 3), sig(j.ki / ki_max, 2))
+                    } else {
+                        format!("K_i = {} (bound/{})", sig(j.ki, 3), sig(ki_max / j.ki, 3))
+                    };
+                    runs_plot.push((label, out));
                 }
                 Err(e) => text += &format!("  {:<34} could not run: {e}\n", r.variant.label),
             }
