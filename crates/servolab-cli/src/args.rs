@@ -5,16 +5,7 @@ use anyhow::{bail, Result};
 use servolab::joint;
 use servolab::model::{load, InertiaCheck, LoadOptions, Model};
 
-/// Parses a comma- or space-separated list of finite numbers.
-pub fn parse_list(s: &str) -> Result<Vec<f64>, String> {
-    s.split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|t| !t.is_empty())
-        .map(|t| match t.parse::<f64>() {
-            Ok(x) if x.is_finite() => Ok(x),
-            _ => Err(format!("expected a number, found '{t}'")),
-        })
-        .collect()
-}
+pub use servolab::format::parse_list;
 
 /// Parses `x,y,z`.
 pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {

@@ -7,9 +7,9 @@
 //! prints.
 
 use crate::interrupt::Interrupted;
-use crate::output::{file_safe, print, progress_bar, write_atomic};
+use crate::output::{file_safe, print, progress_bar};
 use crate::RunFailed;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use servolab::format::format_sig;
 use servolab::report::compare::{files, run_object, summary_text};
 use servolab::scenario::{load_scenario, load_scenario_as};
@@ -46,11 +46,7 @@ pub struct Args {
 
 /// Writes compare.json, the traces at speed 1, the plots and report.html into `dir`.
 fn write_outputs(dir: &Path, c: &Comparison) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-    for (name, bytes) in files(c)? {
-        write_atomic(&dir.join(name), &bytes)?;
-    }
-    Ok(())
+    crate::output::write_all(dir, &files(c)?)
 }
 
 pub fn run(a: Args) -> Result<()> {

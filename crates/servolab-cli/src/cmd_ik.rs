@@ -4,10 +4,9 @@ use crate::args::load_model;
 use crate::args::parse_list;
 use crate::output::print;
 use crate::RunFailed;
-use anyhow::{bail, Result};
-use servolab::ik::{explain_miss, solve_ik, IkOptions, IkTarget};
-use servolab::spatial::{rot_rpy, Vec3};
-use servolab::Data;
+use anyhow::Result;
+use servolab::ik::{solve_query, IkQuery};
+use servolab::report::ik as report;
 
 /// `servolab ik`
 #[derive(clap::Args)]
@@ -34,60 +33,17 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     let model = load_model(&a.model, None, None, a.check)?;
-    let t = parse_list(&a.target).map_err(|m| anyhow::anyhow!("--target: {m}"))?;
-    let target = match t.len() {
-        3 => IkTarget::position(Vec3::new(t[0], t[1], t[2])),
-        6 => IkTarget { position: Vec3::new(t[0], t[1], t[2]), orientation: Some(rot_rpy(t[3], t[4], t[5])) },
-        n => bail!("--target: expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW, found {n} numbers"),
-    };
-    let frame = match &a.frame {
-        Some(name) => match model.frame_index(name) {
-            Some(f) => f,
-            None => {
-                let names: Vec<&str> = model.frames().iter().map(|f| f.name.as_str()).collect();
-                bail!("--frame: no frame '{name}' in {}; the frames are: {}", a.model, names.join(", "))
-            }
-        },
-        None => model.default_tool_frame(),
-    };
-    let seed = match &a.seed {
-        Some(s) => parse_list(s).map_err(|m| anyhow::anyhow!("--seed: {m}"))?,
-        None => model.joints().iter().map(|j| 0.0f64.clamp(j.limits.lower, j.limits.upper)).collect(),
-    };
-    let mut data = Data::new(&model);
-    let opts = IkOptions::default();
-    let sol = solve_ik(&model, &mut data, frame, &target, &seed, &opts)?;
-    let diagnosis = if sol.reached {
-        None
-    } else {
-        Some(explain_miss(&model, &mut data, frame, &target, &sol, &opts)?.to_string())
-    };
+    let target = parse_list(&a.target).map_err(|m| anyhow::anyhow!("--target: {m}"))?;
+    let seed = a.seed.as_deref().map(parse_list).transpose().map_err(|m| anyhow::anyhow!("--seed: {m}"))?;
+    let query = IkQuery { target: &target, frame: a.frame.as_deref(), seed: seed.as_deref() };
+    // the library names the query's part; on the command line that is the flag
+    let answer = solve_query(&model, &query).map_err(|e| anyhow::anyhow!("--{}: {}", e.item, e.message))?;
     if a.json {
-        let mut v = serde_json::json!({
-            "q": sol.q,
-            "reached": sol.reached,
-            "position_error": sol.position_error,
-            "orientation_error": sol.orientation_error,
-            "iterations": sol.iterations,
-            "frame": model.frames()[frame].name,
-        });
-        if let Some(d) = &diagnosis {
-            v["diagnosis"] = serde_json::Value::from(d.as_str());
-        }
-        print(&format!("{v}\n"));
+        print(&format!("{}\n", report::json(&model, &answer)));
     } else {
-        let q: Vec<String> = sol.q.iter().map(|x| format!("{x:.6}")).collect();
-        print(&format!(
-            "frame {}: {} — position error {:.3e} m, orientation error {:.3e} rad, {} iterations\nq = [{}]\n",
-            model.frames()[frame].name,
-            if sol.reached { "reached" } else { "NOT reached" },
-            sol.position_error,
-            sol.orientation_error,
-            sol.iterations,
-            q.join(", ")
-        ));
+        print(&report::text(&model, &answer));
     }
-    match diagnosis {
+    match answer.diagnosis {
         Some(d) => Err(RunFailed(format!("target not reached: {d}")).into()),
         None => Ok(()),
     }

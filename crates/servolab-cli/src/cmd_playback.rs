@@ -1,12 +1,11 @@
 //! `servolab playback PROGRAM.toml [--scenario S.toml] [--out DIR] [--json]`: run a taught
 //! program on the simulated robot and report every point.
 
-use crate::output::{file_safe, print, write_atomic, write_chart};
+use crate::output::{file_safe, print};
 use crate::RunFailed;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use serde_json::Value;
 use servolab::program::{load_program, Program};
-use servolab::report::html::Figure;
 use servolab::report::playback::{self as report, points_json};
 use servolab::scenario::load_scenario;
 use servolab::study::playback::{default_setup, play, PlaybackOutput};
@@ -86,18 +85,5 @@ pub fn run(a: Args) -> Result<()> {
 }
 
 fn write_outputs(dir: &Path, program: &Program, out: &PlaybackOutput) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-    let mut csv = Vec::new();
-    out.run.trace.write_csv(&mut csv)?;
-    write_atomic(&dir.join("trace.csv"), &csv)?;
-    let summary = report::summary_json(program, out);
-    write_atomic(&dir.join("playback.json"), format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes())?;
-    let mut figures = Vec::new();
-    for chart in report::charts(out, program) {
-        let svg = write_chart(dir, &chart)?;
-        figures.push(Figure { caption: chart.caption, svg });
-    }
-    let html = report::report(program, out, figures).render();
-    write_atomic(&dir.join("report.html"), html.as_bytes())?;
-    Ok(())
+    crate::output::write_all(dir, &report::files(program, out)?)
 }

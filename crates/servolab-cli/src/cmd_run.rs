@@ -1,10 +1,9 @@
 //! `servolab run SCENARIO.toml [--out DIR]`: simulate, print the summary table, write the
 //! trace, the summary, the plots and the report.
 
-use crate::output::{file_safe, print, write_atomic, write_chart};
+use crate::output::{file_safe, print};
 use crate::RunFailed;
-use anyhow::{Context, Result};
-use servolab::report::html::Figure;
+use anyhow::Result;
 use servolab::report::run::{self as report, run_json, summary_text};
 use servolab::scenario::{load_scenario, Scenario};
 use servolab::sim::{RunOutput, Simulator};
@@ -27,20 +26,7 @@ pub struct Args {
 
 /// Writes trace.csv, summary.json, the plots and report.html into `dir`.
 pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, rows: &[JointSummary]) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-    let mut csv = Vec::new();
-    out.trace.write_csv(&mut csv)?;
-    write_atomic(&dir.join("trace.csv"), &csv)?;
-    let summary = report::summary_json(s, out, rows);
-    write_atomic(&dir.join("summary.json"), format!("{}\n", serde_json::to_string_pretty(&summary)?).as_bytes())?;
-    let mut figures = Vec::new();
-    for (j, c) in report::charts_with(s, out, rows) {
-        let svg = write_chart(dir, &c)?;
-        figures.push((j, Figure { caption: c.caption, svg }));
-    }
-    let html = report::report(s, out, rows, figures).render();
-    write_atomic(&dir.join("report.html"), html.as_bytes())?;
-    Ok(())
+    crate::output::write_all(dir, &report::files(s, out, rows)?)
 }
 
 pub fn run(a: Args) -> Result<()> {

@@ -1,13 +1,10 @@
 //! `servolab tune`: PD/PID design of one joint, or the analysis of given gains.
 
-use crate::args::{load_model, parse_list, samples};
+use crate::args::{load_model, parse_list};
 use crate::output::print;
-use anyhow::{anyhow, bail, Result};
-use servolab::analysis::{StepInfoOptions, StepRule};
-use servolab::control::tuning::{Derivative, DesignOptions, Gains};
-use servolab::model::Model;
+use anyhow::{anyhow, Result};
 use servolab::report::tune;
-use servolab::study::tune::{design_joint, DesignInertia, JointDesignRequest, JointSource, MoveRequest, PlantSource};
+use servolab::study::tune::{design_joint, TuneQuery};
 use servolab::{DesignField, InputError};
 use std::path::PathBuf;
 
@@ -116,55 +113,14 @@ pub struct Args {
     pub plot: Option<PathBuf>,
 }
 
-fn finite(name: &str, x: f64) -> Result<f64> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        bail!("{name}: expected a finite number, found {x}")
-    }
-}
-
-/// Joint `spec` (1-based number or name) → 0-based index.
-fn joint_index(model: &Model, spec: &str) -> Result<usize> {
-    let n = model.nv();
-    if let Ok(k) = spec.trim().parse::<i64>() {
-        if k < 1 || k as usize > n {
-            bail!("--joint {k}: out of range: {} has joints 1 … {n}", model.name());
-        }
-        return Ok(k as usize - 1);
-    }
-    model.joint_index(spec).ok_or_else(|| {
-        let names: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
-        anyhow!("--joint {spec}: no such joint in {}; its joints are {}", model.name(), names.join(", "))
-    })
-}
-
 /// Library input errors name the quantity ([`InputError::field`]); on the command line that is
 /// the flag. Errors about anything else (a joint's drive) are said as they are.
 fn flag_error(e: InputError) -> anyhow::Error {
-    let Some(field) = e.field else { return anyhow!("{e}") };
-    let flag = match field {
-        DesignField::Inertia => "--inertia",
-        DesignField::Damping => "--damping",
-        DesignField::Gain => "--gain",
-        DesignField::Zeta => "--zeta",
-        DesignField::Omega => "--omega",
-        DesignField::Kp => "--kp",
-        DesignField::Kd => "--kd",
-        DesignField::Ki => "--ki",
-        DesignField::KiMargin => "--ki-margin",
-        DesignField::Step => "--step",
-        DesignField::VoltageLimit => "--vmax",
-        DesignField::Joint => "--joint",
-        DesignField::Samples => "--samples",
-        DesignField::InertiaAt => "--inertia-at",
-        DesignField::MoveFrom => "--move-from",
-        DesignField::MoveTo => "--move-to",
-        DesignField::MoveTime => "--move-time",
+    match e.field {
         // no flag sets N: the drive's
-        DesignField::GearRatio => return anyhow!("{e}"),
-    };
-    anyhow!("{flag}: {}", e.message)
+        Some(DesignField::GearRatio) | None => anyhow!("{e}"),
+        Some(field) => anyhow!("{}: {}", flag(field), e.message),
+    }
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -172,80 +128,49 @@ pub fn run(a: Args) -> Result<()> {
     Ok(())
 }
 
+/// The flag that sets `field`.
+fn flag(field: DesignField) -> String {
+    match field {
+        DesignField::VoltageLimit => "--vmax".into(),
+        f => format!("--{}", f.name().replace('_', "-")),
+    }
+}
+
 /// The design report of `a`: the text, or the JSON when `a.json`.
 fn report(a: &Args) -> Result<String> {
-    let given = match (a.kp, a.kd) {
-        (Some(kp), Some(kd)) => {
-            if a.omega.is_some() || a.zeta.is_some() {
-                bail!(
-                    "--kp/--kd: give either given gains (--kp KP --kd KD) or a design (--omega W [--zeta Z]), not both"
-                );
-            }
-            Some((finite("--kp", kp)?, finite("--kd", kd)?))
-        }
-        (Some(_), None) => bail!("--kp: needs --kd too (the given PD gains K_p and K_d)"),
-        (None, Some(_)) => bail!("--kd: needs --kp too (the given PD gains K_p and K_d)"),
-        (None, None) => None,
-    };
-    let omega = match (a.omega, given) {
-        (Some(w), _) => w,
-        // not used by the analysis of given gains
-        (None, Some(_)) => 1.0,
-        (None, None) => bail!("--omega: expected the natural frequency ω [rad/s] to design for (or --kp KP --kd KD)"),
-    };
-    let zeta = a.zeta.unwrap_or(1.0);
-    for (name, x) in [("--omega", omega), ("--zeta", zeta), ("--step", a.step), ("--ki-margin", a.ki_margin)] {
-        finite(name, x)?;
-    }
-    samples(a.samples)?;
-    let derivative = match a.derivative.as_str() {
-        "error" => Derivative::Error,
-        "measurement" => Derivative::Measurement,
-        other => bail!("--derivative: expected error or measurement, found '{other}'"),
-    };
-    let rule = match a.rule.as_str() {
-        "python-control" => StepRule::PythonControl,
-        "exact" => StepRule::Exact,
-        other => bail!("--rule: expected python-control or exact, found '{other}'"),
-    };
+    let list =
+        |flag: &str, s: &Option<String>| s.as_deref().map(parse_list).transpose().map_err(|m| anyhow!("{flag}: {m}"));
     let rise = parse_list(&a.rise_limits).map_err(|m| anyhow!("--rise-limits: {m}"))?;
-    if rise.len() != 2 || !(0.0 <= rise[0] && rise[0] < rise[1] && rise[1] <= 1.0) {
-        bail!("--rise-limits: expected two fractions LOW,HIGH with 0 ≤ LOW < HIGH ≤ 1, found {}", a.rise_limits);
-    }
-    if !(a.settling_threshold > 0.0 && a.settling_threshold < 1.0) {
-        bail!("--settling-threshold: expected a fraction in (0, 1), found {}", a.settling_threshold);
-    }
-    let options = DesignOptions {
-        zeta,
-        omega,
+    let query = TuneQuery {
+        joint: a.joint.clone(),
+        inertia: a.inertia,
+        damping: a.damping,
+        gain: a.gain,
+        omega: a.omega,
+        zeta: a.zeta,
+        kp: a.kp,
+        kd: a.kd,
         ki: a.ki,
         ki_margin: a.ki_margin,
         step: a.step,
-        pid_derivative: derivative,
-        step_options: StepInfoOptions {
-            settling_threshold: a.settling_threshold,
-            rise_limits: (rise[0], rise[1]),
-            rule,
-            ..StepInfoOptions::default()
-        },
+        vmax: a.vmax,
+        inertia_at: a.inertia_at.clone(),
+        samples: a.samples,
+        seed: a.seed,
+        derivative: a.derivative.clone(),
+        rule: a.rule.clone(),
+        settling_threshold: a.settling_threshold,
+        rise_limits: rise,
+        move_to: list("--move-to", &a.move_to)?,
+        move_from: list("--move-from", &a.move_from)?,
+        move_time: a.move_time,
     };
-    let model: Model;
-    let plant = match (&a.model, a.inertia, a.gain) {
-        (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
-            bail!("give either MODEL --joint N (the plant from the model) or --inertia/--damping/--gain (a bare plant), not both")
-        }
-        (Some(spec), None, None) => {
-            model = load_model(spec, None, a.drives.as_deref(), a.check)?;
-            PlantSource::Joint(joint_source(&model, a)?)
-        }
-        (None, Some(_), Some(_)) if a.joint.is_some() => bail!("--joint needs a MODEL"),
-        (None, Some(inertia), Some(gain)) => PlantSource::Bare { inertia, damping: a.damping.unwrap_or(0.0), gain },
-        (None, _, _) => bail!(
-            "a bare plant needs --inertia J and --gain K (and --damping B, default 0); or give a MODEL and --joint N"
-        ),
+    let model = match &a.model {
+        Some(spec) => Some(load_model(spec, None, a.drives.as_deref(), a.check)?),
+        None => None,
     };
-    let gains = given.map(|(kp, kd)| Gains { kp, kd, ki: 0.0 });
-    let d = design_joint(&JointDesignRequest { plant, options, voltage_limit: a.vmax, gains }).map_err(flag_error)?;
+    let request = query.request(model.as_ref(), &flag).map_err(flag_error)?;
+    let d = design_joint(&request).map_err(flag_error)?;
     if let Some(path) = &a.bode {
         crate::output::write_atomic(path, tune::bode_csv(&d.design).as_bytes())?;
     }
@@ -264,37 +189,4 @@ fn report(a: &Args) -> Result<String> {
     } else {
         Ok(tune::text(&d))
     }
-}
-
-/// MODEL's joint as the flags choose it: which joint, which J_eff, the move d_k is taken along.
-fn joint_source<'m>(model: &'m Model, a: &Args) -> Result<JointSource<'m>> {
-    let Some(jspec) = &a.joint else { bail!("--joint N is needed with a MODEL (1 … {})", model.nv()) };
-    let joint = JointSource::new(model, joint_index(model, jspec)?).map_err(flag_error)?;
-    let inertia_at = match a.inertia_at.as_str() {
-        "mean" => DesignInertia::Mean,
-        "min" => DesignInertia::Min,
-        "max" => DesignInertia::Max,
-        other => {
-            let Some(list) = other.strip_prefix("q=") else {
-                bail!("--inertia-at: expected min, mean, max or q=Q1,Q2,…, found '{other}'")
-            };
-            DesignInertia::At(parse_list(list).map_err(|m| anyhow!("--inertia-at: {m}"))?)
-        }
-    };
-    let motion = match &a.move_to {
-        None => None,
-        Some(to) => {
-            let to = parse_list(to).map_err(|m| anyhow!("--move-to: {m}"))?;
-            let from = a.move_from.as_deref().map(parse_list).transpose().map_err(|m| anyhow!("--move-from: {m}"))?;
-            Some(MoveRequest { from, to, duration: a.move_time })
-        }
-    };
-    Ok(JointSource {
-        inertia_at,
-        inertia_at_label: Some(a.inertia_at.clone()),
-        samples: a.samples,
-        seed: a.seed,
-        motion,
-        ..joint
-    })
 }

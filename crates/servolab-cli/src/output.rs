@@ -8,50 +8,18 @@ use std::io::IsTerminal;
 use std::io::Write;
 use std::path::Path;
 
-/// Writes `bytes` to `path` through a temporary file in the same directory and a rename,
-/// so an interrupted run never leaves a half-written file under the final name.
-///
-/// The temporary file is `.NAME.tmpPID` beside `path`. A run killed while writing (SIGKILL,
-/// power loss) leaves it behind, hidden; the next successful write of the same `path`
-/// removes those of processes that no longer exist (where `/proc` tells).
+/// [`servolab::output::write_atomic`], its error naming the file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    let name = path.file_name().with_context(|| format!("{}: not a file name", path.display()))?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
-    let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e).with_context(|| format!("{}: cannot write", path.display()));
-    }
-    remove_stale_temps(&dir, &name.to_string_lossy());
-    Ok(())
+    servolab::output::write_atomic(path, bytes).with_context(|| format!("{}: cannot write", path.display()))
 }
 
-/// Removes the `.NAME.tmpPID` files in `dir` whose process is gone (`/proc/PID` missing),
-/// left by runs killed while writing `NAME`. Does nothing where there is no `/proc`.
-fn remove_stale_temps(dir: &Path, name: &str) {
-    let proc = Path::new("/proc");
-    if !proc.join("self").exists() {
-        return;
+/// Creates `dir` and writes each (file name, contents) of `files` into it atomically.
+pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
+    for (name, bytes) in files {
+        write_atomic(&dir.join(name), bytes)?;
     }
-    let prefix = format!(".{name}.tmp");
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
-    for entry in entries.flatten() {
-        let file = entry.file_name();
-        let Some(pid) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
-        let dead = pid.parse::<u32>().is_ok_and(|p| p != std::process::id() && !proc.join(pid).exists());
-        if dead {
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
+    Ok(())
 }
 
 /// Prints to stdout; a closed pipe (`| head`) ends quietly instead of panicking.
@@ -62,7 +30,7 @@ pub fn print(text: &str) {
     }
 }
 
-pub use servolab::format::{file_safe, json_num};
+pub use servolab::format::file_safe;
 
 /// A progress bar of `n` `items` (runs, variants) on stderr when it is a terminal; hidden
 /// otherwise.

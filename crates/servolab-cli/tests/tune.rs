@@ -203,7 +203,10 @@ fn bad_input_is_one_line_and_exit_2() {
     assert_bad_input(&bare(&["--vmax", "0"]), &["--vmax"]);
     assert_bad_input(&bare(&["--derivative", "sideways"]), &["--derivative", "sideways"]);
     assert_bad_input(&servolab(&["tune", "--omega", "10"]), &["--inertia", "--gain"]);
-    assert_bad_input(&servolab(&["tune", "builtin:puma560", "--joint", "7", "--omega", "10"]), &["--joint 7", "1 … 6"]);
+    assert_bad_input(
+        &servolab(&["tune", "builtin:puma560", "--joint", "7", "--omega", "10"]),
+        &["--joint", "found 7", "1 … 6"],
+    );
     assert_bad_input(&servolab(&["tune", "builtin:puma560", "--joint", "0", "--omega", "10"]), &["out of range"]);
     assert_bad_input(&servolab(&["tune", "builtin:puma560", "--joint", "elbow", "--omega", "10"]), &["joint1"]);
     assert_bad_input(&servolab(&["tune", "builtin:puma560", "--omega", "10"]), &["--joint"]);

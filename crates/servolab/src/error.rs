@@ -62,12 +62,23 @@ pub enum DesignField {
     MoveTo,
     /// The duration of that move.
     MoveTime,
+    /// The seed of the workspace sampling.
+    Seed,
+    /// The PID's derivative placement (error or measurement).
+    Derivative,
+    /// The step-metric rules (exact or python-control).
+    Rule,
+    /// The settling band.
+    SettlingThreshold,
+    /// The rise-time limits.
+    RiseLimits,
 }
 
 impl DesignField {
     /// The quantity's name in messages: `inertia`, `damping`, `gain`, `gear_ratio`,
     /// `voltage_limit`, `zeta`, `omega`, `kp`, `kd`, `ki`, `ki_margin`, `step`, `joint`, `samples`,
-    /// `inertia_at`, `move_from`, `move_to` or `move_time`.
+    /// `inertia_at`, `move_from`, `move_to`, `move_time`, `seed`, `derivative`, `rule`,
+    /// `settling_threshold` or `rise_limits`.
     pub fn name(self) -> &'static str {
         match self {
             Self::Inertia => "inertia",
@@ -88,6 +99,11 @@ impl DesignField {
             Self::MoveFrom => "move_from",
             Self::MoveTo => "move_to",
             Self::MoveTime => "move_time",
+            Self::Seed => "seed",
+            Self::Derivative => "derivative",
+            Self::Rule => "rule",
+            Self::SettlingThreshold => "settling_threshold",
+            Self::RiseLimits => "rise_limits",
         }
     }
 }

@@ -81,6 +81,18 @@ pub fn file_safe(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
+/// Parses a comma- or space-separated list of finite numbers (`"0.1, -2,3e-3"`); the error
+/// names the item that is not one.
+pub fn parse_list(s: &str) -> Result<Vec<f64>, String> {
+    s.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+        .map(|t| match t.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(format!("expected a number, found '{t}'")),
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -43,6 +43,7 @@ pub mod joint;
 pub mod kinematics;
 pub mod model;
 mod named;
+pub mod output;
 pub mod program;
 pub mod report;
 pub mod rng;

@@ -50,6 +50,22 @@ pub fn parse_state(line: &str, n: usize, first: bool) -> Result<Option<State>, I
     Ok(Some(State { q, qd, qdd, tau }))
 }
 
+/// Checks that `v` (the input named `key`) holds `n` finite numbers, with the messages of
+/// the state input: `q: expected 6 numbers (the model has 6 joints), found 5`,
+/// `qd[2]: expected a finite number, found NaN`.
+pub fn check_vector(key: &str, v: &[f64], n: usize) -> Result<(), InputError> {
+    if v.len() != n {
+        return Err(InputError::new(
+            key,
+            format!("expected {n} numbers (the model has {n} joints), found {}", v.len()),
+        ));
+    }
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(InputError::new(format!("{key}[{i}]"), format!("expected a finite number, found {}", v[i]))),
+        None => Ok(()),
+    }
+}
+
 /// `obj[key]` as a list of `n` finite numbers; `None` when the key is absent.
 fn vector(obj: &Map<String, Value>, key: &str, n: usize) -> Result<Option<Vec<f64>>, InputError> {
     let Some(v) = obj.get(key) else { return Ok(None) };

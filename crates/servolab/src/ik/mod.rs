@@ -98,3 +98,80 @@ pub struct IkSolution {
     /// Iterations over all starts.
     pub iterations: usize,
 }
+
+/// An IK question as a front end states it: a target of 3 numbers (X, Y, Z [m]) or 6
+/// (X, Y, Z, ROLL, PITCH, YAW [rad], URDF's R = Rz(yaw)·Ry(pitch)·Rx(roll)), the frame by
+/// name (default: the last link or tool of the chain) and a start configuration (default:
+/// 0, moved into the limits).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct IkQuery<'a> {
+    /// 3 or 6 numbers.
+    pub target: &'a [f64],
+    /// The frame to place, by name.
+    pub frame: Option<&'a str>,
+    /// The start configuration, one value per joint.
+    pub seed: Option<&'a [f64]>,
+}
+
+/// The answer to an [`IkQuery`]: the frame it placed, the solution, and when the target
+/// was missed, why (one line, [`explain_miss`]).
+#[derive(Clone, Debug)]
+pub struct IkAnswer {
+    /// Index of the frame placed.
+    pub frame: usize,
+    /// The best configuration found.
+    pub solution: IkSolution,
+    /// Why the target was missed; `None` when reached.
+    pub diagnosis: Option<String>,
+}
+
+/// Solves `query` on `model` with the default [`IkOptions`]. Errors name the query's part
+/// (item `target`, `frame` or `seed`) and what was expected; a front end says the item its
+/// own way (`--target`, `target=`).
+pub fn solve_query(model: &crate::Model, query: &IkQuery<'_>) -> Result<IkAnswer, crate::InputError> {
+    use crate::InputError;
+    let t = query.target;
+    if let Some(x) = t.iter().find(|x| !x.is_finite()) {
+        return Err(InputError::new("target", format!("expected finite numbers, found {x}")));
+    }
+    let target = match t.len() {
+        3 => IkTarget::position(Vec3::new(t[0], t[1], t[2])),
+        6 => IkTarget {
+            position: Vec3::new(t[0], t[1], t[2]),
+            orientation: Some(crate::spatial::rot_rpy(t[3], t[4], t[5])),
+        },
+        n => {
+            return Err(InputError::new("target", format!("expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW, found {n} numbers")))
+        }
+    };
+    let frame = match query.frame {
+        Some(name) => model.frame_index(name).ok_or_else(|| {
+            let names: Vec<&str> = model.frames().iter().map(|f| f.name.as_str()).collect();
+            InputError::new(
+                "frame",
+                format!("no frame '{name}' in {}; the frames are: {}", model.name(), names.join(", ")),
+            )
+        })?,
+        None => model.default_tool_frame(),
+    };
+    let seed = match query.seed {
+        Some(s) => s.to_vec(),
+        None => model.joints().iter().map(|j| 0.0f64.clamp(j.limits.lower, j.limits.upper)).collect(),
+    };
+    let mut data = crate::Data::new(model);
+    let opts = IkOptions::default();
+    let seed_name = |e: InputError| {
+        if e.item.starts_with("q_seed") {
+            InputError { item: e.item.replacen("q_seed", "seed", 1), ..e }
+        } else {
+            e
+        }
+    };
+    let solution = solve_ik(model, &mut data, frame, &target, &seed, &opts).map_err(seed_name)?;
+    let diagnosis = if solution.reached {
+        None
+    } else {
+        Some(explain_miss(model, &mut data, frame, &target, &solution, &opts).map_err(seed_name)?.to_string())
+    };
+    Ok(IkAnswer { frame, solution, diagnosis })
+}

@@ -538,7 +538,7 @@ pub fn html_report(c: &Comparison, figures: &[(usize, Vec<Figure>)], speed_figur
 }
 
 /// `chart` as `stem.svg` and `stem.png` (900 × 500) appended to `files`; returns the SVG.
-fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: &Chart) -> Result<String, ReportError> {
+pub(crate) fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: &Chart) -> Result<String, ReportError> {
     let plot_error = |message| ReportError::Plot { stem: stem.to_string(), message };
     let svg = chart.svg().map_err(plot_error)?;
     let png = chart.png(900, 500).map_err(plot_error)?;

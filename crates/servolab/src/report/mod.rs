@@ -47,7 +47,9 @@ pub mod compare;
 mod decimate;
 mod font;
 pub mod html;
+pub mod ik;
 pub mod joints;
+pub mod model;
 pub mod playback;
 pub mod plot;
 mod render;
@@ -55,3 +57,13 @@ pub mod run;
 pub mod sweep;
 mod text;
 pub mod tune;
+
+/// Each chart of `charts` as `STEM.svg` and `STEM.png` (900 × 500 px), as (file name,
+/// contents) to write.
+pub fn chart_files(charts: &[plot::NamedChart]) -> Result<Vec<(String, Vec<u8>)>, compare::ReportError> {
+    let mut files = Vec::new();
+    for c in charts {
+        compare::push_chart(&mut files, &c.stem, &c.chart)?;
+    }
+    Ok(files)
+}

@@ -213,3 +213,23 @@ pub fn report(program: &Program, out: &PlaybackOutput, figures: Vec<Figure>) -> 
         ],
     }
 }
+
+/// Every file of a playback, as (file name, contents) in the order to write them:
+/// trace.csv, playback.json ([`summary_json`]), each chart of [`charts`] as SVG and PNG,
+/// then report.html — what `servolab playback` writes into its output folder.
+pub fn files(program: &Program, out: &PlaybackOutput) -> Result<Vec<(String, Vec<u8>)>, super::compare::ReportError> {
+    let mut files = Vec::new();
+    let mut csv = Vec::new();
+    out.run.trace.write_csv(&mut csv)?;
+    files.push(("trace.csv".to_string(), csv));
+    let summary = summary_json(program, out);
+    let text = format!("{}\n", serde_json::to_string_pretty(&summary).map_err(std::io::Error::from)?);
+    files.push(("playback.json".to_string(), text.into_bytes()));
+    let mut figures = Vec::new();
+    for chart in charts(out, program) {
+        let svg = super::compare::push_chart(&mut files, &chart.stem, &chart.chart)?;
+        figures.push(Figure { caption: chart.caption, svg });
+    }
+    files.push(("report.html".to_string(), report(program, out, figures).render().into_bytes()));
+    Ok(files)
+}

@@ -22,6 +22,7 @@
 //! # }
 //! ```
 
+use super::compare::{push_chart, ReportError};
 use super::html::{Figure, Report, Section, Table};
 use super::plot::{self, NamedChart};
 use crate::actuator::ActuatorSpec;
@@ -347,4 +348,24 @@ pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(u
         });
     }
     Report { title: format!("servolab — {}", s.name), subtitle: format!("model {}", s.model.name()), sections }
+}
+
+/// Every file of a run, as (file name, contents) in the order to write them: trace.csv,
+/// summary.json ([`summary_json`]), each chart of [`charts_with`] as SVG and PNG, then
+/// report.html — what `servolab run` writes into its output folder.
+pub fn files(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
+    let mut files = Vec::new();
+    let mut csv = Vec::new();
+    out.trace.write_csv(&mut csv)?;
+    files.push(("trace.csv".to_string(), csv));
+    let summary = summary_json(s, out, rows);
+    let text = format!("{}\n", serde_json::to_string_pretty(&summary).map_err(std::io::Error::from)?);
+    files.push(("summary.json".to_string(), text.into_bytes()));
+    let mut figures = Vec::new();
+    for (j, c) in charts_with(s, out, rows) {
+        let svg = push_chart(&mut files, &c.stem, &c.chart)?;
+        figures.push((j, Figure { caption: c.caption, svg }));
+    }
+    files.push(("report.html".to_string(), report(s, out, rows, figures).render().into_bytes()));
+    Ok(files)
 }

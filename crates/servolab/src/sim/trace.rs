@@ -80,6 +80,19 @@ impl Trace {
         h
     }
 
+    /// The trace's columns in the CSV's order, each named as in [`Trace::csv_header`]:
+    /// `("time", t)`, then per joint `("q_NAME", q)`, `("qd_NAME", q̇)`, … .
+    pub fn columns(&self) -> Vec<(String, &[f64])> {
+        let mut cols = vec![("time".to_string(), self.time.as_slice())];
+        for (j, name) in self.joint_names.iter().enumerate() {
+            let signals = [&self.q, &self.qd, &self.reference, &self.error, &self.command, &self.current, &self.torque];
+            for (sig, values) in ["q", "qd", "ref", "error", "voltage", "current", "torque"].iter().zip(signals) {
+                cols.push((format!("{sig}_{}", csv_name(name)), values[j].as_slice()));
+            }
+        }
+        cols
+    }
+
     /// The trace as CSV bytes ([`Trace::write_csv`] into memory).
     pub fn to_csv(&self) -> Vec<u8> {
         let mut out = Vec::new();

@@ -314,3 +314,283 @@ fn joint_context(src: &JointSource<'_>) -> Result<JointContext, InputError> {
         motion,
     })
 }
+
+/// A design question as a front end states it (`servolab tune`'s flags, Python's
+/// `servolab.tune(...)` keywords): every choice optional, with the defaults of `tune`.
+/// [`TuneQuery::request`] checks it and builds the [`JointDesignRequest`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TuneQuery {
+    /// A model's joint: its number 1 … n or its name (needs a model).
+    pub joint: Option<String>,
+    /// Bare plant K / (J s² + B s): J [kg·m²].
+    pub inertia: Option<f64>,
+    /// Bare plant: B [N·m·s/rad] (default 0).
+    pub damping: Option<f64>,
+    /// Bare plant: K [N·m/V].
+    pub gain: Option<f64>,
+    /// ω [rad/s] to design for (needed unless `kp` and `kd` are given).
+    pub omega: Option<f64>,
+    /// ζ to design for (default 1).
+    pub zeta: Option<f64>,
+    /// Given K_p (with `kd`) to analyse instead of designing.
+    pub kp: Option<f64>,
+    /// Given K_d (with `kp`).
+    pub kd: Option<f64>,
+    /// The PID's K_i (default: the Routh bound / `ki_margin`).
+    pub ki: Option<f64>,
+    /// Margin of the default K_i below the Routh bound (default 10).
+    pub ki_margin: f64,
+    /// Step of the voltage check [rad at the joint] (default 1).
+    pub step: f64,
+    /// V_max [V]: overrides the drive's.
+    pub vmax: Option<f64>,
+    /// `min`, `mean` (default), `max` or `q=Q1,Q2,…`.
+    pub inertia_at: String,
+    /// Workspace samples for J_eff's range (default 1000).
+    pub samples: usize,
+    /// Seed of the workspace sampling (default 1).
+    pub seed: u64,
+    /// The PID's derivative: `error` (default) or `measurement`.
+    pub derivative: String,
+    /// Step-metric rules: `exact` (default) or `python-control`.
+    pub rule: String,
+    /// Settling band, a fraction of the final value (default 0.02).
+    pub settling_threshold: f64,
+    /// Rise-time limits, fractions of the final value (default 0.1, 0.9).
+    pub rise_limits: Vec<f64>,
+    /// Evaluate d_k along a quintic move to this configuration.
+    pub move_to: Option<Vec<f64>>,
+    /// Start of that move.
+    pub move_from: Option<Vec<f64>>,
+    /// Duration of that move [s] (default 1).
+    pub move_time: f64,
+}
+
+impl Default for TuneQuery {
+    fn default() -> Self {
+        Self {
+            joint: None,
+            inertia: None,
+            damping: None,
+            gain: None,
+            omega: None,
+            zeta: None,
+            kp: None,
+            kd: None,
+            ki: None,
+            ki_margin: 10.0,
+            step: 1.0,
+            vmax: None,
+            inertia_at: "mean".into(),
+            samples: 1000,
+            seed: 1,
+            derivative: "error".into(),
+            rule: "exact".into(),
+            settling_threshold: 0.02,
+            rise_limits: vec![0.1, 0.9],
+            move_to: None,
+            move_from: None,
+            move_time: 1.0,
+        }
+    }
+}
+
+impl TuneQuery {
+    /// Checks the query and builds the request: with `model`, for its `joint`; without, for
+    /// the bare plant. Every error is about one [`DesignField`] (`field` set), its message
+    /// naming any other input through `name` (a front end's spelling: `--kd`, `kd`).
+    pub fn request<'m>(
+        &self,
+        model: Option<&'m Model>,
+        name: &dyn Fn(DesignField) -> String,
+    ) -> Result<JointDesignRequest<'m>, InputError> {
+        use crate::analysis::StepInfoOptions;
+        use crate::control::tuning::Derivative;
+        use DesignField as F;
+        let err = |f: F, m: String| InputError::of(f, m);
+        let finite = |f: F, x: f64| {
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(err(f, format!("expected a finite number, found {x}")))
+            }
+        };
+        let given = match (self.kp, self.kd) {
+            (Some(kp), Some(kd)) => {
+                if self.omega.is_some() || self.zeta.is_some() {
+                    return Err(err(
+                        F::Kp,
+                        format!(
+                            "give either given gains ({} KP {} KD) or a design ({} W [{} Z]), not both",
+                            name(F::Kp),
+                            name(F::Kd),
+                            name(F::Omega),
+                            name(F::Zeta)
+                        ),
+                    ));
+                }
+                Some((finite(F::Kp, kp)?, finite(F::Kd, kd)?))
+            }
+            (Some(_), None) => {
+                return Err(err(F::Kp, format!("needs {} too (the given PD gains K_p and K_d)", name(F::Kd))))
+            }
+            (None, Some(_)) => {
+                return Err(err(F::Kd, format!("needs {} too (the given PD gains K_p and K_d)", name(F::Kp))))
+            }
+            (None, None) => None,
+        };
+        let omega = match (self.omega, given) {
+            (Some(w), _) => w,
+            // not used by the analysis of given gains
+            (None, Some(_)) => 1.0,
+            (None, None) => {
+                return Err(err(
+                    F::Omega,
+                    format!(
+                        "expected the natural frequency ω [rad/s] to design for (or {} KP {} KD)",
+                        name(F::Kp),
+                        name(F::Kd)
+                    ),
+                ))
+            }
+        };
+        let zeta = self.zeta.unwrap_or(1.0);
+        for (f, x) in [(F::Omega, omega), (F::Zeta, zeta), (F::Step, self.step), (F::KiMargin, self.ki_margin)] {
+            finite(f, x)?;
+        }
+        if !(1..=joint::MAX_SAMPLES).contains(&self.samples) {
+            return Err(err(
+                F::Samples,
+                format!("expected a count from 1 to at most {}, found {}", joint::MAX_SAMPLES, self.samples),
+            ));
+        }
+        let derivative = match self.derivative.as_str() {
+            "error" => Derivative::Error,
+            "measurement" => Derivative::Measurement,
+            other => return Err(err(F::Derivative, format!("expected error or measurement, found '{other}'"))),
+        };
+        let rule = match self.rule.as_str() {
+            "python-control" => StepRule::PythonControl,
+            "exact" => StepRule::Exact,
+            other => return Err(err(F::Rule, format!("expected python-control or exact, found '{other}'"))),
+        };
+        let rise = &self.rise_limits;
+        if rise.len() != 2 || !(0.0 <= rise[0] && rise[0] < rise[1] && rise[1] <= 1.0) {
+            let found: Vec<String> = rise.iter().map(|x| x.to_string()).collect();
+            return Err(err(
+                F::RiseLimits,
+                format!("expected two fractions LOW,HIGH with 0 ≤ LOW < HIGH ≤ 1, found {}", found.join(",")),
+            ));
+        }
+        if !(self.settling_threshold > 0.0 && self.settling_threshold < 1.0) {
+            return Err(err(
+                F::SettlingThreshold,
+                format!("expected a fraction in (0, 1), found {}", self.settling_threshold),
+            ));
+        }
+        let options = DesignOptions {
+            zeta,
+            omega,
+            ki: self.ki,
+            ki_margin: self.ki_margin,
+            step: self.step,
+            pid_derivative: derivative,
+            step_options: StepInfoOptions {
+                settling_threshold: self.settling_threshold,
+                rise_limits: (rise[0], rise[1]),
+                rule,
+                ..StepInfoOptions::default()
+            },
+        };
+        let plant = match (model, self.inertia, self.gain) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+                let field = if self.inertia.is_some() { F::Inertia } else { F::Gain };
+                return Err(err(
+                    field,
+                    format!(
+                        "give either a model and {} N (the plant from the model) or {}/{}/{} (a bare plant), not both",
+                        name(F::Joint),
+                        name(F::Inertia),
+                        name(F::Damping),
+                        name(F::Gain)
+                    ),
+                ));
+            }
+            (Some(model), None, None) => PlantSource::Joint(self.joint_source(model)?),
+            (None, Some(_), Some(_)) if self.joint.is_some() => return Err(err(F::Joint, "needs a model".to_string())),
+            (None, Some(inertia), Some(gain)) => {
+                PlantSource::Bare { inertia, damping: self.damping.unwrap_or(0.0), gain }
+            }
+            (None, _, _) => {
+                return Err(err(
+                    if self.inertia.is_none() { F::Inertia } else { F::Gain },
+                    format!(
+                        "a bare plant needs {} J and {} K (and {} B, default 0); or give a model and {} N",
+                        name(F::Inertia),
+                        name(F::Gain),
+                        name(F::Damping),
+                        name(F::Joint)
+                    ),
+                ))
+            }
+        };
+        let gains = given.map(|(kp, kd)| Gains { kp, kd, ki: 0.0 });
+        Ok(JointDesignRequest { plant, options, voltage_limit: self.vmax, gains })
+    }
+
+    /// The model's joint the query names, its J_eff choice and its move.
+    fn joint_source<'m>(&self, model: &'m Model) -> Result<JointSource<'m>, InputError> {
+        use DesignField as F;
+        let n = model.nv();
+        let Some(spec) = &self.joint else {
+            return Err(InputError::of(
+                F::Joint,
+                format!("expected the joint to design for, its number 1 … {n} or its name"),
+            ));
+        };
+        let k = match spec.trim().parse::<i64>() {
+            Ok(k) if k < 1 || k as usize > n => {
+                return Err(InputError::of(
+                    F::Joint,
+                    format!("out of range: {} has joints 1 … {n}, found {k}", model.name()),
+                ))
+            }
+            Ok(k) => k as usize - 1,
+            Err(_) => model.joint_index(spec).ok_or_else(|| {
+                let names: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+                InputError::of(
+                    F::Joint,
+                    format!("no joint '{spec}' in {}; its joints are {}", model.name(), names.join(", ")),
+                )
+            })?,
+        };
+        let joint = JointSource::new(model, k)?;
+        let inertia_at = match self.inertia_at.as_str() {
+            "mean" => DesignInertia::Mean,
+            "min" => DesignInertia::Min,
+            "max" => DesignInertia::Max,
+            other => {
+                let Some(list) = other.strip_prefix("q=") else {
+                    return Err(InputError::of(
+                        F::InertiaAt,
+                        format!("expected min, mean, max or q=Q1,Q2,…, found '{other}'"),
+                    ));
+                };
+                DesignInertia::At(crate::format::parse_list(list).map_err(|m| InputError::of(F::InertiaAt, m))?)
+            }
+        };
+        let motion = self.move_to.as_ref().map(|to| MoveRequest {
+            from: self.move_from.clone(),
+            to: to.clone(),
+            duration: self.move_time,
+        });
+        Ok(JointSource {
+            inertia_at,
+            inertia_at_label: Some(self.inertia_at.clone()),
+            samples: self.samples,
+            seed: self.seed,
+            motion,
+            ..joint
+        })
+    }
+}

@@ -1,0 +1,150 @@
+//! `servolab.tune` and `servolab.joints`: the joint design of `servolab tune` and the
+//! independent-joint survey of `servolab joints`.
+
+use crate::convert::to_py;
+use crate::errors::input;
+use crate::models::Model;
+use pyo3::prelude::*;
+use servolab::study::tune::{design_joint, TuneQuery};
+use servolab::{joint, report, DesignField, InputError};
+use std::path::PathBuf;
+
+/// The keyword argument that sets `field`.
+fn keyword(field: DesignField) -> String {
+    match field {
+        DesignField::VoltageLimit => "vmax".into(),
+        f => f.name().into(),
+    }
+}
+
+/// A design error, said with the keyword that sets the quantity.
+fn keyword_error(e: InputError) -> PyErr {
+    match e.field {
+        Some(DesignField::GearRatio) | None => input(e),
+        Some(f) => input(format!("{}: {}", keyword(f), e.message)),
+    }
+}
+
+/// The PD/PID design of one joint, as ``servolab tune`` makes it, returned as the dict of
+/// ``tune --json`` (``kp``, ``kd``, ``ki``, ``ki_max``, ``poles``, ``stable``, ``pid``,
+/// ``ess_per_unit_disturbance``, step metrics, ``warnings``, …).
+///
+/// The plant is a model's joint (``model`` a ``Model`` or a source string, ``joint`` its
+/// number 1 … n or name) or a bare plant K / (J s² + B s) (``inertia``, ``damping``,
+/// ``gain``). Design for ``omega`` [rad/s] and ``zeta`` (default 1), or analyse given gains
+/// ``kp`` and ``kd``; ``ki`` the PID's integral gain (default: the Routh bound /
+/// ``ki_margin``). ``rule="exact"`` (default) or ``"python-control"`` for the step metrics.
+/// ``plot`` a directory to write the Bode, root-locus and step plots into.
+#[pyfunction]
+#[pyo3(signature = (
+    model=None, *, joint=None, inertia=None, damping=None, gain=None, omega=None, zeta=None,
+    kp=None, kd=None, ki=None, ki_margin=10.0, step=1.0, vmax=None, inertia_at="mean",
+    samples=1000, seed=1, derivative="error", rule="exact", settling_threshold=0.02,
+    rise_limits=(0.1, 0.9), move_to=None, move_from=None, move_time=1.0, drives=None,
+    inertia_check="default", plot=None
+))]
+fn tune<'py>(
+    py: Python<'py>,
+    model: Option<&Bound<'py, PyAny>>,
+    joint: Option<&Bound<'py, PyAny>>,
+    inertia: Option<f64>,
+    damping: Option<f64>,
+    gain: Option<f64>,
+    omega: Option<f64>,
+    zeta: Option<f64>,
+    kp: Option<f64>,
+    kd: Option<f64>,
+    ki: Option<f64>,
+    ki_margin: f64,
+    step: f64,
+    vmax: Option<f64>,
+    inertia_at: &str,
+    samples: usize,
+    seed: u64,
+    derivative: &str,
+    rule: &str,
+    settling_threshold: f64,
+    rise_limits: (f64, f64),
+    move_to: Option<Vec<f64>>,
+    move_from: Option<Vec<f64>>,
+    move_time: f64,
+    drives: Option<PathBuf>,
+    inertia_check: &str,
+    plot: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let joint = match joint {
+        None => None,
+        Some(j) => Some(match j.extract::<i64>() {
+            Ok(k) => k.to_string(),
+            Err(_) => j.extract::<String>()?,
+        }),
+    };
+    let query = TuneQuery {
+        joint,
+        inertia,
+        damping,
+        gain,
+        omega,
+        zeta,
+        kp,
+        kd,
+        ki,
+        ki_margin,
+        step,
+        vmax,
+        inertia_at: inertia_at.to_string(),
+        samples,
+        seed,
+        derivative: derivative.to_string(),
+        rule: rule.to_string(),
+        settling_threshold,
+        rise_limits: vec![rise_limits.0, rise_limits.1],
+        move_to,
+        move_from,
+        move_time,
+    };
+    let owned;
+    let model: Option<&servolab::Model> = match model {
+        None => None,
+        Some(m) => match m.cast::<Model>() {
+            Ok(m) => {
+                owned = m.get().inner.clone();
+                Some(&*owned)
+            }
+            Err(_) => {
+                let loaded = crate::models::load_py(py, m, drives, None, inertia_check)?;
+                owned = loaded.inner;
+                Some(&*owned)
+            }
+        },
+    };
+    let d = py.detach(|| query.request(model, &keyword).and_then(|r| design_joint(&r))).map_err(keyword_error)?;
+    if let Some(dir) = plot {
+        let files = report::chart_files(&report::tune::plots(&d.design)).map_err(input)?;
+        servolab::output::write_files(&dir, &files).map_err(input)?;
+    }
+    to_py(py, &report::tune::json(&d))
+}
+
+/// The independent-joint model of every joint over the workspace, as ``servolab joints
+/// --json`` gives it: one dict per joint (``number``, ``gear_ratio``, ``rotor_inertia``,
+/// ``j_eff_min``/``mean``/``max``, ``rotor_share``, ``b_eff``, ``k``, ``holding_voltage``, …).
+#[pyfunction]
+#[pyo3(signature = (model, samples=1000, seed=1))]
+fn joints<'py>(py: Python<'py>, model: &Model, samples: usize, seed: u64) -> PyResult<Bound<'py, PyAny>> {
+    if !(1..=joint::MAX_SAMPLES).contains(&samples) {
+        return Err(input(format!(
+            "samples: expected a count from 1 to at most {}, found {samples}",
+            joint::MAX_SAMPLES
+        )));
+    }
+    let m = model.inner.clone();
+    let survey = py.detach(|| joint::survey(&m, samples, seed));
+    to_py(py, &report::joints::json(&survey)["joints"])
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(tune, m)?)?;
+    m.add_function(wrap_pyfunction!(joints, m)?)?;
+    Ok(())
+}

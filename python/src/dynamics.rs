@@ -1,0 +1,340 @@
+//! Pinocchio-style dynamics and kinematics: `rnea`, `crba`, `aba`, `coriolis`, `gravity`,
+//! `fk`, `jacobian`, `ik`, and the batches over (N, nv) arrays on every core.
+
+use crate::convert::{rows2, slice1, to_py};
+use crate::errors::input;
+use crate::models::{Data, Model};
+use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArray3, PyArrayLike1, PyArrayLike2, PyArrayMethods};
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use servolab::dynamics::{self as dyn_, states::check_vector};
+use servolab::nalgebra::DMatrix;
+use servolab::{ik as ik_, kinematics, report};
+
+type Vector<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
+type Matrix<'py> = PyArrayLike2<'py, f64, AllowTypeChange>;
+
+/// Checks a state argument: `n` finite numbers.
+fn state<'a>(name: &str, a: &'a Vector<'_>, n: usize) -> PyResult<std::borrow::Cow<'a, [f64]>> {
+    let v = slice1(a);
+    check_vector(name, &v, n).map_err(input)?;
+    Ok(v)
+}
+
+/// A matrix as a new row-major numpy array.
+fn matrix<'py>(py: Python<'py>, m: &DMatrix<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (r, c) = m.shape();
+    let mut v = Vec::with_capacity(r * c);
+    for i in 0..r {
+        for j in 0..c {
+            v.push(m[(i, j)]);
+        }
+    }
+    PyArray1::from_vec(py, v).reshape([r, c])
+}
+
+/// τ = D(q) q̈ + C(q, q̇) q̇ + g(q) by the recursive Newton–Euler algorithm [N·m or N]; with
+/// ``drives=True`` the reflected rotor inertia and viscous friction are added.
+#[pyfunction]
+#[pyo3(signature = (model, data, q, v, a, drives=false))]
+fn rnea<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    v: Vector<'py>,
+    a: Vector<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    data.check_for(model)?;
+    let n = model.inner.nv();
+    let (q, v, a) = (state("q", &q, n)?, state("v", &v, n)?, state("a", &a, n)?);
+    let tau = if drives {
+        dyn_::rnea_with_drives(&model.inner, &mut data.inner, &q, &v, &a)
+    } else {
+        dyn_::rnea(&model.inner, &mut data.inner, &q, &v, &a)
+    };
+    Ok(PyArray1::from_slice(py, tau))
+}
+
+/// The joint-space inertia matrix D(q), full and symmetric (nv × nv), by the composite rigid
+/// body algorithm; with ``drives=True`` plus the reflected rotor inertias N² J_m.
+#[pyfunction]
+#[pyo3(signature = (model, data, q, drives=false))]
+fn crba<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    data.check_for(model)?;
+    let q = state("q", &q, model.inner.nv())?;
+    let m = if drives {
+        dyn_::crba_with_drives(&model.inner, &mut data.inner, &q)
+    } else {
+        dyn_::crba(&model.inner, &mut data.inner, &q)
+    };
+    matrix(py, m)
+}
+
+/// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by the articulated body algorithm, O(n); with
+/// ``drives=True`` on the robot with its drives' rotor inertia and viscous friction.
+#[pyfunction]
+#[pyo3(signature = (model, data, q, v, tau, drives=false))]
+fn aba<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    v: Vector<'py>,
+    tau: Vector<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    data.check_for(model)?;
+    let n = model.inner.nv();
+    let (q, v, tau) = (state("q", &q, n)?, state("v", &v, n)?, state("tau", &tau, n)?);
+    let qdd = if drives {
+        dyn_::aba_with_drives(&model.inner, &mut data.inner, &q, &v, &tau)
+    } else {
+        dyn_::aba(&model.inner, &mut data.inner, &q, &v, &tau)
+    };
+    Ok(PyArray1::from_slice(py, qdd))
+}
+
+/// The Coriolis matrix C(q, q̇) of the Christoffel symbols (so that Ḋ − 2C is skew), as
+/// Pinocchio's ``computeCoriolisMatrix``.
+#[pyfunction]
+fn coriolis<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    v: Vector<'py>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    data.check_for(model)?;
+    let n = model.inner.nv();
+    let (q, v) = (state("q", &q, n)?, state("v", &v, n)?);
+    matrix(py, dyn_::coriolis(&model.inner, &mut data.inner, &q, &v))
+}
+
+/// The gravity torques g(q) [N·m or N].
+#[pyfunction]
+fn gravity<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    data.check_for(model)?;
+    let q = state("q", &q, model.inner.nv())?;
+    Ok(PyArray1::from_slice(py, dyn_::gravity(&model.inner, &mut data.inner, &q)))
+}
+
+/// A frame by name (or index).
+fn frame_index(model: &Model, frame: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
+    let m = &model.inner;
+    let Some(frame) = frame.filter(|f| !f.is_none()) else { return Ok(m.default_tool_frame()) };
+    if let Ok(i) = frame.extract::<usize>() {
+        if i < m.frames().len() {
+            return Ok(i);
+        }
+        return Err(input(format!("frame: expected an index below {}, found {i}", m.frames().len())));
+    }
+    let name: String = frame.extract()?;
+    m.frame_index(&name).ok_or_else(|| {
+        let names: Vec<&str> = m.frames().iter().map(|f| f.name.as_str()).collect();
+        input(format!("frame: no frame '{name}' in {}; the frames are: {}", m.name(), names.join(", ")))
+    })
+}
+
+/// The pose of ``frame`` (a name or index; default: the tool frame) in the base frame, a 4 × 4
+/// homogeneous transform.
+#[pyfunction]
+#[pyo3(signature = (model, data, q, frame=None))]
+fn fk<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    frame: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    data.check_for(model)?;
+    let q = state("q", &q, model.inner.nv())?;
+    let f = frame_index(model, frame)?;
+    let t = kinematics::frame_pose(&model.inner, &mut data.inner, &q, f);
+    let mut m = DMatrix::<f64>::identity(4, 4);
+    for i in 0..3 {
+        for j in 0..3 {
+            m[(i, j)] = t.rot[(i, j)];
+        }
+        m[(i, 3)] = t.trans[i];
+    }
+    matrix(py, &m)
+}
+
+/// The Jacobian of ``frame`` (6 × nv: linear velocity of its origin over angular velocity, in
+/// the base frame; Pinocchio's ``LOCAL_WORLD_ALIGNED``).
+#[pyfunction]
+#[pyo3(signature = (model, data, q, frame=None))]
+fn jacobian<'py>(
+    py: Python<'py>,
+    model: &Model,
+    data: &mut Data,
+    q: Vector<'py>,
+    frame: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    data.check_for(model)?;
+    let q = state("q", &q, model.inner.nv())?;
+    let f = frame_index(model, frame)?;
+    matrix(py, kinematics::frame_jacobian(&model.inner, &mut data.inner, &q, f))
+}
+
+/// Inverse kinematics: joint positions that put ``frame`` (default: the tool frame) at
+/// ``target`` — (x, y, z) [m] or (x, y, z, roll, pitch, yaw) [rad] — from ``seed`` (default
+/// 0 moved into the limits). Returns the dict of ``servolab ik --json``: ``q``, ``reached``,
+/// ``position_error``, ``orientation_error``, ``iterations``, ``frame`` and, when missed,
+/// ``diagnosis``.
+#[pyfunction]
+#[pyo3(signature = (model, target, frame=None, seed=None))]
+fn ik<'py>(
+    py: Python<'py>,
+    model: &Model,
+    target: Vec<f64>,
+    frame: Option<String>,
+    seed: Option<Vec<f64>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let query = ik_::IkQuery { target: &target, frame: frame.as_deref(), seed: seed.as_deref() };
+    let m = model.inner.clone();
+    let answer = py.detach(|| ik_::solve_query(&m, &query)).map_err(input)?;
+    to_py(py, &report::ik::json(&m, &answer))
+}
+
+/// Runs `f(data, row_inputs, out_row)` over the rows on every core, with one `Data` per
+/// worker, the GIL released; the same algorithm as the single call, so bit-for-bit equal.
+/// One row of a batch: the model, a worker's `Data`, the row's inputs, the row's output.
+type RowFn<'a> = dyn Fn(&servolab::model::Model, &mut servolab::Data, &[&[f64]], &mut [f64]) + Sync + 'a;
+
+fn batch(py: Python<'_>, model: &Model, inputs: &[&[f64]], rows: usize, out_len: usize, f: &RowFn<'_>) -> Vec<f64> {
+    let n = model.inner.nv();
+    let m = &*model.inner;
+    let mut out = vec![0.0; rows * out_len];
+    py.detach(|| {
+        out.par_chunks_mut(out_len.max(1)).enumerate().for_each_init(
+            || servolab::Data::new(m),
+            |data, (i, o)| {
+                // at most three inputs (q, v, a): no allocation per row
+                let mut row: [&[f64]; 3] = [&[]; 3];
+                for (r, x) in row.iter_mut().zip(inputs) {
+                    *r = &x[i * n..(i + 1) * n];
+                }
+                f(m, data, &row[..inputs.len()], o);
+            },
+        )
+    });
+    out
+}
+
+/// Checks that every batch input has the same number of rows.
+fn same_rows(names: &[&str], rows: &[usize]) -> PyResult<usize> {
+    match rows.iter().position(|&r| r != rows[0]) {
+        None => Ok(rows[0]),
+        Some(i) => Err(input(format!("{}: expected {} rows (as {}), found {}", names[i], rows[0], names[0], rows[i]))),
+    }
+}
+
+/// ``rnea`` over the rows of Q, V, A (each N × nv) on every core, the GIL released: an
+/// N × nv array, each row bit for bit the single call's.
+#[pyfunction]
+#[pyo3(signature = (model, q, v, a, drives=false))]
+fn rnea_batch<'py>(
+    py: Python<'py>,
+    model: &Model,
+    q: Matrix<'py>,
+    v: Matrix<'py>,
+    a: Matrix<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = model.inner.nv();
+    let ((nq, q), (nv_, v), (na, a)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("A", &a, n)?);
+    let rows = same_rows(&["Q", "V", "A"], &[nq, nv_, na])?;
+    let out = batch(py, model, &[&q, &v, &a], rows, n, &|m, d, x, o| {
+        let tau =
+            if drives { dyn_::rnea_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::rnea(m, d, x[0], x[1], x[2]) };
+        o.copy_from_slice(tau);
+    });
+    PyArray1::from_vec(py, out).reshape([rows, n])
+}
+
+/// ``aba`` over the rows of Q, V, TAU (each N × nv): an N × nv array of q̈.
+#[pyfunction]
+#[pyo3(signature = (model, q, v, tau, drives=false))]
+fn aba_batch<'py>(
+    py: Python<'py>,
+    model: &Model,
+    q: Matrix<'py>,
+    v: Matrix<'py>,
+    tau: Matrix<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = model.inner.nv();
+    let ((nq, q), (nv_, v), (nt, t)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("TAU", &tau, n)?);
+    let rows = same_rows(&["Q", "V", "TAU"], &[nq, nv_, nt])?;
+    let out = batch(py, model, &[&q, &v, &t], rows, n, &|m, d, x, o| {
+        let qdd =
+            if drives { dyn_::aba_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::aba(m, d, x[0], x[1], x[2]) };
+        o.copy_from_slice(qdd);
+    });
+    PyArray1::from_vec(py, out).reshape([rows, n])
+}
+
+/// ``crba`` over the rows of Q (N × nv): an N × nv × nv array.
+#[pyfunction]
+#[pyo3(signature = (model, q, drives=false))]
+fn crba_batch<'py>(
+    py: Python<'py>,
+    model: &Model,
+    q: Matrix<'py>,
+    drives: bool,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let n = model.inner.nv();
+    let (rows, q) = rows2("Q", &q, n)?;
+    let out = batch(py, model, &[&q], rows, n * n, &|m, d, x, o| {
+        let mm = if drives { dyn_::crba_with_drives(m, d, x[0]) } else { dyn_::crba(m, d, x[0]) };
+        for i in 0..n {
+            for j in 0..n {
+                o[i * n + j] = mm[(i, j)];
+            }
+        }
+    });
+    PyArray1::from_vec(py, out).reshape([rows, n, n])
+}
+
+/// ``gravity`` over the rows of Q (N × nv): an N × nv array.
+#[pyfunction]
+fn gravity_batch<'py>(py: Python<'py>, model: &Model, q: Matrix<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = model.inner.nv();
+    let (rows, q) = rows2("Q", &q, n)?;
+    let out = batch(py, model, &[&q], rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])));
+    PyArray1::from_vec(py, out).reshape([rows, n])
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    for f in [
+        wrap_pyfunction!(rnea, m)?,
+        wrap_pyfunction!(crba, m)?,
+        wrap_pyfunction!(aba, m)?,
+        wrap_pyfunction!(coriolis, m)?,
+        wrap_pyfunction!(gravity, m)?,
+        wrap_pyfunction!(fk, m)?,
+        wrap_pyfunction!(jacobian, m)?,
+        wrap_pyfunction!(ik, m)?,
+        wrap_pyfunction!(rnea_batch, m)?,
+        wrap_pyfunction!(aba_batch, m)?,
+        wrap_pyfunction!(crba_batch, m)?,
+        wrap_pyfunction!(gravity_batch, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    Ok(())
+}
