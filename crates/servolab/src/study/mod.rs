@@ -1,7 +1,8 @@
 //! Studies: many runs of the simulator, judged against what the linear design predicts.
 //!
 //! [`summary`] judges one run against its design; [`sweep`] runs a grid of variants of one
-//! scenario in parallel; [`tracking`] measures how well runs followed their path (and runs
+//! scenario in parallel; [`monte_carlo`] draws variants from distributions and measures their
+//! spread; [`tracking`] measures how well runs followed their path (and runs
 //! several side by side); [`playback`] plays a taught program on the simulated drives;
 //! [`bench`] times the core algorithms and one closed-loop step. Each takes a
 //! [`Setup`](crate::sim::Setup) (or scenario text, for a sweep's overrides) and returns
@@ -10,6 +11,7 @@
 pub mod bench;
 pub mod compare;
 pub mod demo;
+pub mod monte_carlo;
 pub mod playback;
 pub mod summary;
 pub mod sweep;
