@@ -81,7 +81,45 @@ fn run_variants<'py>(
     PyList::new(py, items)
 }
 
+/// ``n`` variants of ``scenario`` with each key of ``distributions`` (``{key: ("normal",
+/// mean, sd) | ("uniform", lo, hi)}``) drawn from ``seed``: variant i's values depend only on
+/// (seed, i, the key's position), on every platform. The keys are checked against the
+/// scenario as a sweep's are.
+#[pyfunction]
+fn monte_carlo_variants<'py>(
+    py: Python<'py>,
+    scenario: &Bound<'py, PyAny>,
+    distributions: &Bound<'py, PyDict>,
+    n: usize,
+    seed: u64,
+) -> PyResult<Bound<'py, PyList>> {
+    use servolab::study::monte_carlo::{draw, drawn_values, Distribution};
+    let setup = resolve(scenario)?;
+    let mut params: Vec<(String, Distribution)> = Vec::new();
+    for (k, v) in distributions.iter() {
+        let key: String = k.extract()?;
+        let expected = || input(format!("{key}: expected (\"normal\", MEAN, SD) or (\"uniform\", LO, HI)"));
+        let (kind, a, b): (String, f64, f64) = v.extract().map_err(|_| expected())?;
+        let d = match kind.as_str() {
+            "normal" => Distribution::normal(a, b),
+            "uniform" => Distribution::uniform(a, b),
+            _ => return Err(expected()),
+        }
+        .map_err(|e| input(format!("{key}: {}", e.message)))?;
+        params.push((key, d));
+    }
+    let variants = draw(&params, n, seed).map_err(|e| match e.item.as_str() {
+        "--samples" => input(format!("n: {}", e.message)),
+        "--param" => input(format!("distributions: {}", e.message)),
+        _ => input(e),
+    })?;
+    sweep::check_params_in(&setup.text, &setup.base_dir, &drawn_values(&params, &variants)).map_err(input)?;
+    let items: Vec<Bound<'py, PyTuple>> = variants.iter().map(|v| variant_py(py, v)).collect::<PyResult<_>>()?;
+    PyList::new(py, items)
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(monte_carlo_variants, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_variants, m)?)?;
     m.add_function(wrap_pyfunction!(run_variants, m)?)?;
     Ok(())
