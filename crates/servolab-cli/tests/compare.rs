@@ -93,7 +93,8 @@ fn tracking_example_json_report_and_sweep() {
         assert!(p.is_file() && std::fs::metadata(&p).unwrap().len() > 0, "{file} missing");
     }
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    for needle in ["Comparison at speed 1", "Speed sweep", "computed-torque", "first reaches the limit", "log10"] {
+    for needle in ["Comparison at speed 1", "Speed sweep", "computed-torque", "first reaches the limit", "logarithmic"]
+    {
         assert!(html.contains(needle), "report.html lacks {needle:?}");
     }
     let c: Value = serde_json::from_slice(&std::fs::read(dir.join("compare.json")).unwrap()).unwrap();

@@ -120,3 +120,59 @@ fn log_axis_has_intermediate_ticks() {
         assert!(texts.iter().any(|t| t == label), "no tick {label}: {texts:?}");
     }
 }
+
+/// The SVG's text elements, trimmed.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t[t.find('>')? + 1..t.find("</text>")?].trim().to_string()))
+        .collect()
+}
+
+/// The Bode diagram of a design at ω = 35 rad/s spans ω/100 … 100 ω = 0.35 … 3500 rad/s
+/// (`bode_table`): on a logarithmic ω axis the decades 1, 10, 100, 1000 rad/s are the tick
+/// labels, the series hold ω itself (not log10 ω), and the design's ω is marked at 35.
+#[test]
+fn bode_plots_have_a_logarithmic_frequency_axis_in_rad_per_s() {
+    use servolab::control::tuning::{design, DesignOptions, Plant};
+    let d = design(&Plant::new(1.0, 1.0, 1.0).unwrap(), &DesignOptions::new(35.0)).unwrap();
+    let charts = servolab::report::tune::plots(&d);
+    for stem in ["bode_gain", "bode_phase"] {
+        let c = &charts.iter().find(|c| c.stem == stem).unwrap().chart;
+        assert!(c.log_x && !c.log_y, "{stem}: a log ω axis");
+        assert_eq!(c.x_label, "frequency \u{3c9} [rad/s]");
+        let x = &c.series[0].x;
+        assert!((x[0] - 0.35).abs() < 1e-12 && (x.last().unwrap() - 3500.0).abs() < 1e-9, "{stem}: ω in rad/s");
+        assert_eq!(c.vlines[0].x, 35.0);
+        let texts = svg_texts(&c.svg().unwrap());
+        for label in ["1", "10", "100", "1000"] {
+            assert!(texts.iter().any(|t| t == label), "{stem}: no tick {label}: {texts:?}");
+        }
+        assert!(!texts.iter().any(|t| t == "2.5" || t == "-0.5"), "{stem}: log10 ticks left: {texts:?}");
+        let png = c.png(900, 520).unwrap();
+        std::fs::write(std::env::temp_dir().join(format!("servolab-{stem}.png")), png).unwrap();
+    }
+}
+
+/// A logarithmic y axis draws a value at log10 of it: the samples 1e-4 … 1e-1 (three decades)
+/// get the decade ticks, labelled by value; a value ≤ 0 is a gap, not a panic.
+#[test]
+fn chart_log_y_axis_labels_decades() {
+    let c = plot::Chart {
+        title: "log y".into(),
+        x_label: "x".into(),
+        y_label: "e [rad]".into(),
+        series: vec![plot::Series {
+            label: "e".into(),
+            x: vec![1.0, 2.0, 3.0, 4.0, 5.0],
+            y: vec![1e-4, 1e-3, 0.0, 1e-2, 1e-1],
+            dashed: false,
+        }],
+        log_y: true,
+        ..plot::Chart::default()
+    };
+    let texts = svg_texts(&c.svg().unwrap());
+    for label in ["1e-4", "0.001", "0.01", "0.1"] {
+        assert!(texts.iter().any(|t| t == label), "no tick {label}: {texts:?}");
+    }
+}

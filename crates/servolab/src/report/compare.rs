@@ -313,13 +313,15 @@ pub fn disturbance_chart(c: &Comparison) -> Chart {
     }
 }
 
-/// log10 of the largest joint error against the speed factor, one series per controller.
+/// The largest joint error (on a logarithmic axis) against the speed factor, one series per
+/// controller.
 pub fn speed_error_chart(c: &Comparison) -> Chart {
     Chart {
         title: "Largest joint error as the same path runs faster".into(),
         x_label: "speed factor (× the scenario's speed)".into(),
-        y_label: "log10 of the largest joint error |e| [log10 rad]".into(),
-        series: speed_series(c, |m| m.max_error.log10()),
+        y_label: "largest joint error |e| [rad]".into(),
+        series: speed_series(c, |m| m.max_error),
+        log_y: true,
         ..Chart::default()
     }
 }
@@ -507,11 +509,7 @@ pub fn html_report(c: &Comparison, figures: &[(usize, Vec<Figure>)], speed_figur
         moves.join(", ")
     )];
     sweep_paragraphs.extend(saturation_findings(c));
-    sweep_paragraphs.push(
-        "The error chart plots log10 of the largest joint error (the chart's axes are linear): one unit up is ten \
-         times the error."
-            .into(),
-    );
+    sweep_paragraphs.push("The error chart's error axis is logarithmic: each decade up is ten times the error.".into());
     sections.push(Section {
         heading: "Speed sweep".into(),
         paragraphs: sweep_paragraphs,
@@ -577,7 +575,7 @@ pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
     }
     let speed_figures = vec![
         Figure {
-            caption: "log10 of the largest joint error vs the speed factor".into(),
+            caption: "Largest joint error (logarithmic axis) vs the speed factor".into(),
             svg: push_chart(&mut files, "speed_max_error", &speed_error_chart(c))?,
         },
         Figure {

@@ -64,7 +64,7 @@ pub struct Marker {
     pub label: String,
 }
 
-/// A line chart: several series and horizontal lines on shared linear axes.
+/// A line chart: several series and horizontal lines on shared axes, linear or logarithmic.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Chart {
     /// Title above the plot.
@@ -81,6 +81,10 @@ pub struct Chart {
     pub vlines: Vec<VLine>,
     /// Marked points, drawn last, labelled.
     pub markers: Vec<Marker>,
+    /// Logarithmic x axis: ticks at 1, 2, 5 × 10^k labelled with the value; x ≤ 0 is not drawn.
+    pub log_x: bool,
+    /// Logarithmic y axis, likewise.
+    pub log_y: bool,
 }
 
 /// A chart as a report builder gives it: the file stem it is written under (`STEM.svg`,

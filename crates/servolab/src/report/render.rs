@@ -261,7 +261,7 @@ pub(super) const DASH_BUDGET: f64 = 25.0;
 
 /// On-screen length [px] of the polyline `seg` in `ctx`'s coordinates.
 pub(super) fn drawn_length<DB: DrawingBackend>(
-    ctx: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &ChartContext<DB, Cartesian2d<ChartAxis, ChartAxis>>,
     seg: &[(f64, f64)],
 ) -> f64 {
     let px: Vec<(i32, i32)> = seg.iter().map(|p| ctx.backend_coord(p)).collect();
@@ -281,7 +281,7 @@ pub(super) enum Joins {
 
 /// Draws the polyline `seg` with `style`, joined as `joins` says.
 pub(super) fn draw_polyline<DB: DrawingBackend>(
-    ctx: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &mut ChartContext<DB, Cartesian2d<ChartAxis, ChartAxis>>,
     seg: &[(f64, f64)],
     style: ShapeStyle,
     joins: Joins,
@@ -306,7 +306,7 @@ pub(super) fn draw_polyline<DB: DrawingBackend>(
 /// on-screen path, each a straight 2-point line (a dash crossing a vertex is split there, so
 /// no joins are needed). Interpolates in data space, which is exact on linear axes.
 pub(super) fn dash_pieces<DB: DrawingBackend>(
-    ctx: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &ChartContext<DB, Cartesian2d<ChartAxis, ChartAxis>>,
     seg: &[(f64, f64)],
     dash: f64,
     gap: f64,
@@ -352,8 +352,17 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
     let m = Metrics::new(w, h);
     let columns = w as usize;
 
-    // (series) => (drawable segments, legend entries, data ranges)
-    let segments: Vec<Vec<Vec<(f64, f64)>>> = chart.series.iter().map(|s| decimate(&s.x, &s.y, columns)).collect();
+    // (series) => (drawable segments, legend entries, data ranges); on a log axis everything
+    // is drawn in log10 of the value (a value ≤ 0 leaves a gap), so lines stay straight.
+    let (tx, ty) = (AxisMap(chart.log_x), AxisMap(chart.log_y));
+    let segments: Vec<Vec<Vec<(f64, f64)>>> = chart
+        .series
+        .iter()
+        .map(|s| match (chart.log_x, chart.log_y) {
+            (false, false) => decimate(&s.x, &s.y, columns),
+            _ => decimate(&tx.all(&s.x), &ty.all(&s.y), columns),
+        })
+        .collect();
     let mut colors = Vec::with_capacity(chart.series.len());
     let mut next = 0;
     let mut reference_drawn = false;
@@ -379,14 +388,29 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
             swatch: if s.dashed { Swatch::Dashed } else { Swatch::Solid },
         })
         .collect();
-    let hlines: Vec<&HLine> = chart.hlines.iter().filter(|l| l.y.is_finite()).collect();
+    let hlines: Vec<HLine> = chart
+        .hlines
+        .iter()
+        .map(|l| HLine { y: ty.at(l.y), label: l.label.clone() })
+        .filter(|l| l.y.is_finite())
+        .collect();
     entries.extend(hlines.iter().filter(|l| !l.label.is_empty()).map(|l| LegendEntry {
         label: l.label.clone(),
         color: LIMIT,
         swatch: Swatch::Dotted,
     }));
-    let vlines: Vec<&VLine> = chart.vlines.iter().filter(|l| l.x.is_finite()).collect();
-    let markers: Vec<&Marker> = chart.markers.iter().filter(|p| p.x.is_finite() && p.y.is_finite()).collect();
+    let vlines: Vec<VLine> = chart
+        .vlines
+        .iter()
+        .map(|l| VLine { x: tx.at(l.x), label: l.label.clone() })
+        .filter(|l| l.x.is_finite())
+        .collect();
+    let markers: Vec<Marker> = chart
+        .markers
+        .iter()
+        .map(|p| Marker { x: tx.at(p.x), y: ty.at(p.y), label: p.label.clone() })
+        .filter(|p| p.x.is_finite() && p.y.is_finite())
+        .collect();
     let points = || segments.iter().flatten().flatten().copied().chain(markers.iter().map(|p| (p.x, p.y)));
     let (x_lo, x_hi) = finite_range(points().map(|p| p.0).chain(vlines.iter().map(|l| l.x)));
     let (y_lo, y_hi) = finite_range(points().map(|p| p.1).chain(hlines.iter().map(|l| l.y)));
@@ -401,9 +425,12 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
         .margin(m.px(12.0))
         .x_label_area_size(m.px(48.0))
         .y_label_area_size(m.px(78.0))
-        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
+        .build_cartesian_2d(ChartAxis::new(x_lo, x_hi, chart.log_x), ChartAxis::new(y_lo, y_hi, chart.log_y))
         .map_err(e)?;
+    let (x_axis, y_axis) = (ChartAxis::new(x_lo, x_hi, chart.log_x), ChartAxis::new(y_lo, y_hi, chart.log_y));
     ctx.configure_mesh()
+        .x_label_formatter(&|v: &f64| x_axis.label(*v))
+        .y_label_formatter(&|v: &f64| y_axis.label(*v))
         .x_desc(chart.x_label.as_str())
         .y_desc(chart.y_label.as_str())
         .label_style(m.font(12.0))
@@ -701,6 +728,74 @@ impl Ranged for LogAxis {
 
     fn range(&self) -> std::ops::Range<f64> {
         self.lo..self.hi
+    }
+}
+
+/// How a chart maps a value to its drawing coordinate: itself on a linear axis, log10 of it
+/// on a logarithmic one (NaN for a value ≤ 0, which leaves a gap).
+#[derive(Clone, Copy)]
+pub(super) struct AxisMap(bool);
+
+impl AxisMap {
+    /// The drawing coordinate of `v`.
+    fn at(self, v: f64) -> f64 {
+        match self.0 {
+            false => v,
+            true if v > 0.0 => v.log10(),
+            true => f64::NAN,
+        }
+    }
+    /// [`Self::at`] of every value.
+    fn all(self, v: &[f64]) -> Vec<f64> {
+        v.iter().map(|&x| self.at(x)).collect()
+    }
+}
+
+/// An axis of a [`Chart`], in drawing coordinates: linear in the value, or linear in log10 of
+/// the value (see [`AxisMap`]) with its key points at the values 1, 2, 5 × 10^k of a
+/// [`LogAxis`] and labelled by the value itself (1, 10, 100, not 0, 1, 2).
+#[derive(Clone)]
+pub(super) struct ChartAxis {
+    /// The drawing range (log10 of the values on a logarithmic axis).
+    lin: RangedCoordf64,
+    /// Logarithmic.
+    log: bool,
+}
+
+impl ChartAxis {
+    /// The axis over drawing coordinates `lo … hi`.
+    fn new(lo: f64, hi: f64, log: bool) -> Self {
+        Self { lin: (lo..hi).into(), log }
+    }
+    /// The tick label at drawing coordinate `v`.
+    fn label(&self, v: f64) -> String {
+        if self.log {
+            tick_label(10f64.powf(v))
+        } else {
+            self.lin.format_ext(&v)
+        }
+    }
+}
+
+impl Ranged for ChartAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.lin.map(value, limit)
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if !self.log {
+            return self.lin.key_points(hint);
+        }
+        let r = self.lin.range();
+        let values = LogAxis { lo: 10f64.powf(r.start), hi: 10f64.powf(r.end) };
+        values.key_points(hint).into_iter().map(f64::log10).collect()
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.lin.range()
     }
 }
 

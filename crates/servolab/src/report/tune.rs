@@ -368,12 +368,12 @@ pub fn text(jd: &JointDesign) -> String {
 
 /// The design's figures (`servolab tune --plot DIR`, and reports that show a design), each
 /// with its file stem: the Bode magnitude (`bode_gain`) and phase (`bode_phase`) of both loop
-/// gains C(s)·K/(Js² + Bs) and both closed loops Θ/Θ_d against log10 ω; the PID's root locus
+/// gains C(s)·K/(Js² + Bs) and both closed loops Θ/Θ_d against ω on a logarithmic axis; the PID's root locus
 /// over K_i from 0 to twice the Routh bound (`root_locus`), the design's K_i and the bound
 /// marked; and the exact predicted unit-step responses of the PD and PID loops (`step`).
 pub fn plots(d: &Design) -> Vec<NamedChart> {
     let rows = bode_table(d);
-    let x: Vec<f64> = rows.iter().map(|r| r.omega.log10()).collect();
+    let x: Vec<f64> = rows.iter().map(|r| r.omega).collect();
     let names =
         ["PD loop gain", "PD closed loop \u{398}/\u{398}_d", "PID loop gain", "PID closed loop \u{398}/\u{398}_d"];
     let pick = |r: &crate::control::tuning::BodeRow, k: usize| [r.pd_loop, r.pd_closed, r.pid_loop, r.pid_closed][k];
@@ -387,18 +387,19 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
             })
             .collect()
     };
-    let design_w = VLine { x: d.omega.log10(), label: format!("\u{3c9} = {} rad/s", format_sig(d.omega, 3)) };
+    let design_w = VLine { x: d.omega, label: format!("\u{3c9} = {} rad/s", format_sig(d.omega, 3)) };
     let gain = Chart {
         title: format!(
             "Bode diagram, gain (\u{3b6} = {}, \u{3c9} = {} rad/s)",
             format_sig(d.zeta, 3),
             format_sig(d.omega, 3)
         ),
-        x_label: "frequency log10 \u{3c9} [log10 rad/s]".into(),
+        x_label: "frequency \u{3c9} [rad/s]".into(),
         y_label: "magnitude [dB]".into(),
         series: bode(true),
         hlines: vec![HLine { y: 0.0, label: "0 dB".into() }],
         vlines: vec![design_w.clone()],
+        log_x: true,
         ..Chart::default()
     };
     let phase = Chart {
@@ -408,6 +409,7 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
         series: bode(false),
         hlines: vec![HLine { y: -180.0, label: "\u{2212}180\u{b0}".into() }],
         vlines: vec![design_w],
+        log_x: true,
         ..Chart::default()
     };
     // Root locus: each pole as dots (branches may be sorted differently from row to row).
