@@ -84,6 +84,19 @@ fn ki_family_legends_give_k_i_and_the_routh_bound() {
     assert_eq!(q.series[1].label, format!("K_i = {} (2 \u{d7} bound: unstable)", fmt(bound * 2.0)));
     assert!(q.title.contains(&format!("Routh bound K_i,max = {}", fmt(bound))), "{}", q.title);
     assert!(q.title.starts_with("Step response, joint 1, as ki_margin varies"), "{}", q.title);
+
+    // the metric a student plots against K_i, with the bound as a vertical line
+    let k = &charts.iter().find(|c| c.stem == "ki_peak_voltage_joint1").expect("a peak |u| vs K_i chart").chart;
+    assert_eq!(k.vlines.len(), 1);
+    assert_eq!(k.vlines[0].x, bound);
+    assert_eq!(k.vlines[0].label, format!("Routh bound K_i,max = {}", fmt(bound)));
+    assert_eq!(k.series.len(), 1);
+    // K_i = bound/5 and 2 × bound, ascending; each with its run's peak |u|; a tenfold span: log K_i
+    assert_eq!(k.series[0].x, vec![rows[0].ki, results[1].outcome.as_ref().unwrap().2[0].ki]);
+    assert!((k.series[0].x[1] - 2.0 * bound).abs() < 1e-9 * bound);
+    assert_eq!(k.series[0].y, vec![rows[0].peak_voltage, results[1].outcome.as_ref().unwrap().2[0].peak_voltage]);
+    assert!(k.log_x, "K_i from bound/5 to 2 × bound spans a decade");
+    std::fs::write(std::env::temp_dir().join("servolab-ki-peak.png"), k.png(900, 520).unwrap()).unwrap();
 }
 
 /// single-joint.toml: one vertical joint (no gravity, no coupling, C q̇ = 0 for one joint), so
@@ -175,4 +188,28 @@ fn chart_log_y_axis_labels_decades() {
     for label in ["1e-4", "0.001", "0.01", "0.1"] {
         assert!(texts.iter().any(|t| t == label), "no tick {label}: {texts:?}");
     }
+}
+
+/// A K_i sweep of joint 2 only (`controller.tune.ki_margin[2]`, puma-ki-sweep.toml): joint 2's
+/// family names its Routh bound and gets the K_i chart; joint 1, whose K_i does not change,
+/// gets neither (its legends do not claim a K_i share of a bound).
+#[test]
+fn a_joint_2_ki_sweep_marks_the_bound_on_joint_2_only() {
+    let text = std::fs::read_to_string(scenarios().join("puma-ki-sweep.toml"))
+        .unwrap()
+        .replace("duration = 2.0 ", "duration = 0.02 ");
+    let params = vec![("controller.tune.ki_margin[2]".to_string(), vec![2.0, 0.5])];
+    let results = run_sweep(&text, &scenarios(), &grid(&params), &|| {});
+    let (s, _, rows) = results[1].outcome.as_ref().unwrap();
+    let bound = s.controller.designs[1].as_ref().unwrap().ki_max;
+    let j2 = sweep::family_charts(&results, &[0, 1], &params, 1, "joint2");
+    let fmt = |x: f64| servolab::format::format_sig(x, 3);
+    assert!(j2[0].chart.title.contains(&format!("Routh bound K_i,max = {}", fmt(bound))));
+    assert_eq!(j2[0].chart.series[1].label, format!("K_i = {} (2 \u{d7} bound: unstable)", fmt(rows[1].ki)));
+    let k = &j2.iter().find(|c| c.stem == "ki_peak_voltage_joint2").expect("joint 2's K_i chart").chart;
+    assert_eq!(k.vlines[0].x, bound);
+    assert!(!k.log_x, "bound/2 … 2 × bound spans less than a decade");
+    let j1 = sweep::family_charts(&results, &[0, 1], &params, 0, "joint1");
+    assert!(!j1.iter().any(|c| c.stem.starts_with("ki_") || c.chart.title.contains("Routh")), "joint 1's K_i is fixed");
+    assert!(!j1[0].chart.series[0].label.contains("bound"), "{}", j1[0].chart.series[0].label);
 }

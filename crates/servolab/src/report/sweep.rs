@@ -4,7 +4,7 @@
 //! returns values and the caller writes the files.
 
 use super::html::{Figure, Report, Section, Table};
-use super::plot::{self, NamedChart};
+use super::plot::{self, Chart, NamedChart};
 use super::run::run_json;
 use crate::format::{file_safe, format_sig};
 use crate::sim::{Failure, RunOutput, Setup, Trace};
@@ -226,7 +226,7 @@ pub fn family_charts(
         .collect();
     // The Routh bound of a K_i family (K_p, K_d the same in every run): its value, when
     // every plotted run's design has the same one.
-    let ki_family = params.iter().any(|(k, _)| is_ki_key(k));
+    let ki_family = params.iter().any(|(k, _)| is_ki_key(k) && key_applies_to(k, j, name));
     let bound = |s: &Setup| s.controller.designs.get(j).and_then(|d| d.as_ref()).map(|d| d.ki_max);
     let ki_max = bound(first_setup).filter(|b| {
         ki_family
@@ -273,21 +273,104 @@ pub fn family_charts(
     let joint = plot::joint_label(j, name);
     let bound_note = ki_max.map_or(String::new(), |b| format!("; Routh bound K_i,max = {}", format_sig(b, 3)));
     let response = plot::response_title(first_setup.reference.kind);
-    [("q", "q", response), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
+    let mut charts: Vec<NamedChart> =
+        [("q", "q", response), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
+            .into_iter()
+            .map(|(file, signal, what)| NamedChart {
+                stem: format!("family_{file}_{}", file_safe(name)),
+                caption: format!("{name} — {what} for each {}{note}{bound_note}", keys_text(params)),
+                what: format!("family {file} {name}"),
+                chart: plot::family(&format!("{what}, {joint}, as {keys} varies{note}{bound_note}"), &runs, j, signal),
+            })
+            .collect();
+    if let Some(b) = ki_max {
+        charts.push(NamedChart {
+            stem: format!("ki_peak_voltage_{}", file_safe(name)),
+            caption: format!("{name} — peak |u| of every variant against K_i, the Routh bound marked"),
+            what: format!("K_i peak voltage {name}"),
+            chart: ki_chart(results, j, &joint, b),
+        });
+    }
+    charts
+}
+
+/// A K_i family's metric chart: the peak |command| (summary `peak_voltage`) of joint `j` in
+/// every finished variant whose design has the Routh bound `bound`, against its K_i, one
+/// line per combination of the other swept keys; a vertical line at K_i,max and the drive's
+/// limit as a horizontal one. K_i on a
+/// logarithmic axis when it spans a decade or more.
+pub fn ki_chart(results: &[VariantResult], j: usize, joint: &str, bound: f64) -> Chart {
+    let same_bound = |s: &Setup| {
+        s.controller.designs.get(j).and_then(|d| d.as_ref()).is_some_and(|d| (d.ki_max - bound).abs() <= 1e-9 * bound)
+    };
+    // (other keys' legend, [(K_i, peak |u|)])
+    let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    let mut unit = String::from("V");
+    let mut limit = None;
+    for (_, r) in finished(results) {
+        let Ok((s, out, rows)) = &r.outcome else { continue };
+        let Some(row) = rows.get(j).filter(|_| same_bound(s)) else { continue };
+        if let Some(u) = out.trace.command_unit.get(j).filter(|u| !u.is_empty()) {
+            unit = u.clone();
+        }
+        limit = limit.or(out.trace.command_limit.get(j).copied().flatten().filter(|l| l.is_finite()));
+        let others: Vec<String> =
+            r.variant.params.iter().filter(|(k, _)| !is_ki_key(k)).map(|(k, x)| short_param(k, *x)).collect();
+        let label = others.join(", ");
+        match lines.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, pts)) => pts.push((row.ki, row.peak_voltage)),
+            None => lines.push((label, vec![(row.ki, row.peak_voltage)])),
+        }
+    }
+    let mut markers = Vec::new();
+    let series: Vec<plot::Series> = lines
         .into_iter()
-        .map(|(file, signal, what)| NamedChart {
-            stem: format!("family_{file}_{}", file_safe(name)),
-            caption: format!("{name} — {what} for each {}{note}{bound_note}", keys_text(params)),
-            what: format!("family {file} {name}"),
-            chart: plot::family(&format!("{what}, {joint}, as {keys} varies{note}{bound_note}"), &runs, j, signal),
+        .map(|(label, mut pts)| {
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            markers.extend(pts.iter().map(|&(x, y)| plot::Marker { x, y, label: String::new() }));
+            plot::Series {
+                label: if label.is_empty() { "peak |u| of each variant".into() } else { label },
+                x: pts.iter().map(|p| p.0).collect(),
+                y: pts.iter().map(|p| p.1).collect(),
+                dashed: false,
+            }
         })
-        .collect()
+        .collect();
+    let ki: Vec<f64> = series.iter().flat_map(|s| s.x.iter().copied()).chain([bound]).collect();
+    let (lo, hi) = ki.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    let b = format_sig(bound, 3);
+    Chart {
+        title: format!("Peak command against K_i, {joint}; Routh bound K_i,max = {b}"),
+        x_label: "integral gain K_i".into(),
+        y_label: format!("peak |u| [{unit}]"),
+        series,
+        vlines: vec![plot::VLine { x: bound, label: format!("Routh bound K_i,max = {b}") }],
+        hlines: limit
+            .map(|l| plot::HLine { y: l.abs(), label: format!("limit {} {unit}", l.abs()) })
+            .into_iter()
+            .collect(),
+        markers,
+        log_x: lo > 0.0 && hi >= 10.0 * lo,
+        ..Chart::default()
+    }
 }
 
 /// Whether a swept key sets K_i (directly or through its margin below the Routh bound).
 fn is_ki_key(key: &str) -> bool {
     let base = key.split('[').next().unwrap_or(key);
     base == "controller.ki" || base == "controller.tune.ki_margin"
+}
+
+/// Whether `key` applies to joint `j` (0-based) named `name`: a key without `[N]`, or one
+/// whose N is the joint's number (1-based) or its name.
+fn key_applies_to(key: &str, j: usize, name: &str) -> bool {
+    match key.split_once('[') {
+        None => true,
+        Some((_, rest)) => {
+            let n = rest.trim_end_matches(']').trim();
+            n == name || n.parse::<usize>().is_ok_and(|n| n == j + 1)
+        }
+    }
 }
 
 /// A swept key as a legend or title says it: the symbol for the controller's keys (`K_i`,
