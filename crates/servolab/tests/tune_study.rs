@@ -280,3 +280,68 @@ fn the_joints_survey_has_a_row_per_joint() {
     assert_eq!(v["joints"].as_array().unwrap().len(), 6);
     assert_eq!(v["joints"][1]["number"], 2);
 }
+
+/// A run of puma-pid-step.toml (PID tuned at ζ = 1, ω = 40 rad/s, K_i = bound/10, J_eff's mean
+/// over 1000 configurations, seed 1 — `servolab tune`'s defaults) carries, per tuned joint, the
+/// same `inertia_range` as `servolab tune` gives for that joint: the same function over the
+/// same sample. At J_eff = mean (the design's own J_eff) the PD poles are the design's; a
+/// bare `[plant]` (J_eff constant) and given gains have none; the run's report has the table.
+#[test]
+fn run_summary_has_tunes_inertia_range_per_tuned_joint() {
+    use servolab::report::run::{report as run_report, run_json};
+    use servolab::scenario::parse_scenario;
+    use servolab::sim::Simulator;
+    use servolab::study::summarize;
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenarios");
+    let text =
+        std::fs::read_to_string(dir.join("puma-pid-step.toml")).unwrap().replace("duration = 2.0 ", "duration = 0.01 ");
+    let s = parse_scenario(&text, &dir).unwrap();
+    let out = Simulator::new(&s).run();
+    let rows = summarize(&s, &out);
+    let v = run_json(&s.name, &s, &out, &rows);
+    let mut req = JointDesignRequest::for_joint(&s.model, 1, 40.0).unwrap();
+    req.options.zeta = 1.0;
+    req.options.ki_margin = 10.0;
+    let d = design_joint(&req).unwrap();
+    let tuned = report::tune::inertia_range_json(d.joint.as_ref().unwrap(), &d.design);
+    let range = &v["joints"][1]["inertia_range"];
+    assert_eq!(range.as_array().map(Vec::len), Some(3), "{range}");
+    for (a, b) in range.as_array().unwrap().iter().zip(tuned.as_array().unwrap()) {
+        assert_eq!(a["at"], b["at"]);
+        assert_eq!(a["j_eff"], b["j_eff"]);
+        for l in ["pd", "pid"] {
+            assert_eq!(a[l]["stable"], b[l]["stable"]);
+            let (pa, pb) = (a[l]["poles"].as_array().unwrap(), b[l]["poles"].as_array().unwrap());
+            assert_eq!(pa.len(), pb.len());
+            for (x, y) in pa.iter().zip(pb) {
+                for i in 0..2 {
+                    let (x, y) = (x[i].as_f64().unwrap(), y[i].as_f64().unwrap());
+                    assert!((x - y).abs() <= 1e-9 * y.abs().max(1.0), "{l} pole {x} vs tune's {y}");
+                }
+            }
+        }
+    }
+    let design = s.controller.designs[1].as_ref().unwrap();
+    let mean = &range[1];
+    assert_eq!(mean["at"], "mean");
+    assert_eq!(mean["j_eff"].as_f64().unwrap(), design.plant.inertia, "designed at the mean");
+    for (p, q) in mean["pd"]["poles"].as_array().unwrap().iter().zip(&design.pd.poles) {
+        assert!(
+            (p[0].as_f64().unwrap() - q.re).abs() <= 1e-9 * q.norm()
+                && (p[1].as_f64().unwrap() - q.im).abs() <= 1e-9 * q.norm()
+        );
+    }
+    let html = run_report(&s, &out, &rows, Vec::new()).render();
+    assert!(html.contains("Joint 2: the PID gains across J_eff"), "the report's table");
+
+    // a bare plant: J_eff = J everywhere, no range
+    let plant = parse_scenario(
+        "[plant]\ninertia = 1.0\ndamping = 1.0\ngain = 1.0\n[simulation]\nduration = 0.01\n\
+         [controller]\ntype = \"pd\"\n[controller.tune]\nomega = 10.0\nzeta = 0.7\n[reference]\ntarget = [1.0]\n",
+        &dir,
+    )
+    .unwrap();
+    let out = Simulator::new(&plant).run();
+    let v = run_json(&plant.name, &plant, &out, &summarize(&plant, &out));
+    assert!(v["joints"][0]["inertia_range"].is_null(), "{}", v["joints"][0]);
+}

@@ -100,6 +100,9 @@ pub struct ControllerSpec {
     /// are ω² and 2ζω, the motor-side design of the same ζ, ω is kept for reporting (`None`
     /// for a joint whose plant it cannot be made for).
     pub designs: Vec<Option<Design>>,
+    /// How the gains were tuned (the workspace sample J_eff's range was taken over), `None`
+    /// when they were given.
+    pub tuning: Option<Tuning>,
     /// The model-based controller's own model of the robot (with its drives): the scenario's
     /// model before its payload, every body's mass and inertia × `model_error.mass_scale`,
     /// plus the payload the controller believes it carries. `None` for P, PD and PID.
@@ -141,6 +144,7 @@ impl ControllerSpec {
             anti_windup: Self::DEFAULT_ANTI_WINDUP,
             gains,
             designs: vec![None; n],
+            tuning: None,
             model: None,
             model_error: ModelError::EXACT,
         }
@@ -159,7 +163,7 @@ impl ControllerSpec {
         steps: &[f64],
     ) -> Result<Self, TuneError> {
         let (gains, designs) = tune(kind, model, actuators, tuning, Self::DEFAULT_DERIVATIVE, steps)?;
-        let spec = Self { designs, ..Self::given(kind, gains) };
+        let spec = Self { designs, tuning: Some(tuning.clone()), ..Self::given(kind, gains) };
         Ok(if kind.is_model_based() { spec.with_model(model.clone(), ModelError::EXACT) } else { spec })
     }
 

@@ -30,20 +30,31 @@ use crate::control::spec::ControllerKind;
 use crate::control::tuning::closed_loop;
 use crate::format::format_sig;
 use crate::format::{file_safe, json_num as num, json_opt as opt};
+use crate::joint::InertiaStats;
 use crate::sim::setup::ReferenceKind;
 use crate::sim::{RunOutput, Setup, Trace};
+use crate::study::summary::tuned_inertia;
 use crate::study::JointSummary;
 use serde_json::{json, Value};
 
 /// One run's JSON object: `{name, model, duration, integrator, control_period, completed,
 /// failure, stats, joints: [{joint, controller, kp, kd, ki, ess_predicted, ess_simulated,
 /// overshoot, rise_time, settling_time, ess_friction_bound, status, linear_stable, peak_voltage,
-/// saturated_fraction, max_disturbance}, …]}`; non-finite numbers are null (e_ss predicted for
-/// an unstable loop, e_ss simulated and settling time unless `status` is `settled`).
+/// saturated_fraction, max_disturbance, inertia_range}, …]}`; non-finite numbers are null (e_ss
+/// predicted for an unstable loop, e_ss simulated and settling time unless `status` is
+/// `settled`). `inertia_range` is `servolab tune`'s (the design's gains at J_eff's min, mean
+/// and max over the tuning's workspace sample, [`tuned_inertia`]) for a tuned P/PD/PID joint
+/// of a model, else null.
 pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
+    let ranges = tuned_inertia(s);
     let joints: Vec<Value> = rows
         .iter()
-        .map(|r| {
+        .enumerate()
+        .map(|(k, r)| {
+            let range = match (ranges.get(k), s.controller.designs.get(k)) {
+                (Some(Some(st)), Some(Some(d))) => super::tune::inertia_range_json_over(st, d),
+                _ => Value::Null,
+            };
             json!({
                 "joint": r.joint, "controller": r.controller, "kp": r.kp, "kd": r.kd, "ki": r.ki,
                 "ess_predicted": num(r.ess_predicted), "ess_simulated": num(r.ess_simulated),
@@ -52,6 +63,7 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
                 "status": r.status.as_str(), "linear_stable": r.linear_stable,
                 "peak_voltage": num(r.peak_voltage), "saturated_fraction": r.saturated_fraction,
                 "max_disturbance": num(r.max_disturbance),
+                "inertia_range": range,
             })
         })
         .collect();
@@ -249,8 +261,18 @@ pub fn charts_with(s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Vec<(us
     charts
 }
 
+/// Joint `j`'s [`super::tune::inertia_range_table`] for the loop the run uses, if `ranges`
+/// ([`tuned_inertia`] of `s`) has its J_eff range.
+pub fn inertia_range_table(s: &Setup, ranges: &[Option<InertiaStats>], j: usize) -> Option<Table> {
+    let st = ranges.get(j)?.as_ref()?;
+    let d = s.controller.designs.get(j)?.as_ref()?;
+    let pid = s.controller.kind == ControllerKind::Pid;
+    Some(super::tune::inertia_range_table(&format!("Joint {}", j + 1), st, d, pid))
+}
+
 /// The report of a run: the summary and model tables, then one section per joint with its
-/// `figures` (each tagged with its joint, 0-based, as [`charts`] gives them).
+/// J_eff-range table (a tuned joint of a model) and its `figures` (each tagged with its
+/// joint, 0-based, as [`charts`] gives them).
 pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(usize, Figure)>) -> Report {
     let g = |x: f64| if x.is_finite() { format!("{x:.5e}") } else { "-".into() };
     let o = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.4}"));
@@ -339,11 +361,12 @@ pub fn report(s: &Setup, out: &RunOutput, rows: &[JointSummary], figures: Vec<(u
     }
     let mut sections =
         vec![Section { heading: "Summary".into(), paragraphs, tables: vec![summary, model], figures: Vec::new() }];
+    let ranges = tuned_inertia(s);
     for j in 0..s.model.nv() {
         sections.push(Section {
             heading: format!("Joint {} — {}", j + 1, s.model.joint(j).name),
             paragraphs: Vec::new(),
-            tables: Vec::new(),
+            tables: inertia_range_table(s, &ranges, j).into_iter().collect(),
             figures: figures.iter().filter(|(k, _)| *k == j).map(|(_, f)| f.clone()).collect(),
         });
     }

@@ -5,6 +5,8 @@
 use crate::analysis::{Complex, StepInfo};
 use crate::control::tuning::{bode_table, ki_root_locus, Design, LoopReport};
 use crate::format::{format_sig, json_opt};
+use crate::joint::InertiaStats;
+use crate::report::html::Table;
 use crate::report::plot::{Chart, HLine, Marker, NamedChart, Series, VLine};
 use crate::study::tune::{JointContext, JointDesign};
 use serde_json::{json, Value};
@@ -515,8 +517,13 @@ fn one_colour(series: Vec<Series>) -> Vec<Series> {
 /// closed-loop poles, their smallest ζ, and whether each loop is stable. The design holds
 /// exactly at the J_eff it was made for; elsewhere the poles move (docs/theory.md §3, §4).
 pub fn inertia_range(c: &JointContext, d: &Design) -> Vec<(&'static str, f64, LoopReport, LoopReport)> {
+    inertia_range_over(&c.stats, d)
+}
+
+/// [`inertia_range`] over J_eff's range `stats` (the sampled workspace of a tuned run).
+pub fn inertia_range_over(stats: &InertiaStats, d: &Design) -> Vec<(&'static str, f64, LoopReport, LoopReport)> {
     let opts = crate::analysis::StepInfoOptions::default();
-    [("min", c.stats.min), ("mean", c.stats.mean), ("max", c.stats.max)]
+    [("min", stats.min), ("mean", stats.mean), ("max", stats.max)]
         .into_iter()
         .filter(|(_, j)| j.is_finite() && *j > 0.0)
         .map(|(at, j)| {
@@ -536,6 +543,11 @@ fn min_zeta(l: &LoopReport) -> f64 {
 /// `inertia_range` of `servolab tune --json`: `[{at, j_eff, pd: {poles, zeta_min, stable},
 /// pid: {poles, zeta_min, stable}}]` for `min`, `mean`, `max`.
 pub fn inertia_range_json(c: &JointContext, d: &Design) -> Value {
+    inertia_range_json_over(&c.stats, d)
+}
+
+/// [`inertia_range_json`] over J_eff's range `stats`.
+pub fn inertia_range_json_over(stats: &InertiaStats, d: &Design) -> Value {
     let lp = |l: &LoopReport| {
         json!({
             "poles": l.poles.iter().map(pair).collect::<Vec<_>>(),
@@ -543,10 +555,42 @@ pub fn inertia_range_json(c: &JointContext, d: &Design) -> Value {
             "stable": l.stable,
         })
     };
-    inertia_range(c, d)
+    inertia_range_over(stats, d)
         .iter()
         .map(|(at, j, pd, pid)| json!({"at": at, "j_eff": j, "pd": lp(pd), "pid": lp(pid)}))
         .collect()
+}
+
+/// [`inertia_range_over`] as a report table for joint `name`: per J_eff (min, mean, max) the
+/// poles, smallest ζ and stability of the loop in use (the PID loop if `pid`, else the PD).
+pub fn inertia_range_table(name: &str, stats: &InertiaStats, d: &Design, pid: bool) -> Table {
+    let poles =
+        |l: &LoopReport| l.poles.iter().map(|p| format!("{:.4}{:+.4}j", p.re, p.im)).collect::<Vec<_>>().join(", ");
+    let which = if pid { "PID" } else { "PD" };
+    Table {
+        caption: format!(
+            "{name}: the {which} gains across J_eff's range over {} sampled configurations (designed at J_eff = {})",
+            stats.samples,
+            format_sig(d.plant.inertia, 4)
+        ),
+        headers: ["J_eff", "J_eff [kg·m²]", "closed-loop poles [1/s]", "smallest ζ", "stable"]
+            .iter()
+            .map(|h| h.to_string())
+            .collect(),
+        rows: inertia_range_over(stats, d)
+            .iter()
+            .map(|(at, j, pd, pid_l)| {
+                let l = if pid { pid_l } else { pd };
+                vec![
+                    at.to_string(),
+                    format!("{j:.4e}"),
+                    poles(l),
+                    format_sig(min_zeta(l), 3),
+                    if l.stable { "yes" } else { "no" }.to_string(),
+                ]
+            })
+            .collect(),
+    }
 }
 
 /// The same as text: one line per J_eff with the poles and ζ of each loop.

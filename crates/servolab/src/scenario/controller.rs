@@ -184,7 +184,7 @@ pub(super) fn controller(
     // gains: given or tuned, exactly one
     let given = [("kp", &c.kp), ("kd", &c.kd), ("ki", &c.ki)];
     let first_given = given.iter().find_map(|(k, v)| v.as_ref().map(|v| (*k, v)));
-    let (gains, designs) = match (first_given, &c.tune) {
+    let (gains, designs, tuning) = match (first_given, &c.tune) {
         (Some((k, v)), Some(_)) => {
             return Err(cx.at(
                 &format!("controller.{k}"),
@@ -196,7 +196,7 @@ pub(super) fn controller(
             ))
         }
         (None, None) => return Err(neither()),
-        (Some(_), None) => (given_gains(cx, c, kind, n)?, vec![None; n]),
+        (Some(_), None) => (given_gains(cx, c, kind, n)?, vec![None; n], None),
         (None, Some(t)) => tuned_gains(cx, model, t, kind, derivative, robot.actuators, reference)?,
     };
 
@@ -267,6 +267,7 @@ pub(super) fn controller(
         anti_windup,
         gains,
         designs,
+        tuning,
         model: controller_model,
         model_error,
     })
@@ -400,7 +401,7 @@ pub(super) fn given_gains(
     Ok((0..n).map(|k| Gains { kp: kp[k], kd: kd[k], ki: ki[k] }).collect())
 }
 
-pub(super) type Tuned = (Vec<Gains>, Vec<Option<Design>>);
+pub(super) type Tuned = (Vec<Gains>, Vec<Option<Design>>, Option<Tuning>);
 
 pub(super) fn tuned_gains(
     cx: &Ctx,
@@ -463,5 +464,7 @@ pub(super) fn tuned_gains(
 
     let tuning = Tuning { omega, zeta, inertia_at, ki_margin, samples, seed };
     let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
-    tune(kind, model, actuators, &tuning, derivative, &steps).map_err(|e| cx.at_table(table, e.to_string(), table))
+    let (gains, designs) = tune(kind, model, actuators, &tuning, derivative, &steps)
+        .map_err(|e| cx.at_table(table, e.to_string(), table))?;
+    Ok((gains, designs, Some(tuning)))
 }

@@ -301,7 +301,14 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                         ]
                     })
                     .collect(),
-            }],
+            }]
+            .into_iter()
+            .chain(crate::report::run::inertia_range_table(
+                &s.scenario,
+                &crate::study::summary::tuned_inertia(&s.scenario),
+                j2_index(),
+            ))
+            .collect(),
             figures,
         });
     }

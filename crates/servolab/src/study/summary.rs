@@ -301,3 +301,25 @@ pub fn design_warnings(s: &Setup) -> Vec<String> {
     }
     out
 }
+
+/// Per joint, J_eff's range over the workspace sample its gains were tuned on (the
+/// `[controller.tune]` samples and seed, [`joint::inertia_stats`], the same numbers the
+/// design took J_eff from) — for a tuned P/PD/PID joint whose J_eff varies; `None` for given
+/// gains, a model-based controller, or a J_eff that does not vary (a bare `[plant]`).
+pub fn tuned_inertia(s: &Setup) -> Vec<Option<joint::InertiaStats>> {
+    let n = s.model.nv();
+    let c = &s.controller;
+    let linear = matches!(c.kind, ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid);
+    let Some(t) = c.tuning.as_ref().filter(|_| linear && c.designs.iter().any(Option::is_some)) else {
+        return vec![None; n];
+    };
+    let mut data = Data::new(&s.model);
+    joint::inertia_stats(&s.model, &mut data, t.samples, t.seed)
+        .into_iter()
+        .enumerate()
+        .map(|(k, st)| {
+            let varies = st.max - st.min > 1e-12 * st.max.abs();
+            (varies && c.designs.get(k).is_some_and(Option::is_some)).then_some(st)
+        })
+        .collect()
+}
