@@ -122,6 +122,24 @@ fn pid_and_computed_torque_at_speeds_one_and_two() {
     assert_eq!(names.iter().filter(|n| n.starts_with("error_") || n.starts_with("voltage_")).count(), 6 * 2 * 2);
     let html = String::from_utf8(out.last().unwrap().1.clone()).unwrap();
     assert!(html.contains("servolab compare — tracking") && html.contains("Speed sweep"));
+
+    // d_k over time: a per-joint overlay of the controllers, and the trace's d_k is the
+    // signal whose largest |·| is max_disturbance (the same samples: equal exactly)
+    assert_eq!(names.iter().filter(|n| n.starts_with("disturbance_")).count(), 6 * 2);
+    for r in c.at_one() {
+        let o = &r.outcome.as_ref().unwrap().output;
+        for k in 0..6 {
+            let d = &o.trace.disturbance[k];
+            assert_eq!(d.len(), o.trace.len());
+            let m = d.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            assert_eq!(m, o.max_disturbance[k], "{} joint {}", r.kind.name(), k + 1);
+        }
+    }
+    let chart = servolab::report::compare::disturbance_overlay(&c, 1);
+    assert_eq!(chart.series.len(), 2);
+    assert_eq!(chart.series[0].label, "pid");
+    assert_eq!(chart.y_label, "disturbance d_k [N\u{b7}m]");
+    std::fs::write(std::env::temp_dir().join("servolab-compare-dk.png"), chart.png(900, 520).unwrap()).unwrap();
 }
 
 #[test]

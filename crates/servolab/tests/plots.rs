@@ -107,6 +107,13 @@ fn max_disturbance_includes_the_external_load() {
     let out = Simulator::new(&s).run();
     assert!((out.max_disturbance[0] - 10.0).abs() < 1e-9, "{:?}", out.max_disturbance);
     assert!((summarize(&s, &out)[0].max_disturbance - 10.0).abs() < 1e-9);
+    // and over time: d = 0 before the load comes on at 0.5 s, 10 N·m from then on
+    let d = &out.trace.disturbance[0];
+    assert_eq!(d.len(), out.trace.len());
+    for (t, d) in out.trace.time.iter().zip(d) {
+        let want = if *t >= 0.5 { 10.0 } else { 0.0 };
+        assert!((d - want).abs() < 1e-9, "d({t}) = {d}");
+    }
 }
 
 /// A log axis over less than two decades is labelled at 1, 2, 5 × 10^k, not at two decades only.

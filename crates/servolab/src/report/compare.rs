@@ -271,6 +271,19 @@ pub fn voltage_overlay(c: &Comparison, j: usize) -> Chart {
     )
 }
 
+/// Joint `j`'s disturbance d_k (coupling + velocity + gravity + the external load, as the
+/// trace records it) under every controller, at speed 1; its largest |·| is the run's
+/// `max_disturbance` of the joint.
+pub fn disturbance_overlay(c: &Comparison, j: usize) -> Chart {
+    let name = &c.base().model.joint(j).name;
+    plot::family(
+        &format!("Disturbance d_k, {}, each controller", plot::joint_label(j, name)),
+        &traces(c),
+        j,
+        "disturbance",
+    )
+}
+
 /// One series per controller of `f(metrics)` against the speed factor.
 fn speed_series(c: &Comparison, f: impl Fn(&TrackingMetrics) -> f64) -> Vec<Series> {
     c.kinds
@@ -547,8 +560,8 @@ pub(crate) fn push_chart(files: &mut Vec<(String, Vec<u8>)>, stem: &str, chart: 
 
 /// Every file of the comparison, as (file name, contents) in the order to write them:
 /// compare.json (see [`compare_json`]), the traces
-/// at speed 1 (`trace_CONTROLLER.csv`), the error and command overlays of each joint
-/// (`error_JOINT`, `voltage_JOINT`), the speed charts (`speed_max_error`,
+/// at speed 1 (`trace_CONTROLLER.csv`), the error, command and d_k overlays of each joint
+/// (`error_JOINT`, `voltage_JOINT`, `disturbance_JOINT`), the speed charts (`speed_max_error`,
 /// `speed_peak_voltage`) and the largest |d_k| per joint (`max_disturbance`) as SVG and PNG, then report.html.
 pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
     let mut files = Vec::new();
@@ -567,7 +580,11 @@ pub fn files(c: &Comparison) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
         let name = base.model.joint(j).name.clone();
         let safe = file_safe(&name);
         let mut figs = Vec::new();
-        for (kind, chart) in [("error", error_overlay(c, j)), ("voltage", voltage_overlay(c, j))] {
+        for (kind, chart) in [
+            ("error", error_overlay(c, j)),
+            ("voltage", voltage_overlay(c, j)),
+            ("disturbance", disturbance_overlay(c, j)),
+        ] {
             let svg = push_chart(&mut files, &format!("{kind}_{safe}"), &chart)?;
             figs.push(Figure { caption: format!("{name} — {kind}, every controller at speed 1"), svg });
         }

@@ -289,7 +289,8 @@ type SignalOf = fn(&Trace) -> &Vec<Vec<f64>>;
 /// its run's label (e.g. the gain it used).
 ///
 /// `signal` is one of "q" (adds the first run's reference q_d once, dashed), "qd", "error",
-/// "command" (adds the first run's ±limit lines, if any), "current" or "torque". An unknown
+/// "command" (adds the first run's ±limit lines, if any), "current", "torque" or
+/// "disturbance" (d_k). An unknown
 /// signal gives a chart without series that names the problem in its title.
 pub fn family(title: &str, runs: &[(String, &Trace)], j: usize, signal: &str) -> Chart {
     let first = runs.first().map(|(_, t)| *t);
@@ -300,6 +301,7 @@ pub fn family(title: &str, runs: &[(String, &Trace)], j: usize, signal: &str) ->
         "command" => (first.map_or_else(|| "voltage u [V]".to_string(), |t| command_axis(t, j)), |t| &t.command),
         "current" => ("current i [A]".to_string(), |t| &t.current),
         "torque" => ("joint torque \u{3c4} [N\u{b7}m]".to_string(), |t| &t.torque),
+        "disturbance" => ("disturbance d_k [N\u{b7}m]".to_string(), |t| &t.disturbance),
         other => {
             return Chart {
                 title: format!("{title} (unknown signal \u{201c}{other}\u{201d})"),

@@ -63,7 +63,7 @@ pub const MAX_STEPS: f64 = 1e9;
 pub const MAX_STEPS_PER_PERIOD: f64 = 1e6;
 
 /// Most memory the recorded trace may take [bytes] (1 GiB): duration × record_rate samples
-/// of 1 + 7 n numbers each.
+/// of 1 + 8 n numbers each.
 pub const MAX_TRACE_BYTES: f64 = 1073741824.0;
 
 /// The defaults of the schema.

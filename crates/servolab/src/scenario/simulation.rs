@@ -106,7 +106,7 @@ pub(super) fn simulation(
         );
         return Err(cx.src.err_at(key, msg, at));
     }
-    let values = 1 + 7 * n;
+    let values = 1 + 8 * n; // time, then per joint the trace's eight signals
     let samples = (duration / record_period).ceil() + 2.0;
     let bytes = samples * values as f64 * 8.0;
     if bytes > MAX_TRACE_BYTES {

@@ -401,8 +401,8 @@ impl<'m> Simulator<'m> {
         Ok(())
     }
 
-    /// Appends the current sample to the recorder's trace, the disturbance magnitudes to its
-    /// maxima.
+    /// Appends the current sample to the recorder's trace (d_k with it), the disturbance
+    /// magnitudes to its maxima.
     fn record(&mut self, rec: &mut Recorder) {
         let Recorder { trace, data, max_d } = rec;
         let model: &'m Model = &self.setup.model;
@@ -425,7 +425,9 @@ impl<'m> Simulator<'m> {
         joint::disturbance_totals(model, data, q, qd, qdd, &mut self.d_buf);
         // + the external load of `[disturbance]`, on the same side as (C q̇ + g)_k
         for (k, (m, d)) in max_d.iter_mut().zip(&self.d_buf).enumerate() {
-            *m = m.max((d + self.setup.disturbance.at(self.t, k)).abs());
+            let d = d + self.setup.disturbance.at(self.t, k);
+            trace.disturbance[k].push(d);
+            *m = m.max(d.abs());
         }
     }
 

@@ -23,6 +23,11 @@ pub struct Trace {
     pub current: Vec<Vec<f64>>,
     /// Actuator torque on the joint [N·m].
     pub torque: Vec<Vec<f64>>,
+    /// The disturbance d_k the independent-joint model lumps, joint side [N·m]: coupling
+    /// Σ_{j≠k} d_kj q̈_j + velocity and gravity (C q̇ + g)_k at the plant's q̈, plus the
+    /// `[disturbance]` load (docs/theory.md §3); its largest |·| is
+    /// [`RunOutput::max_disturbance`](crate::sim::RunOutput::max_disturbance). Not in the CSV.
+    pub disturbance: Vec<Vec<f64>>,
     /// Unit of each joint's command ("V" or "N·m").
     pub command_unit: Vec<String>,
     /// Each joint's command limit, if any.
@@ -44,6 +49,7 @@ impl Trace {
             command: v(),
             current: v(),
             torque: v(),
+            disturbance: v(),
             command_unit: vec![String::new(); n],
             command_limit: vec![None; n],
         }
