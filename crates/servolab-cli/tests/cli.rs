@@ -140,8 +140,16 @@ fn demo_runs_the_lecture_study_and_writes_its_report() {
     assert_eq!(sweeps.len(), 2);
     assert_eq!(sweeps[0]["key"], "controller.tune.zeta");
     assert_eq!(sweeps[0]["variants"].as_array().unwrap().len(), 6);
-    assert_eq!(sweeps[1]["key"], "controller.tune.ki_margin");
+    // the K_i sweep on the shoulder only: joint 2's K_i grows, joint 1's stays bound/10
+    assert_eq!(sweeps[1]["key"], "controller.tune.ki_margin[2]");
     assert!(sweeps[1]["variants"][0]["joints"].is_array(), "{}", sweeps[1]["variants"][0]);
+    let ki = |v: usize, j: usize| sweeps[1]["variants"][v]["joints"][j]["ki"].as_f64().unwrap();
+    let last = sweeps[1]["variants"].as_array().unwrap().len() - 1;
+    assert_eq!(ki(0, 0), ki(last, 0), "joint 1 keeps its K_i");
+    assert!((ki(last, 1) / ki(0, 1) - 40.0).abs() < 1e-9, "joint 2: ki_margin 20 → 0.5, K_i × 40");
+    assert!(dir.join("sweep_ki_peak_voltage_joint2.png").is_file());
+    // the runs' joints carry tune's inertia_range (the shoulder is tuned on the Puma)
+    assert_eq!(summary["runs"][0]["joints"][1]["inertia_range"].as_array().map(Vec::len), Some(3));
 }
 
 #[test]

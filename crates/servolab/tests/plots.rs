@@ -97,6 +97,15 @@ fn ki_family_legends_give_k_i_and_the_routh_bound() {
     assert_eq!(k.series[0].y, vec![rows[0].peak_voltage, results[1].outcome.as_ref().unwrap().2[0].peak_voltage]);
     assert!(k.log_x, "K_i from bound/5 to 2 × bound spans a decade");
     std::fs::write(std::env::temp_dir().join("servolab-ki-peak.png"), k.png(900, 520).unwrap()).unwrap();
+    // and the residual oscillation: largest |e| over each run's last quarter, by hand
+    let r = &charts.iter().find(|c| c.stem == "ki_residual_error_joint1").expect("a residual |e| chart").chart;
+    assert!(r.log_y && r.vlines[0].x == bound);
+    let late = |i: usize| {
+        let t = &results[i].outcome.as_ref().unwrap().1.trace;
+        let from = t.time[0] + 0.75 * (t.time.last().unwrap() - t.time[0]);
+        (0..t.len()).filter(|&k| t.time[k] >= from).map(|k| t.error[0][k].abs()).fold(f64::NAN, f64::max)
+    };
+    assert_eq!(r.series[0].y, vec![late(0), late(1)]);
 }
 
 /// single-joint.toml: one vertical joint (no gravity, no coupling, C q̇ = 0 for one joint), so

@@ -290,6 +290,14 @@ pub fn family_charts(
             what: format!("K_i peak voltage {name}"),
             chart: ki_chart(results, j, &joint, b),
         });
+        charts.push(NamedChart {
+            stem: format!("ki_residual_error_{}", file_safe(name)),
+            caption: format!(
+                "{name} — largest |e| over the last quarter of each run against K_i, the Routh bound marked"
+            ),
+            what: format!("K_i residual error {name}"),
+            chart: ki_error_chart(results, j, &joint, b),
+        });
     }
     charts
 }
@@ -297,13 +305,68 @@ pub fn family_charts(
 /// A K_i family's metric chart: the peak |command| (summary `peak_voltage`) of joint `j` in
 /// every finished variant whose design has the Routh bound `bound`, against its K_i, one
 /// line per combination of the other swept keys; a vertical line at K_i,max and the drive's
-/// limit as a horizontal one. K_i on a
-/// logarithmic axis when it spans a decade or more.
+/// limit as a horizontal one. K_i on a logarithmic axis when it spans a decade or more.
 pub fn ki_chart(results: &[VariantResult], j: usize, joint: &str, bound: f64) -> Chart {
+    let (series, markers, unit, limit) = ki_series(results, j, bound, |row, _| row.peak_voltage);
+    let b = format_sig(bound, 3);
+    Chart {
+        title: format!("Peak command against K_i, {joint}; Routh bound K_i,max = {b}"),
+        y_label: format!("peak |u| [{unit}]"),
+        hlines: limit
+            .map(|l| plot::HLine { y: l.abs(), label: format!("limit {} {unit}", l.abs()) })
+            .into_iter()
+            .collect(),
+        ..ki_frame(series, markers, bound)
+    }
+}
+
+/// The same for the oscillation a K_i leaves: the largest |e| of joint `j` over the last
+/// quarter of each run (a variant whose trace was not kept is left out), on a logarithmic
+/// axis — small where the loop settles, the size of the limit cycle past the bound.
+pub fn ki_error_chart(results: &[VariantResult], j: usize, joint: &str, bound: f64) -> Chart {
+    let late = |_: &JointSummary, t: &Trace| -> f64 {
+        let (Some(&t0), Some(&t1)) = (t.time.first(), t.time.last()) else { return f64::NAN };
+        let from = t0 + 0.75 * (t1 - t0);
+        let e = t.error.get(j).map_or(&[][..], Vec::as_slice);
+        t.time.iter().zip(e).filter(|(t, _)| **t >= from).map(|(_, e)| e.abs()).fold(f64::NAN, f64::max)
+    };
+    let (series, markers, _, _) = ki_series(results, j, bound, late);
+    let b = format_sig(bound, 3);
+    Chart {
+        title: format!("Residual error against K_i, {joint}; Routh bound K_i,max = {b}"),
+        y_label: "largest |e| over the last quarter of the run [rad]".into(),
+        log_y: true,
+        ..ki_frame(series, markers, bound)
+    }
+}
+
+/// The axes of a K_i metric chart: K_i (logarithmic when it spans a decade), the bound's line.
+fn ki_frame(series: Vec<plot::Series>, markers: Vec<plot::Marker>, bound: f64) -> Chart {
+    let ki: Vec<f64> = series.iter().flat_map(|s| s.x.iter().copied()).chain([bound]).collect();
+    let (lo, hi) = ki.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    Chart {
+        x_label: "integral gain K_i".into(),
+        series,
+        vlines: vec![plot::VLine { x: bound, label: format!("Routh bound K_i,max = {}", format_sig(bound, 3)) }],
+        markers,
+        log_x: lo > 0.0 && hi >= 10.0 * lo,
+        ..Chart::default()
+    }
+}
+
+/// Series (sorted by K_i, one per combination of the other swept keys), markers, the command
+/// unit and limit of `metric(row, trace)` of joint `j` over the finished variants whose
+/// design has the Routh bound `bound`; non-finite metrics are left out.
+fn ki_series(
+    results: &[VariantResult],
+    j: usize,
+    bound: f64,
+    metric: impl Fn(&JointSummary, &Trace) -> f64,
+) -> (Vec<plot::Series>, Vec<plot::Marker>, String, Option<f64>) {
     let same_bound = |s: &Setup| {
         s.controller.designs.get(j).and_then(|d| d.as_ref()).is_some_and(|d| (d.ki_max - bound).abs() <= 1e-9 * bound)
     };
-    // (other keys' legend, [(K_i, peak |u|)])
+    // (other keys' legend, [(K_i, metric)])
     let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     let mut unit = String::from("V");
     let mut limit = None;
@@ -314,45 +377,33 @@ pub fn ki_chart(results: &[VariantResult], j: usize, joint: &str, bound: f64) ->
             unit = u.clone();
         }
         limit = limit.or(out.trace.command_limit.get(j).copied().flatten().filter(|l| l.is_finite()));
+        let y = metric(row, &out.trace);
+        if !y.is_finite() {
+            continue;
+        }
         let others: Vec<String> =
             r.variant.params.iter().filter(|(k, _)| !is_ki_key(k)).map(|(k, x)| short_param(k, *x)).collect();
         let label = others.join(", ");
         match lines.iter_mut().find(|(l, _)| *l == label) {
-            Some((_, pts)) => pts.push((row.ki, row.peak_voltage)),
-            None => lines.push((label, vec![(row.ki, row.peak_voltage)])),
+            Some((_, pts)) => pts.push((row.ki, y)),
+            None => lines.push((label, vec![(row.ki, y)])),
         }
     }
     let mut markers = Vec::new();
-    let series: Vec<plot::Series> = lines
+    let series = lines
         .into_iter()
         .map(|(label, mut pts)| {
             pts.sort_by(|a, b| a.0.total_cmp(&b.0));
             markers.extend(pts.iter().map(|&(x, y)| plot::Marker { x, y, label: String::new() }));
             plot::Series {
-                label: if label.is_empty() { "peak |u| of each variant".into() } else { label },
+                label: if label.is_empty() { "each variant".into() } else { label },
                 x: pts.iter().map(|p| p.0).collect(),
                 y: pts.iter().map(|p| p.1).collect(),
                 dashed: false,
             }
         })
         .collect();
-    let ki: Vec<f64> = series.iter().flat_map(|s| s.x.iter().copied()).chain([bound]).collect();
-    let (lo, hi) = ki.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-    let b = format_sig(bound, 3);
-    Chart {
-        title: format!("Peak command against K_i, {joint}; Routh bound K_i,max = {b}"),
-        x_label: "integral gain K_i".into(),
-        y_label: format!("peak |u| [{unit}]"),
-        series,
-        vlines: vec![plot::VLine { x: bound, label: format!("Routh bound K_i,max = {b}") }],
-        hlines: limit
-            .map(|l| plot::HLine { y: l.abs(), label: format!("limit {} {unit}", l.abs()) })
-            .into_iter()
-            .collect(),
-        markers,
-        log_x: lo > 0.0 && hi >= 10.0 * lo,
-        ..Chart::default()
-    }
+    (series, markers, unit, limit)
 }
 
 /// Whether a swept key sets K_i (directly or through its margin below the Routh bound).

@@ -323,7 +323,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         (
             "7. Growing K_i (PID, K_i from bound/20 to 2× the Routh–Hurwitz bound): the error goes, then oscillation, then instability held by the 40 V limit",
             scenario("demo-ki", 2.0, PID, SMALL_STEP),
-            "controller.tune.ki_margin",
+            "controller.tune.ki_margin[2]",
             vec![20.0, 5.0, 2.0, 1.25, 0.8, 0.5],
         ),
     ];
@@ -335,7 +335,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         let mut rows = Vec::new();
         let mut variants_json = Vec::new();
         text += &format!(
-            "\n{title}\n  {:<34} {:>10} {:>10} {:>11} {:>10} {:>11} {:>11}\n",
+            "\n{title}\n  {:<36} {:>10} {:>10} {:>11} {:>10} {:>11} {:>11}\n",
             key, "K_d", "K_i", "overshoot", "rise", "settling", "e_ss"
         );
         for r in &results {
@@ -352,7 +352,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                         format!("{:.3e}", j.ess_simulated),
                     ];
                     text += &format!(
-                        "  {:<34} {:>10} {:>10} {:>11} {:>10} {:>11} {:>11}\n",
+                        "  {:<36} {:>10} {:>10} {:>11} {:>10} {:>11} {:>11}\n",
                         cells[0], cells[1], cells[2], cells[3], cells[4], cells[5], cells[6]
                     );
                     rows.push(cells.to_vec());
@@ -371,7 +371,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                     };
                     runs_plot.push((label, out));
                 }
-                Err(e) => text += &format!("  {:<34} could not run: {e}\n", r.variant.label),
+                Err(e) => text += &format!("  {:<36} could not run: {e}\n", r.variant.label),
             }
         }
         sweep_json.push(json!({"title": unnumbered(title), "key": key, "variants": variants_json}));
@@ -381,11 +381,37 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         let stem = if key.ends_with("zeta") { "sweep_kd_joint2" } else { "sweep_ki_joint2" };
         put(&mut files, format!("{stem}.svg"), svg.as_bytes());
         put(&mut files, format!("{stem}.png"), &chart.png(900, 500).map_err(DemoError::Plot)?);
+        let mut figures = vec![Figure { caption: format!("{title} — joint 2"), svg }];
+        // the K_i family: each variant's peak |u| against K_i, the Routh bound marked
+        let bound = results.iter().find_map(|r| {
+            let (s, _, _) = r.outcome.as_ref().ok()?;
+            s.controller.designs.get(j2_index())?.as_ref().map(|d| d.ki_max)
+        });
+        if let (false, Some(b)) = (key.ends_with("zeta"), bound) {
+            use crate::report::sweep::{ki_chart, ki_error_chart};
+            for (stem, k, caption) in [
+                ("sweep_ki_peak_voltage_joint2", ki_chart(&results, j2_index(), "joint 2", b), "peak |u|"),
+                (
+                    "sweep_ki_residual_error_joint2",
+                    ki_error_chart(&results, j2_index(), "joint 2", b),
+                    "largest |e| over the last quarter of the run",
+                ),
+            ] {
+                let svg = k.svg().map_err(DemoError::Plot)?;
+                put(&mut files, format!("{stem}.svg"), svg.as_bytes());
+                put(&mut files, format!("{stem}.png"), &k.png(900, 500).map_err(DemoError::Plot)?);
+                figures
+                    .push(Figure { caption: format!("Joint 2's {caption} against K_i, the Routh bound marked"), svg });
+            }
+        }
+        let what = if key.ends_with("zeta") {
+            "all joints step; every joint is tuned the same way"
+        } else {
+            "all joints step; only joint 2's K_i changes, the others keep K_i = bound/10"
+        };
         sections.push(Section {
             heading: unnumbered(title).to_string(),
-            paragraphs: vec![format!(
-                "Joint 2's step response as {key} varies (all joints step; every joint is tuned the same way)."
-            )],
+            paragraphs: vec![format!("Joint 2's step response as {key} varies ({what}).")],
             tables: vec![Table {
                 caption: "Joint 2, per variant".into(),
                 headers: [key, "K_d", "K_i", "overshoot", "rise", "settling", "e_ss [rad]"]
@@ -394,7 +420,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                     .collect(),
                 rows,
             }],
-            figures: vec![Figure { caption: format!("{title} — joint 2"), svg }],
+            figures,
         });
     }
 
