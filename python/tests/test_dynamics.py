@@ -139,7 +139,7 @@ def test_wrong_lengths_and_nan_name_the_argument():
     other = servolab.load("builtin:planar2")
     with pytest.raises(ValueError, match="data: built for the model 'puma560'"):
         servolab.gravity(other, d, [0, 0])
-    with pytest.raises(TypeError):
+    with pytest.raises((TypeError, ValueError), match="q"):
         servolab.rnea(m, d, "abc", z, z)
 
 
