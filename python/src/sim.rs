@@ -55,7 +55,9 @@ impl Setup {
     pub fn read(path: &Path) -> PyResult<Self> {
         let text = std::fs::read_to_string(path).map_err(|e| input(format!("{}: cannot read: {e}", path.display())))?;
         let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).map_or(PathBuf::from("."), Path::to_path_buf);
-        Self::parse(text, dir, Some(path))
+        // as `servolab run` loads it: the name defaults to the file stem, errors name the file
+        let inner = servolab::scenario::load_scenario(path).map_err(input)?;
+        Ok(Setup { text, base_dir: dir, inner })
     }
 
     /// The same scenario with each (key, value) of `overrides` set (the sweep's keys,
@@ -69,7 +71,11 @@ impl Setup {
         let variant = study::sweep::Variant { params: overrides.to_vec(), label: String::new() };
         let joints = servolab::scenario::OverrideJoints::of(&self.inner);
         let text = study::sweep::variant_text_for(&self.text, &variant, Some(&joints)).map_err(input)?;
-        Self::parse(text, self.base_dir.clone(), None)
+        let mut s = Self::parse(text, self.base_dir.clone(), self.inner.path.as_deref())?;
+        // still the same scenario: its name and file
+        s.inner.name = self.inner.name.clone();
+        s.inner.path = self.inner.path.clone();
+        Ok(s)
     }
 }
 

@@ -91,3 +91,21 @@ def test_compare_and_playback(tmp_path):
     p = servolab.playback(programs[0])
     assert p.points and all("reached" in x for x in p.points)
     assert "playback.json" in {x.name for x in p.write(tmp_path / "pb")}
+
+
+def test_written_files_equal_the_cli_s(tmp_path):
+    import subprocess
+
+    from conftest import cli_binary
+
+    exe = cli_binary()
+    if exe is None:
+        pytest.skip("no servolab CLI built")
+    scenario = SCENARIOS / "single-joint.toml"
+    subprocess.run([exe, "run", str(scenario), "--out", str(tmp_path / "cli")], check=True, capture_output=True)
+    servolab.run(scenario).write(tmp_path / "py")
+    cli = sorted(p.name for p in (tmp_path / "cli").iterdir())
+    py = sorted(p.name for p in (tmp_path / "py").iterdir())
+    assert cli == py
+    for name in ["trace.csv", "summary.json", "report.html"] + [n for n in cli if n.endswith(".svg")]:
+        assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "py" / name).read_bytes(), name
