@@ -6,7 +6,7 @@
 //! the finished runs written, the others marked, exit 130.
 
 mod common;
-use common::{assert_bad_input, json_of, servolab, tmpdir, write, TORQUE_JOINT};
+use common::{assert_bad_input, json_of, servolab, tmpdir, torque_joint, write};
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -169,7 +169,7 @@ const UNSTABLE_PID: &str = "model = \"arm.toml\"\n[simulation]\nduration = 1.0\n
 #[test]
 fn a_diverging_run_is_reported_and_the_others_finish() {
     let dir = tmpdir("compare-diverge");
-    write(&dir, "arm.toml", TORQUE_JOINT);
+    write(&dir, "arm.toml", &torque_joint());
     let path = write(&dir, "unstable.toml", UNSTABLE_PID);
     let out_dir = dir.join("out");
     let out = servolab(&[

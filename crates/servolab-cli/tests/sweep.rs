@@ -4,7 +4,7 @@
 //! Ctrl-C: what finished is written and said, exit 130.
 
 mod common;
-use common::{assert_bad_input, example, servolab, tmpdir, write, TORQUE_JOINT};
+use common::{assert_bad_input, example, servolab, tmpdir, torque_joint, write};
 
 use serde_json::Value;
 use std::path::Path;
@@ -98,7 +98,7 @@ fn sweep_writes_summary_families_and_report() {
 #[test]
 fn diverging_and_invalid_variants_are_results_exit_0() {
     let dir = tmpdir("diverge");
-    write(&dir, "arm.toml", TORQUE_JOINT);
+    write(&dir, "arm.toml", &torque_joint());
     let scenario = write(
         &dir,
         "pd.toml",

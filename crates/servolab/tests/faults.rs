@@ -3,6 +3,8 @@
 //! request. Each must stop at the control sample where the fault starts (within one control
 //! period), name the joint and the quantity, and keep a finite trace up to there.
 
+mod common;
+
 use servolab::control;
 use servolab::control::{ControlInput, Controller};
 use servolab::model::JointSpec;
@@ -20,18 +22,12 @@ use std::time::Duration;
 
 /// A planar three-link arm turning about vertical axes (gravity does nothing), every link
 /// with mass, no drives: the scenario's actuators are torque sources.
-const THREE_LINKS: &str = r#"
-name = "three-links"
-convention = "standard"
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-[[links]]
+fn three_links() -> String {
+    common::dh::vertical_arm("three-links", "", THREE_LINKS_REST)
+}
+
+/// Links 2 and 3 of [`three_links`].
+const THREE_LINKS_REST: &str = r#"[[links]]
 a = 0.4
 alpha = 0.0
 d = 0.0
@@ -61,7 +57,7 @@ fn dir(name: &str) -> PathBuf {
 /// PD on the three-link arm at 500 Hz, a 1 s run with `integrator`, a step to a target.
 fn scenario(tag: &str, integrator: &str) -> Scenario {
     let d = dir(tag);
-    std::fs::write(d.join("arm.toml"), THREE_LINKS).unwrap();
+    std::fs::write(d.join("arm.toml"), three_links()).unwrap();
     let text = format!(
         r#"
 model = "arm.toml"
@@ -82,7 +78,7 @@ target = [0.2, -0.1, 0.3]
     parse_scenario(&text, &d).unwrap()
 }
 
-/// The arm of [`THREE_LINKS`] built directly, the last body left without mass or inertia:
+/// The arm of [`three_links`] built directly, the last body left without mass or inertia:
 /// joint 3 moves nothing, so its articulated inertia — and D(q)'s last pivot — is 0.
 fn massless_end() -> servolab::Model {
     let mut b = ModelBuilder::new("massless-end");
@@ -258,7 +254,7 @@ fn a_run_stops_on_request_with_its_trace() {
 #[test]
 fn a_cancelled_sweep_skips_what_had_not_started() {
     let d = dir("sweep");
-    std::fs::write(d.join("arm.toml"), THREE_LINKS).unwrap();
+    std::fs::write(d.join("arm.toml"), three_links()).unwrap();
     let text = "model = \"arm.toml\"\n[simulation]\nduration = 0.2\n[controller]\ntype = \"pd\"\nkp = 50.0\nkd = 5.0\n\
                 [reference]\ntarget = [0.2, -0.1, 0.3]\n";
     let variants = grid(&[("controller.kp".into(), vec![10.0, 20.0, 30.0])]);

@@ -5,6 +5,8 @@
 //! without damping, control or gravity; divergence must stop the run with its cause; the
 //! adaptive integrator must get through Coulomb friction.
 
+mod common;
+
 use servolab::analysis::{step_info, StepInfoOptions, StepRule};
 use servolab::control::tuning::{closed_loop, Derivative};
 use servolab::dynamics;
@@ -15,28 +17,14 @@ use servolab::Data;
 use std::path::{Path, PathBuf};
 
 /// A one-joint arm turning about the vertical: J is constant and gravity does nothing.
-const ONE_JOINT: &str = r#"
-name = "one-joint"
-convention = "standard"
-gravity = [0.0, 0.0, -9.81]
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-[links.drive]
-rotor_inertia = 2e-4
-viscous_friction = 8e-4
-gear_ratio = 50.0
-torque_constant = 0.2
-back_emf = 0.2
-resistance = 2.0
-INDUCTANCE
-VLIMIT
-"#;
+fn one_joint_text() -> String {
+    common::dh::vertical_arm(
+        "one-joint",
+        "gravity = [0.0, 0.0, -9.81]\n",
+        "[links.drive]\nrotor_inertia = 2e-4\nviscous_friction = 8e-4\ngear_ratio = 50.0\ntorque_constant = 0.2\n\
+         back_emf = 0.2\nresistance = 2.0\nINDUCTANCE\nVLIMIT\n",
+    )
+}
 
 fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("servolab-sim-{}-{name}", std::process::id()));
@@ -50,7 +38,7 @@ fn one_joint_scenario(tag: &str, inductance: f64, body: &str) -> Scenario {
 
 fn one_joint_limited(tag: &str, inductance: f64, vmax: Option<f64>, body: &str) -> Scenario {
     let d = dir(tag);
-    let model = ONE_JOINT
+    let model = one_joint_text()
         .replace("INDUCTANCE", &format!("inductance = {inductance:e}"))
         .replace("VLIMIT", &vmax.map_or(String::new(), |v| format!("voltage_limit = {v:e}")));
     std::fs::write(d.join("one.toml"), model).unwrap();

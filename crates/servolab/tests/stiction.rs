@@ -29,30 +29,19 @@ use servolab::{Data, Model};
 /// A one-joint arm turning about the vertical (gravity does nothing): J constant. Its drive
 /// has N = 50 and Coulomb friction T_c+ = 0.1, T_c− = −0.15 N·m (5 and −7.5 N·m at the
 /// joint); MOTOR is replaced by the motor's constants or by nothing (a torque source).
-const ONE_JOINT: &str = r#"
-name = "one-joint"
-convention = "standard"
-gravity = [0.0, 0.0, -9.81]
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-[links.drive]
-gear_ratio = 50.0
-coulomb_pos = 0.1
-coulomb_neg = -0.15
-MOTOR
-"#;
+fn one_joint_text() -> String {
+    common::dh::vertical_arm(
+        "one-joint",
+        "gravity = [0.0, 0.0, -9.81]\n",
+        "[links.drive]\ngear_ratio = 50.0\ncoulomb_pos = 0.1\ncoulomb_neg = -0.15\nMOTOR\n",
+    )
+}
 
 const MOTOR: &str =
     "rotor_inertia = 2e-4\nviscous_friction = 8e-4\ntorque_constant = 0.2\nback_emf = 0.2\nresistance = 2.0\n";
 
 fn one_joint(motor: &str) -> Model {
-    parse_dh(&ONE_JOINT.replace("MOTOR", motor)).unwrap()
+    parse_dh(&one_joint_text().replace("MOTOR", motor)).unwrap()
 }
 
 /// The plant with extra states integrated along: the work of the friction torques
@@ -182,7 +171,7 @@ fn a_step_too_small_for_the_friction_leaves_the_joint_still() {
     // below |N| T_c+ = 5 N·m
     let dir = std::env::temp_dir().join(format!("servolab-stiction-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("one.toml"), ONE_JOINT.replace("MOTOR", MOTOR)).unwrap();
+    std::fs::write(dir.join("one.toml"), one_joint_text().replace("MOTOR", MOTOR)).unwrap();
     for integrator in ["semi-implicit-euler", "rk4", "dormand-prince45"] {
         let text = format!(
             "model = \"one.toml\"\n[simulation]\nduration = 0.5\nintegrator = \"{integrator}\"\n\
@@ -319,7 +308,7 @@ fn the_simulated_current_never_passes_the_limit() {
     let dir = std::env::temp_dir().join(format!("servolab-stiction-i-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let motor = format!("{MOTOR}inductance = 2e-3\ncurrent_limit = 1.5\nvoltage_limit = 24.0\n");
-    std::fs::write(dir.join("one.toml"), ONE_JOINT.replace("MOTOR", &motor)).unwrap();
+    std::fs::write(dir.join("one.toml"), one_joint_text().replace("MOTOR", &motor)).unwrap();
     for integrator in ["semi-implicit-euler", "rk4", "dormand-prince45"] {
         let text = format!(
             "model = \"one.toml\"\n[simulation]\nduration = 0.5\nintegrator = \"{integrator}\"\n\

@@ -2,6 +2,9 @@
 //! and the bad-input assertion (exit 2, one line, no panic).
 #![allow(dead_code)] // each test file uses its own subset
 
+#[path = "../../../servolab/tests/common/dh.rs"]
+mod dh;
+
 use serde_json::Value;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -103,15 +106,6 @@ pub fn assert_bad_input(out: &Output, needles: &[&str]) {
 
 /// A DH model: one link on a torque source (no drive, no effort limit) turning about the
 /// vertical, so gravity does nothing (for runs that must diverge or finish on their gains).
-pub const TORQUE_JOINT: &str = r#"
-name = "torque-joint"
-convention = "standard"
-[[links]]
-a = 0.5
-alpha = 0.0
-d = 0.0
-theta = 0.0
-mass = 2.0
-com = [-0.25, 0.0, 0.0]
-inertia = [0.01, 0.05, 0.05]
-"#;
+pub fn torque_joint() -> String {
+    dh::vertical_arm("torque-joint", "", "")
+}

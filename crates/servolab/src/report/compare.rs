@@ -256,32 +256,25 @@ fn traces(c: &Comparison) -> Vec<(String, &Trace)> {
 
 /// Joint `j`'s tracking error under every controller, at speed 1.
 pub fn error_overlay(c: &Comparison, j: usize) -> Chart {
-    let name = &c.base().model.joint(j).name;
-    plot::family(&format!("Tracking error, {}, each controller", plot::joint_label(j, name)), &traces(c), j, "error")
+    overlay(c, j, "Tracking error", "error")
 }
 
 /// Joint `j`'s command under every controller, at speed 1, with the ±limit lines.
 pub fn voltage_overlay(c: &Comparison, j: usize) -> Chart {
-    let name = &c.base().model.joint(j).name;
-    plot::family(
-        &format!("Actuator command, {}, each controller", plot::joint_label(j, name)),
-        &traces(c),
-        j,
-        "command",
-    )
+    overlay(c, j, "Actuator command", "command")
 }
 
 /// Joint `j`'s disturbance d_k (coupling + velocity + gravity + the external load, as the
 /// trace records it) under every controller, at speed 1; its largest |·| is the run's
 /// `max_disturbance` of the joint.
 pub fn disturbance_overlay(c: &Comparison, j: usize) -> Chart {
+    overlay(c, j, "Disturbance d_k", "disturbance")
+}
+
+/// Joint `j`'s `signal` ([`plot::family`]) under every controller, at speed 1, titled `what`.
+fn overlay(c: &Comparison, j: usize, what: &str, signal: &str) -> Chart {
     let name = &c.base().model.joint(j).name;
-    plot::family(
-        &format!("Disturbance d_k, {}, each controller", plot::joint_label(j, name)),
-        &traces(c),
-        j,
-        "disturbance",
-    )
+    plot::family(&format!("{what}, {}, each controller", plot::joint_label(j, name)), &traces(c), j, signal)
 }
 
 /// One series per controller of `f(metrics)` against the speed factor.

@@ -1,6 +1,7 @@
 //! Test helpers: a small seeded RNG and random kinematic trees.
 #![allow(dead_code)]
 
+pub mod dh;
 pub mod pinocchio;
 
 use servolab::model::{JointSpec, Limits, ModelBuilder};
