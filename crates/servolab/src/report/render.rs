@@ -5,6 +5,7 @@ use super::decimate::{decimate, finite_range};
 use super::font;
 use super::plot::{Chart, HLine, Marker, RangeChart, VLine, MAX_SIDE, MIN_SIDE};
 use super::text::{self, GlyphBackend};
+use plotters::chart::MeshStyle;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, KeyPointWeight, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -341,6 +342,26 @@ pub(super) fn dash_pieces<DB: DrawingBackend>(
     pieces
 }
 
+/// A chart builder on `area` with the margins and label areas every chart shares.
+fn chart_builder<'a, 'b, DB: DrawingBackend>(area: &'a DrawingArea<DB, Shift>, m: Metrics) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    b.margin(m.px(12.0)).x_label_area_size(m.px(48.0)).y_label_area_size(m.px(78.0));
+    b
+}
+
+/// The axes' look every chart shares: tick labels at 12 px, axis descriptions at 14 px, light
+/// and bold grid lines, at most four light lines between two bold ones.
+fn house_mesh<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    m: Metrics,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.label_style(m.font(12.0))
+        .axis_desc_style(m.font(14.0))
+        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .max_light_lines(4)
+}
+
 /// Draws a [`Chart`] on `root`.
 pub(super) fn draw_chart<DB: DrawingBackend>(
     chart: &Chart,
@@ -421,23 +442,13 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
     // (area) => (title, plot area, legend panel)
     let body = titled(root, &chart.title, m)?;
     let (plot_area, legend) = split_legend(&body, &entries, m);
-    let mut ctx = ChartBuilder::on(&plot_area)
-        .margin(m.px(12.0))
-        .x_label_area_size(m.px(48.0))
-        .y_label_area_size(m.px(78.0))
-        .build_cartesian_2d(ChartAxis::new(x_lo, x_hi, chart.log_x), ChartAxis::new(y_lo, y_hi, chart.log_y))
-        .map_err(e)?;
     let (x_axis, y_axis) = (ChartAxis::new(x_lo, x_hi, chart.log_x), ChartAxis::new(y_lo, y_hi, chart.log_y));
-    ctx.configure_mesh()
+    let mut ctx = chart_builder(&plot_area, m).build_cartesian_2d(x_axis.clone(), y_axis.clone()).map_err(e)?;
+    house_mesh(&mut ctx.configure_mesh(), m)
         .x_label_formatter(&|v: &f64| x_axis.label(*v))
         .y_label_formatter(&|v: &f64| y_axis.label(*v))
         .x_desc(chart.x_label.as_str())
         .y_desc(chart.y_label.as_str())
-        .label_style(m.font(12.0))
-        .axis_desc_style(m.font(14.0))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .max_light_lines(4)
         .draw()
         .map_err(e)?;
 
@@ -586,12 +597,7 @@ where
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let n = rc.categories.len();
     let (y_lo, y_hi) = (y.range().start, y.range().end);
-    let mut ctx = ChartBuilder::on(area)
-        .margin(m.px(12.0))
-        .x_label_area_size(m.px(48.0))
-        .y_label_area_size(m.px(78.0))
-        .build_cartesian_2d(CategoryAxis { n: n.max(1) }, y)
-        .map_err(e)?;
+    let mut ctx = chart_builder(area, m).build_cartesian_2d(CategoryAxis { n: n.max(1) }, y).map_err(e)?;
     let categories = &rc.categories;
     let x_fmt = |v: &f64| {
         let i = v.round();
@@ -601,18 +607,13 @@ where
             String::new()
         }
     };
-    ctx.configure_mesh()
+    house_mesh(&mut ctx.configure_mesh(), m)
         .disable_x_mesh()
         .x_labels(n.max(1))
         .x_label_formatter(&x_fmt)
         .y_labels(8)
         .y_label_formatter(&|v: &f64| tick_label(*v))
         .y_desc(rc.y_label.as_str())
-        .label_style(m.font(12.0))
-        .axis_desc_style(m.font(14.0))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .max_light_lines(4)
         .draw()
         .map_err(e)?;
     let clamp = |v: f64| v.clamp(y_lo, y_hi);
