@@ -229,3 +229,25 @@ fn a_joint_2_ki_sweep_marks_the_bound_on_joint_2_only() {
     assert!(!j1.iter().any(|c| c.stem.starts_with("ki_") || c.chart.title.contains("Routh")), "joint 1's K_i is fixed");
     assert!(!j1[0].chart.series[0].label.contains("bound"), "{}", j1[0].chart.series[0].label);
 }
+
+/// The lecture's K_i figure on the bare plant with given gains (plant-ki-sweep.toml: J = B =
+/// K = 1, K_p = 100, K_d = 19, `--param controller.ki`): no design, yet the Routh bound
+/// (B + K K_d) K_p / J = 20 · 100 = 2000 is marked — in the title, in the legends (K_i = 3000
+/// is 1.5 × the bound) and as the K_i chart's vertical line; K_i = 0 gets no share of it.
+#[test]
+fn a_given_gain_ki_sweep_marks_the_routh_bound_too() {
+    let text = std::fs::read_to_string(scenarios().join("plant-ki-sweep.toml"))
+        .unwrap()
+        .replace("duration = 6.0 ", "duration = 0.3 ");
+    let params = vec![("controller.ki".to_string(), vec![0.0, 100.0, 3000.0])];
+    let results = run_sweep(&text, &scenarios(), &grid(&params), &|| {});
+    let charts = sweep::family_charts(&results, &[0, 1, 2], &params, 0, "plant");
+    let q = &charts[0].chart;
+    assert!(q.title.contains("Routh bound K_i,max = 2000"), "{}", q.title);
+    let labels: Vec<&str> = q.series.iter().map(|s| s.label.as_str()).collect();
+    assert_eq!(&labels[..3], ["K_i = 0", "K_i = 100 (bound/20)", "K_i = 3000 (1.5 \u{d7} bound: unstable)"]);
+    let k = &charts.iter().find(|c| c.stem == "ki_peak_voltage_plant").expect("the K_i chart").chart;
+    assert_eq!(k.vlines[0].x, 2000.0);
+    assert_eq!(k.series[0].x, vec![0.0, 100.0, 3000.0]);
+    assert!(!k.log_x, "K_i = 0 cannot sit on a log axis");
+}

@@ -8,9 +8,9 @@ use super::plot::{self, Chart, NamedChart};
 use super::run::run_json;
 use crate::format::{file_safe, format_sig};
 use crate::sim::{Failure, RunOutput, Setup, Trace};
-use crate::study::design_warnings;
 use crate::study::sweep::{finished, SweepCounts, Variant, VariantResult};
 use crate::study::JointSummary;
+use crate::study::{design_warnings, linear_checks};
 use serde_json::{json, Map, Value};
 
 /// Most runs drawn in one family plot (the plots' palette has 10 colours); a larger sweep
@@ -227,7 +227,7 @@ pub fn family_charts(
     // The Routh bound of a K_i family (K_p, K_d the same in every run): its value, when
     // every plotted run's design has the same one.
     let ki_family = params.iter().any(|(k, _)| is_ki_key(k) && key_applies_to(k, j, name));
-    let bound = |s: &Setup| s.controller.designs.get(j).and_then(|d| d.as_ref()).map(|d| d.ki_max);
+    let bound = |s: &Setup| routh_bound(s, j);
     let ki_max = bound(first_setup).filter(|b| {
         ki_family
             && b.is_finite()
@@ -256,7 +256,9 @@ pub fn family_charts(
             let mut label = parts.join(", ");
             if let Some(b) = ki_max {
                 let ratio = row.ki / b;
-                label += &if ratio >= 1.0 {
+                label += &if ratio <= 0.0 {
+                    String::new()
+                } else if ratio >= 1.0 {
                     format!(" ({} \u{d7} bound: unstable)", format_sig(ratio, 2))
                 } else {
                     format!(" (bound/{})", format_sig(1.0 / ratio, 3))
@@ -303,7 +305,7 @@ pub fn family_charts(
 }
 
 /// A K_i family's metric chart: the peak |command| (summary `peak_voltage`) of joint `j` in
-/// every finished variant whose design has the Routh bound `bound`, against its K_i, one
+/// every finished variant whose loop has the Routh bound `bound`, against its K_i, one
 /// line per combination of the other swept keys; a vertical line at K_i,max and the drive's
 /// limit as a horizontal one. K_i on a logarithmic axis when it spans a decade or more.
 pub fn ki_chart(results: &[VariantResult], j: usize, joint: &str, bound: f64) -> Chart {
@@ -356,16 +358,14 @@ fn ki_frame(series: Vec<plot::Series>, markers: Vec<plot::Marker>, bound: f64) -
 
 /// Series (sorted by K_i, one per combination of the other swept keys), markers, the command
 /// unit and limit of `metric(row, trace)` of joint `j` over the finished variants whose
-/// design has the Routh bound `bound`; non-finite metrics are left out.
+/// loop has the Routh bound `bound`; non-finite metrics are left out.
 fn ki_series(
     results: &[VariantResult],
     j: usize,
     bound: f64,
     metric: impl Fn(&JointSummary, &Trace) -> f64,
 ) -> (Vec<plot::Series>, Vec<plot::Marker>, String, Option<f64>) {
-    let same_bound = |s: &Setup| {
-        s.controller.designs.get(j).and_then(|d| d.as_ref()).is_some_and(|d| (d.ki_max - bound).abs() <= 1e-9 * bound)
-    };
+    let same_bound = |s: &Setup| routh_bound(s, j).is_some_and(|b| (b - bound).abs() <= 1e-9 * bound);
     // (other keys' legend, [(K_i, metric)])
     let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     let mut unit = String::from("V");
@@ -404,6 +404,12 @@ fn ki_series(
         })
         .collect();
     (series, markers, unit, limit)
+}
+
+/// The Routh–Hurwitz bound K_i,max = (B + K K_d) K_p / J of joint `j`'s loop in `s`, tuned
+/// or given ([`linear_checks`]: the design's, or the given gains' on J_eff's mean).
+fn routh_bound(s: &Setup, j: usize) -> Option<f64> {
+    linear_checks(s).get(j).cloned().flatten().map(|d| d.ki_max).filter(|b| b.is_finite() && *b > 0.0)
 }
 
 /// Whether a swept key sets K_i (directly or through its margin below the Routh bound).
