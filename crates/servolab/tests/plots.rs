@@ -232,22 +232,31 @@ fn a_joint_2_ki_sweep_marks_the_bound_on_joint_2_only() {
 
 /// The lecture's K_i figure on the bare plant with given gains (plant-ki-sweep.toml: J = B =
 /// K = 1, K_p = 100, K_d = 19, `--param controller.ki`): no design, yet the Routh bound
-/// (B + K K_d) K_p / J = 20 · 100 = 2000 is marked — in the title, in the legends (K_i = 3000
-/// is 1.5 × the bound) and as the K_i chart's vertical line; K_i = 0 gets no share of it.
+/// (B + K K_d) K_p / J = 20 · 100 = 2000 is marked — in the title, in the legends (K_i = 2000
+/// puts a pole pair on the imaginary axis: marginal; 3000 is 1.5 × the bound: unstable) and
+/// as the K_i chart's vertical line; K_i = 0 gets no share of it.
 #[test]
 fn a_given_gain_ki_sweep_marks_the_routh_bound_too() {
     let text = std::fs::read_to_string(scenarios().join("plant-ki-sweep.toml"))
         .unwrap()
         .replace("duration = 6.0 ", "duration = 0.3 ");
-    let params = vec![("controller.ki".to_string(), vec![0.0, 100.0, 3000.0])];
+    let params = vec![("controller.ki".to_string(), vec![0.0, 100.0, 2000.0, 3000.0])];
     let results = run_sweep(&text, &scenarios(), &grid(&params), &|| {});
-    let charts = sweep::family_charts(&results, &[0, 1, 2], &params, 0, "plant");
+    let charts = sweep::family_charts(&results, &[0, 1, 2, 3], &params, 0, "plant");
     let q = &charts[0].chart;
     assert!(q.title.contains("Routh bound K_i,max = 2000"), "{}", q.title);
     let labels: Vec<&str> = q.series.iter().map(|s| s.label.as_str()).collect();
-    assert_eq!(&labels[..3], ["K_i = 0", "K_i = 100 (bound/20)", "K_i = 3000 (1.5 \u{d7} bound: unstable)"]);
+    assert_eq!(
+        &labels[..4],
+        [
+            "K_i = 0",
+            "K_i = 100 (bound/20)",
+            "K_i = 2000 (= bound: marginal)",
+            "K_i = 3000 (1.5 \u{d7} bound: unstable)"
+        ]
+    );
     let k = &charts.iter().find(|c| c.stem == "ki_peak_voltage_plant").expect("the K_i chart").chart;
     assert_eq!(k.vlines[0].x, 2000.0);
-    assert_eq!(k.series[0].x, vec![0.0, 100.0, 3000.0]);
+    assert_eq!(k.series[0].x, vec![0.0, 100.0, 2000.0, 3000.0]);
     assert!(!k.log_x, "K_i = 0 cannot sit on a log axis");
 }

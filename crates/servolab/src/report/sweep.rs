@@ -256,9 +256,12 @@ pub fn family_charts(
             let mut label = parts.join(", ");
             if let Some(b) = ki_max {
                 let ratio = row.ki / b;
+                // at the bound the PID's closed loop has a pole pair on the imaginary axis
                 label += &if ratio <= 0.0 {
                     String::new()
-                } else if ratio >= 1.0 {
+                } else if (ratio - 1.0).abs() <= 1e-9 {
+                    " (= bound: marginal)".to_string()
+                } else if ratio > 1.0 {
                     format!(" ({} \u{d7} bound: unstable)", format_sig(ratio, 2))
                 } else {
                     format!(" (bound/{})", format_sig(1.0 / ratio, 3))
