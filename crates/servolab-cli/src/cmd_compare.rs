@@ -50,13 +50,14 @@ fn write_outputs(dir: &Path, c: &Comparison) -> Result<()> {
 }
 
 pub fn run(a: Args) -> Result<()> {
+    // the handler first: a Ctrl-C while the scenario loads still writes what finished
+    let cancel = crate::interrupt::flag();
     let kinds = parse_controllers(&a.controllers)?;
     let speeds = parse_speeds(&a.speeds)?;
     let base = load_scenario(&a.scenario)?;
     crate::args::print_warnings(&base.model);
     check_tuned(&base, &a.scenario.display().to_string())?;
     let bar = progress_bar(run_count(kinds.len(), &speeds), "runs");
-    let cancel = crate::interrupt::flag();
     let c = compare(&|kind| load_scenario_as(&a.scenario, kind), &kinds, &speeds, Some(&|| bar.inc(1)), cancel)?;
     bar.finish_and_clear();
 

@@ -42,6 +42,8 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
+    // the handler first: a Ctrl-C while the scenario loads still writes what finished
+    let cancel = crate::interrupt::flag();
     let base = load_scenario(&a.scenario)?;
     crate::args::print_warnings(&base.model);
     let text =
@@ -60,7 +62,6 @@ pub fn run(a: Args) -> Result<()> {
     let bar = crate::output::progress_bar(n, "variants");
     let start = Instant::now();
     let keep = |i: usize| plotted.binary_search(&i).is_ok();
-    let cancel = crate::interrupt::flag();
     let results = sweep::run_sweep_cancellable(&text, &base_dir, &variants, &keep, &|| bar.inc(1), cancel);
     let elapsed = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
