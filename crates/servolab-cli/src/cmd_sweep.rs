@@ -1,16 +1,19 @@
 //! `servolab sweep SCENARIO.toml --param KEY --values LIST [--param KEY2 --values LIST2 …]
 //! [--out DIR] [--joint N] [--json]`: every variant of the grid (the cartesian product of
 //! the lists) simulated in parallel, a table of their metrics, one family plot per signal
-//! and joint of interest, summary.json and report.html.
+//! and joint of interest, summary.json and report.html. [`Study`] and the writing helpers
+//! below are shared with `servolab montecarlo`.
 
 use crate::interrupt::Interrupted;
 use crate::output::{file_safe, print, write_atomic, write_chart};
 use crate::RunFailed;
 use anyhow::{bail, Context, Result};
 use servolab::report::html::Figure;
+use servolab::report::plot::NamedChart;
 use servolab::report::sweep::{self as report, MAX_SERIES};
 use servolab::scenario::load_scenario;
-use servolab::study::sweep::{self, SweepCounts};
+use servolab::sim::Setup;
+use servolab::study::sweep::{self, SweepCounts, Variant, VariantResult};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -43,69 +46,39 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     // the handler first: a Ctrl-C while the scenario loads still writes what finished
-    let cancel = crate::interrupt::flag();
-    let base = load_scenario(&a.scenario)?;
-    crate::args::print_warnings(&base.model);
-    let text =
-        std::fs::read_to_string(&a.scenario).with_context(|| format!("{}: cannot read", a.scenario.display()))?;
-    let dir_of = a.scenario.parent().map(Path::to_path_buf).unwrap_or_default();
-    let base_dir = if dir_of.as_os_str().is_empty() { PathBuf::from(".") } else { dir_of };
-    let params = sweep::resolve_params_in(&a.params, &a.values, &text, &base_dir)?;
-    let joints = sweep::joints_of_interest(&base, a.joint)?;
+    crate::interrupt::flag();
+    let study = Study::load(&a.scenario)?;
+    let params = sweep::resolve_params_in(&a.params, &a.values, &study.text, &study.base_dir)?;
+    let joints = sweep::joints_of_interest(&study.base, a.joint)?;
     let variants = sweep::grid(&params);
     if variants.is_empty() {
         bail!("no variants: every --param needs at least one value");
     }
     let n = variants.len();
     let plotted = sweep::thin(n, MAX_SERIES);
+    let (results, elapsed) = study.run(&variants, &plotted);
+    let base = &study.base;
 
-    let bar = crate::output::progress_bar(n, "variants");
-    let start = Instant::now();
-    let keep = |i: usize| plotted.binary_search(&i).is_ok();
-    let results = sweep::run_sweep_cancellable(&text, &base_dir, &variants, &keep, &|| bar.inc(1), cancel);
-    let elapsed = start.elapsed().as_secs_f64();
-    bar.finish_and_clear();
-
-    // an interrupted sweep writes the variants that finished, and says so
-    let c = SweepCounts::of(&results);
-    let (done, ran, completed) = (c.finished, c.ran, c.completed);
     let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sweep", file_safe(&base.name))));
-    std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-
-    let summary = report::summary_json(&base, &results, &params, &joints, &plotted);
-    let summary_text = format!("{}\n", serde_json::to_string_pretty(&summary)?);
-    write_atomic(&dir.join("summary.json"), summary_text.as_bytes())?;
-    let mut figures = Vec::new();
-    for &j in &joints {
-        let mut figs = Vec::new();
-        for chart in report::family_charts(&results, &plotted, &params, j, &base.model.joint(j).name) {
-            let svg = write_chart(&dir, &chart)?;
-            figs.push(Figure { caption: chart.caption, svg });
-        }
-        figures.push((j, figs));
-    }
+    create_dir(&dir)?;
+    let summary = report::summary_json(base, &results, &params, &joints, &plotted);
+    let summary_text = write_summary(&dir, &summary)?;
+    let figures = write_joint_charts(&dir, &joints, |j| {
+        report::family_charts(&results, &plotted, &params, j, &base.model.joint(j).name)
+    })?;
     let plots = figures.iter().any(|(_, f)| !f.is_empty());
     let shown = report::shown(&results, &plotted);
-    let html = report::report(&base, &results, &params, &joints, figures, shown).render();
+    let html = report::report(base, &results, &params, &joints, figures, shown).render();
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
 
-    for (w, which) in sweep::grouped_warnings(&results) {
-        eprintln!("warning: {w} ({})", sweep::variants_text(&which, ran));
-    }
+    print_warnings(&results);
     if a.json {
         print(&summary_text);
     } else {
-        // the variants' own durations: a swept simulation.duration shows as its range
-        let durations = results.iter().filter_map(|r| r.outcome.as_ref().ok().map(|o| o.0.simulation.duration));
-        let (lo, hi) = durations.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| (a.min(d), b.max(d)));
-        let duration = if lo < hi {
-            format!("{lo}–{hi}")
-        } else {
-            format!("{}", if lo.is_finite() { lo } else { base.simulation.duration })
-        };
         let mut out = format!(
-            "{}: {n} variants of {duration} s of {} ({}), {} on {} threads in {elapsed:.2} s\n\n",
+            "{}: {n} variants of {} s of {} ({}), {} on {} threads in {elapsed:.2} s\n\n",
             base.name,
+            durations_text(base, &results),
             base.model.name(),
             base.simulation.integrator.name(),
             report::keys_text(&params),
@@ -115,31 +88,130 @@ pub fn run(a: Args) -> Result<()> {
             out += &report::table_text(&results, &params, j, &base.model.joint(j).name);
             out += "\n";
         }
-        if c.interrupted() {
-            out += &format!("interrupted: {done} of {n} variants finished, the others are left out\n");
-        }
-        out += &format!(
-            "{completed} completed, {} diverged, {} could not run; wrote {}/summary.json, {}report.html\n",
-            c.diverged(),
-            c.invalid(),
-            dir.display(),
-            if plots { "family plots and " } else { "" }
-        );
+        out += &counts_text(&results, &dir, if plots { "family plots and " } else { "" });
         print(&out);
     }
+    finish(&results, &dir)
+}
+
+/// The scenario of a study (a sweep, a Monte-Carlo study): its setup, its text (each
+/// variant's base) and the directory its relative paths are taken from.
+pub struct Study {
+    pub base: Setup,
+    pub text: String,
+    pub base_dir: PathBuf,
+}
+
+impl Study {
+    /// Loads the scenario file (its model's load warnings printed).
+    pub fn load(path: &Path) -> Result<Self> {
+        let base = load_scenario(path)?;
+        crate::args::print_warnings(&base.model);
+        let text = std::fs::read_to_string(path).with_context(|| format!("{}: cannot read", path.display()))?;
+        let dir_of = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let base_dir = if dir_of.as_os_str().is_empty() { PathBuf::from(".") } else { dir_of };
+        Ok(Self { base, text, base_dir })
+    }
+
+    /// Runs `variants` in parallel with a progress bar on a terminal, keeping the traces of
+    /// the `plotted` ones (ascending); the first Ctrl-C stops the runs (see
+    /// [`crate::interrupt`]). Returns the results in order and the wall time [s].
+    pub fn run(&self, variants: &[Variant], plotted: &[usize]) -> (Vec<VariantResult>, f64) {
+        let bar = crate::output::progress_bar(variants.len(), "variants");
+        let start = Instant::now();
+        let keep = |i: usize| plotted.binary_search(&i).is_ok();
+        let cancel = crate::interrupt::flag();
+        let results = sweep::run_sweep_cancellable(&self.text, &self.base_dir, variants, &keep, &|| bar.inc(1), cancel);
+        let elapsed = start.elapsed().as_secs_f64();
+        bar.finish_and_clear();
+        (results, elapsed)
+    }
+}
+
+/// Creates the output directory.
+pub fn create_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))
+}
+
+/// Writes `dir/summary.json` (pretty, with a final newline) and returns its text.
+pub fn write_summary(dir: &Path, summary: &serde_json::Value) -> Result<String> {
+    let text = format!("{}\n", serde_json::to_string_pretty(summary)?);
+    write_atomic(&dir.join("summary.json"), text.as_bytes())?;
+    Ok(text)
+}
+
+/// Writes the charts `charts(j)` of every joint of interest `j` (SVG and PNG; e.g. the
+/// family plots) and returns them as report figures, per joint.
+pub fn write_joint_charts(
+    dir: &Path,
+    joints: &[usize],
+    charts: impl Fn(usize) -> Vec<NamedChart>,
+) -> Result<Vec<(usize, Vec<Figure>)>> {
+    joints.iter().map(|&j| Ok((j, write_figures(dir, &charts(j))?))).collect()
+}
+
+/// Writes `charts` (SVG and PNG) and returns them as report figures.
+pub fn write_figures(dir: &Path, charts: &[NamedChart]) -> Result<Vec<Figure>> {
+    charts.iter().map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? })).collect()
+}
+
+/// Prints the design warnings of the variants, each distinct one once with its variants.
+pub fn print_warnings(results: &[VariantResult]) {
+    let ran = SweepCounts::of(results).ran;
+    for (w, which) in sweep::grouped_warnings(results) {
+        eprintln!("warning: {w} ({})", sweep::variants_text(&which, ran));
+    }
+}
+
+/// The variants' own simulated durations: one number, or a swept simulation.duration's
+/// range `lo–hi`.
+pub fn durations_text(base: &Setup, results: &[VariantResult]) -> String {
+    let durations = results.iter().filter_map(|r| r.outcome.as_ref().ok().map(|o| o.0.simulation.duration));
+    let (lo, hi) = durations.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| (a.min(d), b.max(d)));
+    if lo < hi {
+        format!("{lo}–{hi}")
+    } else {
+        format!("{}", if lo.is_finite() { lo } else { base.simulation.duration })
+    }
+}
+
+/// The closing lines of the table: an interruption, then the counts and the files written
+/// (`plots`: what plots, e.g. `"family plots and "`, or empty).
+pub fn counts_text(results: &[VariantResult], dir: &Path, plots: &str) -> String {
+    let c = SweepCounts::of(results);
+    let mut out = String::new();
+    if c.interrupted() {
+        out += &format!("interrupted: {} of {} variants finished, the others are left out\n", c.finished, c.variants);
+    }
+    out += &format!(
+        "{} completed, {} diverged, {} could not run; wrote {}/summary.json, {plots}report.html\n",
+        c.completed,
+        c.diverged(),
+        c.invalid(),
+        dir.display(),
+    );
+    out
+}
+
+/// How a study ends once its files are written: interrupted (exit 130), no variant could
+/// run (exit 1), else success, with a warning when some could not run.
+pub fn finish(results: &[VariantResult], dir: &Path) -> Result<()> {
+    let c = SweepCounts::of(results);
+    let n = c.variants;
     if c.interrupted() {
         return Err(Interrupted(format!(
-            "interrupted: wrote the {done} of {n} variants that finished ({}/summary.json, report.html)",
+            "interrupted: wrote the {} of {n} variants that finished ({}/summary.json, report.html)",
+            c.finished,
             dir.display()
         ))
         .into());
     }
-    if ran == 0 {
+    if c.ran == 0 {
         let first = results.first().map(report::status).unwrap_or_default();
         return Err(RunFailed(format!("no variant could run (the first: {first})")).into());
     }
-    if ran < n {
-        eprintln!("warning: {} of {n} variants could not run (see the status column)", n - ran);
+    if c.ran < n {
+        eprintln!("warning: {} of {n} variants could not run (see the status column)", n - c.ran);
     }
     Ok(())
 }

@@ -8,6 +8,7 @@ mod cmd_dynamics;
 mod cmd_ik;
 mod cmd_joints;
 mod cmd_model;
+mod cmd_montecarlo;
 mod cmd_playback;
 mod cmd_run;
 mod cmd_sweep;
@@ -49,6 +50,10 @@ enum Command {
     /// Sweep gains or any numeric key of a scenario: every variant of the grid in parallel,
     /// a table, family plots, summary.json, report.html.
     Sweep(cmd_sweep::Args),
+    /// Monte-Carlo robustness study: N variants with keys drawn from normal or uniform
+    /// distributions, run in parallel; the spread of the metrics (mean, sd, percentiles),
+    /// histograms, family plots, summary.json, report.html.
+    Montecarlo(cmd_montecarlo::Args),
     /// Compare controllers on one scenario: PID and the model-based laws on the same path,
     /// in parallel, and the same path at growing speed; tracking metrics, overlaid errors
     /// and voltages, compare.json, report.html.
@@ -122,6 +127,7 @@ fn main() -> ExitCode {
         Command::Joints(a) => cmd_joints::run(a),
         Command::Run(a) => cmd_run::run(a),
         Command::Sweep(a) => cmd_sweep::run(a),
+        Command::Montecarlo(a) => cmd_montecarlo::run(a),
         Command::Compare(a) => cmd_compare::run(a),
         Command::Playback(a) => cmd_playback::run(a),
         Command::Teach(a) => cmd_teach::run(a),

@@ -6,9 +6,10 @@
 //!   the embedded DejaVu Sans, so no system font is needed.
 //! - [`html`]: one self-contained HTML file (inline CSS, figures inlined as SVG, no external
 //!   references) with a table of contents, paragraphs, tables and figures.
-//! - [`run`], [`sweep`], [`playback`]: what the front ends show of a run, a sweep and a
-//!   playback — the JSON objects, the tables as text, the charts ([`plot::NamedChart`]: a
-//!   chart with its file stem and caption) and the HTML report of each.
+//! - [`run`], [`sweep`], [`monte_carlo`], [`playback`]: what the front ends show of a run, a
+//!   sweep, a Monte-Carlo study and a playback — the JSON objects, the tables as text, the
+//!   charts ([`plot::NamedChart`]: a chart with its file stem and caption) and the HTML
+//!   report of each.
 //!
 //! Everything returns values (strings, bytes, JSON, charts); the caller writes files
 //! (atomically).
@@ -50,6 +51,7 @@ pub mod html;
 pub mod ik;
 pub mod joints;
 pub mod model;
+pub mod monte_carlo;
 pub mod playback;
 pub mod plot;
 mod render;

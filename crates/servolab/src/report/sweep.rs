@@ -473,6 +473,27 @@ pub fn report(
     figures: Vec<(usize, Vec<Figure>)>,
     shown: usize,
 ) -> Report {
+    let varied = params
+        .iter()
+        .map(|(k, v)| {
+            format!("{k} over {} values from {} to {}", v.len(), format_sig(v[0], 4), format_sig(v[v.len() - 1], 4))
+        })
+        .collect::<Vec<_>>()
+        .join(" × ");
+    report_of(base, results, params, &varied, joints, figures, shown)
+}
+
+/// [`report`] with what was varied said by `varied` (`controller.kd over 5 values from 0.1
+/// to 0.5`), for a study whose variants are not a grid (a Monte-Carlo study's draws).
+pub fn report_of(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Vec<f64>)],
+    varied: &str,
+    joints: &[usize],
+    figures: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> Report {
     let c = SweepCounts::of(results);
     let (total, n) = (c.variants, c.finished);
     let mut paragraphs = Vec::new();
@@ -486,16 +507,7 @@ pub fn report(
         "{n} variants of scenario {} (model {}), {}: {} completed, {} diverged, {} could not run.",
         base.name,
         base.model.name(),
-        params
-            .iter()
-            .map(|(k, v)| format!(
-                "{k} over {} values from {} to {}",
-                v.len(),
-                format_sig(v[0], 4),
-                format_sig(v[v.len() - 1], 4)
-            ))
-            .collect::<Vec<_>>()
-            .join(" × "),
+        varied,
         c.completed,
         c.diverged(),
         c.invalid()
@@ -509,7 +521,7 @@ pub fn report(
         sim.control_period.map_or("at every integrator step".to_string(), |p| format!("at {:.1} Hz", 1.0 / p))
     ));
     if shown < n {
-        paragraphs.push(format!("The plots show {shown} of the {n} runs, evenly chosen along the grid."));
+        paragraphs.push(format!("The plots show {shown} of the {n} runs, evenly chosen in variant order."));
     }
     let mut headers: Vec<String> = vec!["#".into()];
     headers.extend(params.iter().map(|(k, _)| k.clone()));

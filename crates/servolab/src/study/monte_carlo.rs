@@ -367,9 +367,14 @@ impl Stats {
         }
         v.sort_by(f64::total_cmp);
         let n = v.len();
-        let mean = v.iter().sum::<f64>() / n as f64;
-        let sd =
-            if n > 1 { (v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1) as f64).sqrt() } else { 0.0 };
+        // equal values: exactly that value and no spread (no round-off of the sums)
+        let (lo, hi) = (v[0], v[n - 1]);
+        let mean = if lo == hi { lo } else { (v.iter().sum::<f64>() / n as f64).clamp(lo, hi) };
+        let sd = if n > 1 && lo != hi {
+            (v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
         Some(Self {
             count: n,
             mean,
@@ -447,6 +452,25 @@ impl JointSpread {
     }
 }
 
+/// The values of metric `of` for joint `j` (0-based) over the finished, completed variants
+/// of `results` that have one, in variant order.
+pub fn metric_values(results: &[VariantResult], j: usize, of: fn(&JointSummary) -> Option<f64>) -> Vec<f64> {
+    completed_rows(results, j).filter_map(of).collect()
+}
+
+/// Joint `j`'s summary rows of the finished, completed variants.
+fn completed_rows(results: &[VariantResult], j: usize) -> impl Iterator<Item = &JointSummary> {
+    sweep::finished(results).filter_map(move |(_, r)| match &r.outcome {
+        Ok((_, out, rows)) if out.failure.is_none() => rows.get(j),
+        _ => None,
+    })
+}
+
+/// The metric of [`METRICS`] with JSON key `key`.
+pub fn metric(key: &str) -> Option<&'static Metric> {
+    METRICS.iter().find(|m| m.key == key)
+}
+
 /// The spread of joint `j` (0-based) over the finished variants of `results`: each
 /// [`METRICS`] entry's [`Stats`] over the completed runs, and the counts by status.
 pub fn spread(results: &[VariantResult], j: usize) -> JointSpread {
@@ -457,14 +481,10 @@ pub fn spread(results: &[VariantResult], j: usize) -> JointSpread {
         (JointStatus::Failed.as_str(), 0),
         ("invalid", 0),
     ];
-    let mut rows: Vec<&JointSummary> = Vec::new();
     for (_, r) in sweep::finished(results) {
         let key = match &r.outcome {
             Ok((_, out, summary)) if out.failure.is_none() => match summary.get(j) {
-                Some(row) => {
-                    rows.push(row);
-                    row.status.as_str()
-                }
+                Some(row) => row.status.as_str(),
                 None => continue,
             },
             Ok(_) => JointStatus::Failed.as_str(),
@@ -474,13 +494,7 @@ pub fn spread(results: &[VariantResult], j: usize) -> JointSpread {
             c.1 += 1;
         }
     }
-    let metrics = METRICS
-        .iter()
-        .map(|m| {
-            let values: Vec<f64> = rows.iter().filter_map(|r| (m.of)(r)).collect();
-            (m.key, Stats::of(&values))
-        })
-        .collect();
+    let metrics = METRICS.iter().map(|m| (m.key, Stats::of(&metric_values(results, j, m.of)))).collect();
     JointSpread { joint: j, metrics, status }
 }
 
