@@ -151,6 +151,10 @@ fn bad_specs_are_errors_naming_dist_and_the_expected_form() {
     assert_eq!(Distribution::normal(0.0, -1.0).unwrap_err().item, "sd");
     assert_eq!(Distribution::normal(f64::NAN, 1.0).unwrap_err().item, "mean");
     assert_eq!(Distribution::uniform(1.0, 0.0).unwrap_err().item, "hi");
+    assert_eq!(Distribution::new("normal", 40.0, 4.0).unwrap(), d);
+    assert_eq!(Distribution::new("uniform", 0.0, 1.0).unwrap(), Distribution::Uniform { lo: 0.0, hi: 1.0 });
+    assert_eq!(Distribution::new("gauss", 0.0, 1.0).unwrap_err().item, "kind");
+    assert_eq!(Distribution::new("normal", 0.0, -1.0).unwrap_err().item, "sd");
 }
 
 #[test]

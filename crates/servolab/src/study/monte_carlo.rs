@@ -13,6 +13,11 @@
 //! platform, and any subset of the variants can be drawn alone ([`draw_one`]), by a
 //! distributed engine for instance.
 //!
+//! A front end: [`check_params_in`] (or [`resolve_params_in`] from `--param`/`--dist`) checks
+//! the keys against the scenario, [`draw`] makes the variants, [`sweep::run_sweep`] (or
+//! `run_sweep_cancellable`) runs them, [`spread`] and
+//! [`report::monte_carlo`](crate::report::monte_carlo) present them.
+//!
 //! ```
 //! use servolab::study::monte_carlo::{draw, Distribution};
 //!
@@ -85,6 +90,18 @@ impl Distribution {
         Ok(Self::Uniform { lo, hi })
     }
 
+    /// The distribution `kind` (`"normal"`: [`normal`](Self::normal)`(a, b)`; `"uniform"`:
+    /// [`uniform`](Self::uniform)`(a, b)`), for a front end that gets the three apart (a
+    /// Python tuple `("normal", mean, sd)`). Errors: an unknown kind (item `kind`), or those
+    /// of the constructor.
+    pub fn new(kind: &str, a: f64, b: f64) -> Result<Self, InputError> {
+        match kind {
+            "normal" => Self::normal(a, b),
+            "uniform" => Self::uniform(a, b),
+            _ => Err(InputError::new("kind", format!("expected 'normal' or 'uniform', found '{kind}'"))),
+        }
+    }
+
     /// Parses `normal:MEAN,SD` or `uniform:LO,HI` (`"normal:40,4"`, `"uniform:0,2.5"`; spaces
     /// around the numbers allowed). Errors (item `--dist`) say the expected form and what
     /// came, or which number is wrong.
@@ -112,8 +129,7 @@ impl Distribution {
             _ => Err(err(format!("expected a finite number for {name} in '{spec}', found '{s}'"))),
         };
         let (a, b) = (num(numbers[0], a_name)?, num(numbers[1], b_name)?);
-        let made = if kind == "normal" { Self::normal(a, b) } else { Self::uniform(a, b) };
-        made.map_err(|e| err(format!("{} in '{spec}'", e.message)))
+        Self::new(kind, a, b).map_err(|e| err(format!("{} in '{spec}'", e.message)))
     }
 
     /// One draw from `rng`. Normal: Marsaglia's polar method (Marsaglia & Bray, SIAM Review 6,
