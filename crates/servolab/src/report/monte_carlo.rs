@@ -261,7 +261,8 @@ pub fn histograms(results: &[VariantResult], j: usize, name: &str) -> Vec<NamedC
 }
 
 /// The family charts of joint `j` (0-based, named `name`) over the `plotted` variants
-/// ([`sweep::family_charts`] with the drawn values as the parameters), each run labelled
+/// ([`sweep::family_charts`] with the drawn values as the parameters; its charts against K_i
+/// left out), each run labelled
 /// `#N: key = value, …` (the keys' last parts, the values to 4 digits; `, diverged at … s`):
 /// short enough for the legend, and the number finds the run in the tables.
 pub fn family_charts(
@@ -290,7 +291,12 @@ pub fn family_charts(
             _ => None,
         })
         .collect();
-    let mut charts = sweep::family_charts(results, plotted, &values, j, name);
+    // the per-run families only: a K_i family's charts against K_i join the runs that share
+    // the other keys' values, which drawn values never do
+    let mut charts: Vec<NamedChart> = sweep::family_charts(results, plotted, &values, j, name)
+        .into_iter()
+        .filter(|c| c.stem.starts_with("family_"))
+        .collect();
     for c in &mut charts {
         for (series, label) in c.chart.series.iter_mut().zip(&labels) {
             series.label = label.clone();
