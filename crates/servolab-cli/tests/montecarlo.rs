@@ -91,6 +91,7 @@ fn montecarlo_writes_the_samples_the_spread_and_the_plots() {
     let counted: u64 = s["status"].as_object().unwrap().values().map(|n| n.as_u64().unwrap()).sum();
     assert_eq!(counted, 12);
     assert_eq!(s["status"]["settled"], 12, "{s}");
+    assert_eq!(s["linear"], serde_json::json!({"stable": 12, "unstable": 0}), "PD: always stable");
     let ess: Vec<f64> = runs.iter().map(|r| r["joints"][0]["ess_simulated"].as_f64().unwrap().abs()).collect();
     let mean = ess.iter().sum::<f64>() / 12.0;
     let m = &s["metrics"]["ess_abs"];

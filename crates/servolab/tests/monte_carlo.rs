@@ -271,3 +271,26 @@ fn the_spread_counts_every_outcome() {
     let ran = 12 - non_positive;
     assert_eq!(s.stats("peak_voltage").unwrap().count, ran - s.count("failed"));
 }
+
+#[test]
+fn the_linear_loops_found_unstable_are_those_past_the_routh_bound() {
+    // plant-ki-sweep.toml: the lecture's bare plant J = B = K = 1 with K_p = 100, K_d = 19;
+    // the PID loop is stable iff K_i < (B + K K_d) K_p / J = 2000 (Routh–Hurwitz,
+    // docs/theory.md §5). Over K_i ~ U[500, 3000) the spread counts as unstable exactly the
+    // draws above 2000.
+    let path = scenarios().join("plant-ki-sweep.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let params = vec![
+        ("controller.ki".to_string(), Distribution::uniform(500.0, 3000.0).unwrap()),
+        ("simulation.duration".to_string(), Distribution::uniform(0.5, 0.5).unwrap()),
+    ];
+    check_params_in(&text, &scenarios(), &params).unwrap();
+    let variants = draw(&params, 16, 1).unwrap();
+    let above = variants.iter().filter(|v| v.params[0].1 > 2000.0).count();
+    assert!(above > 0 && above < 16, "the seed draws both sides of the bound");
+    let results = run_sweep(&text, &scenarios(), &variants, &|| {});
+    let s = spread(&results, 0);
+    assert_eq!(s.linear_stable, (16 - above, above));
+    // no steady state is predicted for an unstable loop
+    assert_eq!(s.stats("ess_predicted_abs").unwrap().count, 16 - above);
+}

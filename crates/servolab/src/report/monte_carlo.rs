@@ -37,7 +37,8 @@ pub fn stats_json(s: Option<&Stats>) -> Value {
 }
 
 /// One joint's spread as JSON: `joint` (1-based), `name`, `status` (`{settled, not-settled,
-/// oscillating, failed, invalid}` counts) and `metrics` (`{KEY: stats or null}` per
+/// oscillating, failed, invalid}` counts), `linear` (`{stable, unstable}`: the variants whose
+/// linear loop is, by the Routh–Hurwitz check) and `metrics` (`{KEY: stats or null}` per
 /// [`mc::METRICS`] entry).
 pub fn spread_json(s: &JointSpread, name: &str) -> Value {
     let mut status = Map::new();
@@ -48,7 +49,11 @@ pub fn spread_json(s: &JointSpread, name: &str) -> Value {
     for (k, st) in &s.metrics {
         metrics.insert(k.to_string(), stats_json(st.as_ref()));
     }
-    json!({"joint": s.joint + 1, "name": name, "status": status, "metrics": metrics})
+    let (stable, unstable) = s.linear_stable;
+    json!({
+        "joint": s.joint + 1, "name": name, "status": status,
+        "linear": {"stable": stable, "unstable": unstable}, "metrics": metrics,
+    })
 }
 
 /// summary.json of a Monte-Carlo study of `base`: [`sweep::summary_json`] (its `params`
@@ -132,14 +137,16 @@ fn num(v: f64) -> String {
 }
 
 /// The counts of a joint's spread, for a reader: `18 settled, 2 failed` (the zero counts
-/// left out; `none finished` when all are).
+/// left out; `none finished` when all are), and `; linear loop unstable in 11 of 30` when
+/// the design's Routh–Hurwitz check fails for some.
 pub fn status_text(s: &JointSpread) -> String {
     let parts: Vec<String> = s.status.iter().filter(|(_, n)| *n > 0).map(|(k, n)| format!("{n} {k}")).collect();
-    if parts.is_empty() {
-        "none finished".into()
-    } else {
-        parts.join(", ")
+    let mut text = if parts.is_empty() { "none finished".into() } else { parts.join(", ") };
+    let (stable, unstable) = s.linear_stable;
+    if unstable > 0 {
+        text += &format!("; linear loop unstable (Routh) in {unstable} of {}", stable + unstable);
     }
+    text
 }
 
 const STATS_HEADERS: [&str; 8] = ["n", "mean", "sd", "min", "p5", "p50", "p95", "max"];

@@ -454,6 +454,10 @@ pub struct JointSpread {
     /// `oscillating` (completed runs, the joint's [`JointStatus`]), `failed` (the run
     /// diverged), `invalid` (the variant could not run).
     pub status: Vec<(&'static str, usize)>,
+    /// Finished variants that ran whose linear loop for the joint is stable, and unstable
+    /// ([`JointSummary::linear_stable`]: the Routh–Hurwitz check of the design; variants
+    /// without a linear check are in neither).
+    pub linear_stable: (usize, usize),
 }
 
 impl JointSpread {
@@ -497,7 +501,15 @@ pub fn spread(results: &[VariantResult], j: usize) -> JointSpread {
         (JointStatus::Failed.as_str(), 0),
         ("invalid", 0),
     ];
+    let mut linear_stable = (0, 0);
     for (_, r) in sweep::finished(results) {
+        if let Ok((_, _, rows)) = &r.outcome {
+            match rows.get(j).and_then(|row| row.linear_stable) {
+                Some(true) => linear_stable.0 += 1,
+                Some(false) => linear_stable.1 += 1,
+                None => {}
+            }
+        }
         let key = match &r.outcome {
             Ok((_, out, summary)) if out.failure.is_none() => match summary.get(j) {
                 Some(row) => row.status.as_str(),
@@ -511,7 +523,7 @@ pub fn spread(results: &[VariantResult], j: usize) -> JointSpread {
         }
     }
     let metrics = METRICS.iter().map(|m| (m.key, Stats::of(&metric_values(results, j, m.of)))).collect();
-    JointSpread { joint: j, metrics, status }
+    JointSpread { joint: j, metrics, status, linear_stable }
 }
 
 #[cfg(test)]
