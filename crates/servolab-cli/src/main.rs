@@ -7,6 +7,7 @@ mod cmd_demo;
 mod cmd_dynamics;
 mod cmd_ik;
 mod cmd_joints;
+mod cmd_lab;
 mod cmd_model;
 mod cmd_playback;
 mod cmd_run;
@@ -59,6 +60,9 @@ enum Command {
     /// The teach pendant: jog the robot joint by joint or the tool in x/y/z, record points,
     /// save a program for `playback` (commands on a terminal or piped on stdin).
     Teach(cmd_teach::Args),
+    /// The browser lab: a local web page to design a joint, run, sweep, compare, teach and
+    /// play back, over a JSON API with the keys of `--json` (until Ctrl-C).
+    Lab(cmd_lab::Args),
     /// The main job with no input files: the lecture's study on the Puma 560, predicted and
     /// simulated, with a report.
     Demo(cmd_demo::Args),
@@ -126,6 +130,7 @@ fn main() -> ExitCode {
         Command::Playback(a) => cmd_playback::run(a),
         Command::Teach(a) => cmd_teach::run(a),
         Command::Demo(a) => cmd_demo::run(a),
+        Command::Lab(a) => cmd_lab::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

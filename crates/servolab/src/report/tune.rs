@@ -456,26 +456,21 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
         ..Chart::default()
     };
     // Predicted steps, exact (the library's response of each closed loop).
-    let horizon = [&d.pd, &d.pid]
-        .iter()
-        .filter_map(|l| l.step.as_ref().ok().map(|s| s.t_final))
-        .fold(0.0f64, f64::max)
-        .max(8.0 / d.omega);
-    let t: Vec<f64> = (0..=1000).map(|k| horizon * k as f64 / 1000.0).collect();
-    let step_series = |l: &LoopReport, name: &str| Series {
+    let (t, pd, pid) = step_curves(d, 1000);
+    let step_series = |l: &LoopReport, name: &str, y: Vec<f64>| Series {
         label: match &l.step {
             Ok(s) => format!("{name}: overshoot {} %", format_sig(s.overshoot, 3)),
             Err(_) => format!("{name}: unstable"),
         },
         x: t.clone(),
-        y: if l.stable { l.closed_loop.step_response(&t).unwrap_or_default() } else { Vec::new() },
+        y,
         dashed: false,
     };
     let step = Chart {
         title: "Predicted unit-step responses of the designed loops".into(),
         x_label: "time t [s]".into(),
         y_label: "\u{398}/\u{398}_d step response [1]".into(),
-        series: vec![step_series(&d.pd, "PD"), step_series(&d.pid, "PID")],
+        series: vec![step_series(&d.pd, "PD", pd), step_series(&d.pid, "PID", pid)],
         hlines: vec![HLine { y: 1.0, label: String::new() }],
         ..Chart::default()
     };
@@ -493,6 +488,22 @@ pub fn plots(d: &Design) -> Vec<NamedChart> {
         chart,
     })
     .collect()
+}
+
+/// The exact predicted unit-step responses of the PD and PID closed loops (the `step` plot
+/// of [`plots`]): `intervals + 1` times from 0 to the later settling time (at least 8/ω)
+/// [s], and θ/θ_d of each loop at them [1] (empty for an unstable loop).
+pub fn step_curves(d: &Design, intervals: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let horizon = [&d.pd, &d.pid]
+        .iter()
+        .filter_map(|l| l.step.as_ref().ok().map(|s| s.t_final))
+        .fold(0.0f64, f64::max)
+        .max(8.0 / d.omega);
+    let n = intervals.max(1);
+    let t: Vec<f64> = (0..=n).map(|k| horizon * k as f64 / n as f64).collect();
+    let y = |l: &LoopReport| if l.stable { l.closed_loop.step_response(&t).unwrap_or_default() } else { Vec::new() };
+    let (pd, pid) = (y(&d.pd), y(&d.pid));
+    (t, pd, pid)
 }
 
 /// The root locus's branches as one series (NaN-separated), so they share a colour and a

@@ -395,6 +395,21 @@ pub fn run_sweep_cancellable(
     progress: &(dyn Fn() + Sync),
     cancel: &AtomicBool,
 ) -> Vec<VariantResult> {
+    run_sweep_each(text, base_dir, variants, keep, &|_, _| progress(), cancel)
+}
+
+/// [`run_sweep_cancellable`] that hands each variant's result to `each(index, result)` as
+/// soon as it finishes (from the worker threads, in finishing order), for a front end that
+/// shows variants as they come (the lab's streamed sweep); `each` may take what it has shown
+/// out of the result (its trace) before it is kept. Skipped variants are not handed.
+pub fn run_sweep_each(
+    text: &str,
+    base_dir: &Path,
+    variants: &[Variant],
+    keep: &(dyn Fn(usize) -> bool + Sync),
+    each: &(dyn Fn(usize, &mut VariantResult) + Sync),
+    cancel: &AtomicBool,
+) -> Vec<VariantResult> {
     // the joints a KEY[N] names, resolved once for every variant
     let params: Vec<(String, Vec<f64>)> =
         variants.first().map(|v| v.params.iter().map(|(k, x)| (k.clone(), vec![*x])).collect()).unwrap_or_default();
@@ -418,8 +433,9 @@ pub fn run_sweep_cancellable(
             let outcome = run_variant_cancellable(text, base_dir, v, keep(i), joints.as_ref(), cancel);
             let interrupted =
                 matches!(&outcome, Ok((_, out, _)) if out.failure.as_ref().is_some_and(|f| f.is_interruption()));
-            progress();
-            VariantResult { variant: v.clone(), outcome, interrupted }
+            let mut r = VariantResult { variant: v.clone(), outcome, interrupted };
+            each(i, &mut r);
+            r
         })
         .collect()
 }
