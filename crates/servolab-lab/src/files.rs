@@ -4,6 +4,7 @@
 
 use crate::error::ApiError;
 use servolab::scenario::{load_scenario, parse_scenario, Scenario};
+use servolab::study::sweep;
 use std::path::{Path, PathBuf};
 
 /// The largest file the API reads [bytes] (a model, a scenario, a program).
@@ -112,6 +113,12 @@ impl Root {
     /// `=`), checked: the files it names are under the root, then the library's own checks
     /// and guards (steps, trace size).
     pub fn scenario(&self, key: &str, spec: &str) -> Result<ScenarioSource, ApiError> {
+        self.scenario_with(key, spec, &[])
+    }
+
+    /// [`Root::scenario`] with each `(KEY, value)` of `set` set first (the sweep's keys,
+    /// `KEY[N]` included): the text is edited, then parsed once.
+    pub fn scenario_with(&self, key: &str, spec: &str, set: &[(String, f64)]) -> Result<ScenarioSource, ApiError> {
         let looks_like_toml = spec.contains('\n') || spec.contains('=');
         let (text, base_dir, path) = if looks_like_toml {
             (spec.to_string(), self.dir.clone(), None)
@@ -120,14 +127,28 @@ impl Root {
             let dir = path.parent().map_or(self.dir.clone(), Path::to_path_buf);
             (text, dir, Some(path))
         };
-        self.check_scenario_files(&text, &base_dir)?;
+        let named = self.check_scenario_files(&text, &base_dir)?;
         let given = path.as_ref().map(|_| PathBuf::from(spec));
-        let scenario = match &path {
-            // the library's own loader: the name from the stem, errors naming the file
-            Some(p) => load_scenario(p).map_err(|e| ApiError::bad(self.relative(&e.to_string())))?,
-            None => self.parse_scenario(&text, &base_dir, given.as_deref())?,
-        };
-        Ok(ScenarioSource { text, base_dir, scenario, file: path })
+        if set.is_empty() {
+            let scenario = match &path {
+                // the library's own loader: the name from the stem, errors naming the file
+                Some(p) => load_scenario(p).map_err(|e| ApiError::bad(self.relative(&e.to_string())))?,
+                None => self.parse_scenario(&text, &base_dir, None)?,
+            };
+            return Ok(ScenarioSource { text, base_dir, scenario, file: path });
+        }
+        let params: Vec<(String, Vec<f64>)> = set.iter().map(|(k, v)| (k.clone(), vec![*v])).collect();
+        sweep::check_params_in(&text, &base_dir, &params).map_err(|e| ApiError::bad(format!("overrides: {e}")))?;
+        let variant = sweep::Variant { params: set.to_vec(), label: String::new() };
+        let edited =
+            sweep::variant_text_for(&text, &variant, None).map_err(|e| ApiError::bad(format!("overrides: {e}")))?;
+        // the edit keeps the layout: errors name the file's lines
+        let mut scenario = self.parse_scenario(&edited, &base_dir, given.as_deref())?;
+        if let (Some(p), false) = (&path, named) {
+            // as load_scenario names it
+            scenario.name = p.file_stem().map_or(scenario.name.clone(), |s| s.to_string_lossy().into_owned());
+        }
+        Ok(ScenarioSource { text: edited, base_dir, scenario, file: path })
     }
 
     /// Parses scenario text, its errors said with `file` (as given) when it came from one.
@@ -139,9 +160,10 @@ impl Root {
     }
 
     /// The files a scenario names (`model`, `drives`, `[drives] file`) must be under the root.
-    fn check_scenario_files(&self, text: &str, base_dir: &Path) -> Result<(), ApiError> {
+    /// Returns whether the scenario sets its `name`.
+    fn check_scenario_files(&self, text: &str, base_dir: &Path) -> Result<bool, ApiError> {
         // text that is not TOML is left to the library's parser, which says where
-        let Ok(toml::Value::Table(t)) = text.parse::<toml::Value>() else { return Ok(()) };
+        let Ok(toml::Value::Table(t)) = text.parse::<toml::Value>() else { return Ok(false) };
         if let Some(toml::Value::String(m)) = t.get("model") {
             self.model_source("model", m, base_dir)?;
         }
@@ -156,7 +178,7 @@ impl Root {
             }
             _ => {}
         }
-        Ok(())
+        Ok(t.contains_key("name"))
     }
 
     /// A message with the root's absolute path shortened to `./`.

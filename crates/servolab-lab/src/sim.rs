@@ -5,7 +5,6 @@
 use crate::body::{self, Fields};
 use crate::design::blocking;
 use crate::error::ApiError;
-use crate::files::ScenarioSource;
 use crate::Lab;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
@@ -15,7 +14,7 @@ use serde_json::{json, Map, Value};
 use servolab::program::teach::{Command, Pendant, Timing};
 use servolab::program::{parse_program, program_model, Program};
 use servolab::report;
-use servolab::scenario::{load_scenario_as, parse_scenario_as, OverrideJoints};
+use servolab::scenario::{load_scenario_as, parse_scenario_as};
 use servolab::sim::{Simulator, Trace};
 use servolab::study::{self, compare as cmp, summarize};
 use std::sync::Arc;
@@ -53,22 +52,6 @@ pub fn overrides(f: &Fields) -> Result<Vec<(String, f64)>, ApiError> {
     m.iter().map(|(k, v)| Ok((k.clone(), body::number(k, v)?))).collect()
 }
 
-/// `src` with each override set, parsed again (the library's checks apply to the result).
-pub fn overridden(lab: &Lab, src: ScenarioSource, set: &[(String, f64)]) -> Result<ScenarioSource, ApiError> {
-    if set.is_empty() {
-        return Ok(src);
-    }
-    let params: Vec<(String, Vec<f64>)> = set.iter().map(|(k, v)| (k.clone(), vec![*v])).collect();
-    study::sweep::check_params_in(&src.text, &src.base_dir, &params).map_err(ApiError::bad)?;
-    let variant = study::sweep::Variant { params: set.to_vec(), label: String::new() };
-    let joints = OverrideJoints::of(&src.scenario);
-    let text = study::sweep::variant_text_for(&src.text, &variant, Some(&joints)).map_err(ApiError::bad)?;
-    let mut scenario = lab.root.parse_scenario(&text, &src.base_dir, None)?;
-    // no override sets the name
-    scenario.name = src.scenario.name.clone();
-    Ok(ScenarioSource { text, base_dir: src.base_dir, scenario, file: src.file })
-}
-
 /// `POST /api/run` `{"scenario", "overrides"?, "max_points"?}`: `run --json`'s run object,
 /// its `warnings`, the `trace` and `server_ms`. A run that diverges is an answer
 /// (`completed` false, `failure` set).
@@ -81,7 +64,7 @@ pub async fn run(State(lab): State<Arc<Lab>>, body: Result<Bytes, BytesRejection
         r
     };
     blocking(move || {
-        let src = overridden(&lab, lab.root.scenario("scenario", &scenario)?, &set)?;
+        let src = lab.root.scenario_with("scenario", &scenario, &set)?;
         let s = &src.scenario;
         let out = Simulator::new(s).run();
         let rows = summarize(s, &out);
@@ -117,7 +100,7 @@ pub async fn compare(
         let kinds =
             cmp::parse_controllers(&controllers).map_err(|e| ApiError::bad(format!("controllers: {}", e.message)))?;
         let speeds = cmp::parse_speeds(&speeds).map_err(|e| ApiError::bad(format!("speeds: {}", e.message)))?;
-        let src = overridden(&lab, lab.root.scenario("scenario", &scenario)?, &set)?;
+        let src = lab.root.scenario_with("scenario", &scenario, &set)?;
         cmp::check_tuned(&src.scenario, &src.scenario.name).map_err(ApiError::bad)?;
         let (text, dir) = (&src.text, &src.base_dir);
         let file = src.file.as_deref().filter(|_| set.is_empty());
