@@ -300,8 +300,8 @@ fn ik_of_a_pose_from_kinematics_is_reached_and_is_the_cli_object() {
     let mut data = servolab::Data::new(&m);
     let f = m.frame_index(&tool).unwrap();
     let expected = servolab::kinematics::frame_pose(&m, &mut data, &q, f);
-    for r in 0..3 {
-        assert!((p[r] - expected.trans[r]).abs() < 1e-12);
+    for (r, x) in p.iter().enumerate() {
+        assert!((x - expected.trans[r]).abs() < 1e-12);
     }
     assert_eq!(k["joints"].as_array().unwrap().len(), 6);
     // IK back to that position
