@@ -12,6 +12,12 @@ pub fn get(name: &str) -> Option<&'static [u8]> {
     ASSETS.iter().find(|(n, _)| *n == name).map(|(_, b)| *b)
 }
 
+/// The embedded name a request for `/assets/NAME` means: `NAME`, or `assets/NAME` (a bundle
+/// copied whole into assets/, its index.html beside its own assets/ folder).
+fn resolve(name: &str) -> Option<String> {
+    [name.to_string(), format!("assets/{name}")].into_iter().find(|n| get(n).is_some())
+}
+
 /// The content type of `name`, by its extension.
 fn content_type(name: &str) -> &'static str {
     match name.rsplit('.').next().unwrap_or("") {
@@ -28,10 +34,16 @@ fn content_type(name: &str) -> &'static str {
 }
 
 fn file(name: &str) -> Response {
-    match get(name) {
-        Some(bytes) => ([(header::CONTENT_TYPE, content_type(name))], bytes).into_response(),
+    match resolve(name).and_then(|n| get(&n).map(|b| (n, b))) {
+        Some((n, bytes)) => ([(header::CONTENT_TYPE, content_type(&n))], bytes).into_response(),
         None => crate::error::ApiError::not_found(format!("no asset '{name}'")).into_response(),
     }
+}
+
+/// A top-level embedded file (`/favicon.ico`, `/app.js` beside index.html), if `path` is one.
+pub fn top_level(path: &str) -> Option<Response> {
+    let name = path.strip_prefix('/')?;
+    (!name.is_empty() && !name.contains('/') && get(name).is_some()).then(|| file(name))
 }
 
 /// `GET /`: the page.

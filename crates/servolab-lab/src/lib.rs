@@ -164,8 +164,14 @@ async fn count(
     next.run(req).await
 }
 
-async fn not_found(uri: axum::http::Uri) -> ApiError {
-    ApiError::not_found(format!("no such path: {}", uri.path()))
+async fn not_found(method: axum::http::Method, uri: axum::http::Uri) -> axum::response::Response {
+    use axum::response::IntoResponse;
+    if method == axum::http::Method::GET {
+        if let Some(r) = assets::top_level(uri.path()) {
+            return r;
+        }
+    }
+    ApiError::not_found(format!("no such path: {}", uri.path())).into_response()
 }
 
 /// Binds the lab's address (inside a tokio runtime). `opts.port` 0 takes a free port;

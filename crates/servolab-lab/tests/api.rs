@@ -121,6 +121,9 @@ fn models_lists_builtins_and_files_under_the_folder() {
     let page = get(addr, "/");
     assert_eq!(page.status, 200);
     assert!(page.headers.contains("text/html"));
+    // the embedded files by name, top level or under /assets/
+    assert_eq!(get(addr, "/index.html").body, page.body);
+    assert_eq!(get(addr, "/assets/index.html").body, page.body);
 }
 
 #[test]
