@@ -1,0 +1,57 @@
+//! The page's files, embedded at compile time from `crates/servolab-lab/assets/` (build.rs):
+//! the lab serves these and nothing else from its own side.
+
+use axum::extract::Path;
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
+
+include!(concat!(env!("OUT_DIR"), "/assets.rs"));
+
+/// The embedded file at `name` (relative to assets/), if there is one.
+pub fn get(name: &str) -> Option<&'static [u8]> {
+    ASSETS.iter().find(|(n, _)| *n == name).map(|(_, b)| *b)
+}
+
+/// The embedded name a request for `/assets/NAME` means: `NAME`, or `assets/NAME` (a bundle
+/// copied whole into assets/, its index.html beside its own assets/ folder).
+fn resolve(name: &str) -> Option<String> {
+    [name.to_string(), format!("assets/{name}")].into_iter().find(|n| get(n).is_some())
+}
+
+/// The content type of `name`, by its extension.
+fn content_type(name: &str) -> &'static str {
+    match name.rsplit('.').next().unwrap_or("") {
+        "html" => "text/html; charset=utf-8",
+        "js" | "mjs" => "text/javascript; charset=utf-8",
+        "css" => "text/css; charset=utf-8",
+        "json" | "map" => "application/json",
+        "svg" => "image/svg+xml",
+        "png" => "image/png",
+        "woff2" => "font/woff2",
+        "txt" | "md" => "text/plain; charset=utf-8",
+        _ => "application/octet-stream",
+    }
+}
+
+fn file(name: &str) -> Response {
+    match resolve(name).and_then(|n| get(&n).map(|b| (n, b))) {
+        Some((n, bytes)) => ([(header::CONTENT_TYPE, content_type(&n))], bytes).into_response(),
+        None => crate::error::ApiError::not_found(format!("no asset '{name}'")).into_response(),
+    }
+}
+
+/// A top-level embedded file (`/favicon.ico`, `/app.js` beside index.html), if `path` is one.
+pub fn top_level(path: &str) -> Option<Response> {
+    let name = path.strip_prefix('/')?;
+    (!name.is_empty() && !name.contains('/') && get(name).is_some()).then(|| file(name))
+}
+
+/// `GET /`: the page.
+pub async fn index() -> Response {
+    file("index.html")
+}
+
+/// `GET /assets/NAME`: an embedded file; any other name (`..` included) is a 404.
+pub async fn asset(Path(name): Path<String>) -> Response {
+    file(&name)
+}
