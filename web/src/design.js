@@ -263,12 +263,12 @@ export class DesignPanel {
     return { toml: lines.join('\n') + '\n', joint: m.joints[k].name, q0: q0[k], step, vmax, model: q.model, drives: q.drives, names: m.joints.map((j) => j.name) };
   }
 
-  /** The gains that hold joint `n` of a model during a run: the design at ω = 40 rad/s, ζ = 1, cached. */
+  /** The gains that hold joint `n` of a model during a run: the design at ω = 40 rad/s, ζ = 1 (J_eff over 100 samples), cached. */
   async holdGains(model, drives, n) {
     this.hold ??= new Map();
     const key = `${model}\n${drives ?? ''}\n${n}`;
     if (!this.hold.has(key)) {
-      const body = { model, joint: String(n), omega: 40, zeta: 1 };
+      const body = { model, joint: String(n), omega: 40, zeta: 1, samples: 100 };
       if (drives) body.drives = drives;
       this.hold.set(key, await api('/api/tune', body));
     }

@@ -11,7 +11,7 @@ window.lab = lab; // for the end-to-end tests and the curious
 async function main() {
   const models = await api('/api/models');
   lab.models = models;
-  const sources = [...models.builtins.map((b) => `builtin:${b}`), ...models.models];
+  const sources = [...models.builtins.map((b) => (b.startsWith('builtin:') ? b : `builtin:${b}`)), ...models.models];
   const source = $('source');
   for (const s of sources) source.append(el('option', { value: s }, s));
   $('robot-model').replaceChildren(...sources.map((s) => el('option', { value: s }, s)));

@@ -210,7 +210,7 @@ export class RobotPanel {
 
   record() {
     const name = $('point-name').value.trim() || `P${this.points.length + 1}`;
-    this.points.push({ name, q: this.q.slice() });
+    this.points.push({ name, q: this.q.slice(), dwell: Number($('dwell').value) || 0 });
     $('point-name').value = '';
     this.showProgram();
   }
@@ -223,7 +223,9 @@ export class RobotPanel {
   }
 
   async programToml() {
-    const r = await api('/api/program', { model: this.source(), points: this.points });
+    const body = { model: this.source(), points: this.points };
+    if (this.drives()) body.drives = this.drives();
+    const r = await api('/api/program', body);
     return r.toml;
   }
 
