@@ -36,8 +36,11 @@ export class ComparePanel {
       };
       this.e.setSeries(series, t, names.map((c) => on(traces[c], 'error')));
       this.v.setSeries(series, t, names.map((c) => on(traces[c], 'voltage')));
-      const rows = (r.runs ?? r.results ?? []).map((x) => [x.controller ?? '', fmt4(x.speed), fmt4(x.max_error ?? x.peak_error), fmt4(x.rms_error), fmt4(x.peak_voltage)]);
-      $('cmp-table').replaceChildren(rows.length ? table(['controller', 'speed', 'max |e|', 'rms e', 'peak |V|'], rows) : document.createTextNode(''));
+      // compare.json: the speed-1 runs, then the speed sweep
+      const heads = ['controller', 'speed', 'max |e| [rad]', 'rms e [rad]', 'final |e| [rad]', 'peak |V| [V]', 'saturated'];
+      const row = (x) => [x.controller ?? '', fmt4(x.speed), fmt4(x.max_error), fmt4(x.rms_error), fmt4(x.final_error), fmt4(x.peak_voltage), x.saturated_fraction === null || x.saturated_fraction === undefined ? '–' : `${fmt4(100 * x.saturated_fraction)} %`];
+      const runs = [...(r.controllers ?? []), ...(r.speeds ?? []).filter((x) => x.speed !== 1)];
+      $('cmp-table').replaceChildren(table(heads, runs.map(row)));
       document.body.dataset.compareDone = '1';
     } catch (e) {
       $('cmp-error').textContent = e.message;

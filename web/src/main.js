@@ -21,7 +21,7 @@ async function main() {
   const init = models.initial ?? {};
   const firstScenario = init.scenario ?? models.scenarios.find((s) => s.includes('puma-pid-step')) ?? models.scenarios[0] ?? '';
   $('sweep-scenario').value = init.scenario ?? models.scenarios.find((s) => s.includes('puma-kd-sweep')) ?? firstScenario;
-  $('cmp-scenario').value = firstScenario;
+  $('cmp-scenario').value = init.scenario ?? models.scenarios.find((s) => s.endsWith('tracking.toml')) ?? firstScenario;
 
   lab.design = new DesignPanel(lab);
   lab.sweep = new SweepPanel(lab);

@@ -70,8 +70,14 @@ export class SweepPanel {
       $('sweep-start').disabled = false;
       $('sweep-cancel').disabled = true;
     }
-    const keys = ['label', 'overshoot', 'peak_voltage', 'settling_time', 'rms_error'];
-    $('sweep-table').replaceChildren(table(keys, rows.map((r) => keys.map((k) => (typeof r[k] === 'number' ? fmt4(r[k]) : String(r[k] ?? '–'))))));
+    // per variant, the joint of interest: sweep summary.json's variant objects
+    const heads = ['variant', 'params', 'status', 'overshoot [%]', 'settling [s]', 'peak |V| [V]', 'e_ss simulated [rad]'];
+    $('sweep-table').replaceChildren(table(heads, rows.map((r) => {
+      const js = r.joints ?? [];
+      const j = js[Math.min(Math.max(joint, 1), js.length) - 1] ?? {};
+      const params = Object.entries(r.params ?? {}).map(([k, x]) => `${k} = ${x}`).join(', ');
+      return [String(r.variant ?? ''), params, r.error ?? j.status ?? '–', fmt4(j.overshoot), fmt4(j.settling_time), fmt4(j.peak_voltage), fmt4(j.ess_simulated)];
+    })));
   }
 }
 

@@ -1,6 +1,6 @@
 // End-to-end tests of `servolab lab` in headless Chromium (Debian's /usr/bin/chromium,
 // driven by playwright-core). Each run starts the built binary ($SERVOLAB_BIN, or
-// target/debug/servolab) on a free port in the repository root and checks the page as a
+// target/release/servolab, else target/debug/servolab) on a free port in the repository root and checks the page as a
 // student uses it; screenshots of every panel go to target/lab-screenshots/.
 //
 //   node --test web/tests/        (web/run-e2e.sh builds the CLI first)
@@ -15,7 +15,9 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
-const bin = process.env.SERVOLAB_BIN ?? join(root, 'target', 'debug', 'servolab');
+const bin = process.env.SERVOLAB_BIN
+  ?? [join(root, 'target', 'release', 'servolab'), join(root, 'target', 'debug', 'servolab')].find((p) => existsSync(p))
+  ?? join(root, 'target', 'release', 'servolab');
 const shots = join(root, 'target', 'lab-screenshots');
 mkdirSync(shots, { recursive: true });
 
@@ -212,5 +214,64 @@ test('taught points are saved as a program that servolab playback runs', async (
   const r = spawnSync(bin, ['playback', file, '--out', join(dir, 'out')], { cwd: root, encoding: 'utf8' });
   assert.equal(r.status, 0, `servolab playback: ${r.stderr}`);
   await page.getByTestId('robot-panel').screenshot({ path: join(shots, 'robot-program.png') });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test('a sweep fills the family plots as its variants stream in', async () => {
+  // the lecture's K_d study on the bare plant J = B = K = 1 (plant-kd-sweep.toml): ζ = (1 + K_d) / 20
+  await page.getByTestId('sweep-scenario').fill('examples/scenarios/plant-kd-sweep.toml');
+  await page.getByTestId('sweep-key').fill('controller.kd');
+  await page.getByTestId('sweep-values').fill('5,13,19');
+  await page.getByTestId('sweep-joint').fill('1');
+  const blank = await canvasColors('[data-testid=sweep-q] canvas');
+  await page.getByTestId('sweep-start').click();
+  await page.waitForFunction(() => document.body.dataset.sweepFinished === '1', null, { timeout: 120000 });
+  assert.equal(await page.getByTestId('sweep-progress').evaluate((e) => [e.value, e.max].join('/')), '3/3');
+  assert.equal(await page.getByTestId('sweep-error').textContent(), '');
+  assert.ok(await canvasColors('[data-testid=sweep-q] canvas') > blank);
+  // three variants in the table; K_d = 5 (ζ = 0.3) overshoots, K_d = 19 (ζ = 1) does not
+  const rows = await page.locator('[data-testid=sweep-table] tr').count();
+  assert.equal(rows, 4);
+  await page.getByTestId('sweep-panel').screenshot({ path: join(shots, 'sweep.png') });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test('compare overlays the errors and voltages of the controllers', async () => {
+  await page.getByTestId('cmp-scenario').fill('examples/tracking.toml');
+  await page.getByTestId('cmp-controllers').fill('pid,pd-gravity,computed-torque');
+  await page.getByTestId('cmp-run').click();
+  await page.waitForFunction(() => document.body.dataset.compareDone === '1' || document.querySelector('[data-testid=cmp-error]').textContent !== '', null, { timeout: 180000 });
+  assert.equal(await page.getByTestId('cmp-error').textContent(), '');
+  assert.equal(await page.locator('[data-testid=cmp-table] tr').count(), 4);
+  assert.ok(await canvasColors('[data-testid=cmp-e] canvas') > 3);
+  await page.getByTestId('compare-panel').screenshot({ path: join(shots, 'compare.png') });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test('cancel stops a sweep: the fetch is aborted and the server cancels the rest', async () => {
+  await page.getByTestId('sweep-scenario').fill('examples/scenarios/puma-kd-sweep.toml');
+  await page.getByTestId('sweep-key').fill('controller.tune.zeta');
+  const values = Array.from({ length: 40 }, (_, i) => (0.2 + 0.1 * i).toFixed(1));
+  await page.getByTestId('sweep-values').fill(values.join(','));
+  await page.getByTestId('sweep-joint').fill('2');
+  await page.evaluate(() => { delete document.body.dataset.sweepDone; delete document.body.dataset.sweepFinished; });
+  await page.getByTestId('sweep-start').click();
+  await page.waitForFunction(() => Number(document.body.dataset.sweepDone ?? 0) >= 1, null, { timeout: 120000 });
+  await page.getByTestId('sweep-cancel').click();
+  await page.waitForFunction(() => document.querySelector('[data-testid=sweep-error]').textContent === 'cancelled');
+  const done = await page.getByTestId('sweep-progress').evaluate((e) => e.value);
+  assert.ok(done < values.length, `all ${done} variants ran`);
+  assert.notEqual(await page.evaluate(() => document.body.dataset.sweepFinished), '1');
+  // the server's counters (GET /api/status), where it has them
+  const r = await fetch(new URL('/api/status', url));
+  if (r.ok) {
+    let s = await r.json();
+    for (let i = 0; i < 50 && s.sweeps_running > 0; i++) {
+      await new Promise((ok) => setTimeout(ok, 100));
+      s = await (await fetch(new URL('/api/status', url))).json();
+    }
+    assert.ok(s.sweeps_cancelled >= 1, JSON.stringify(s));
+    assert.equal(s.sweeps_running, 0);
+  }
   assert.deepEqual(consoleErrors, []);
 });
