@@ -213,6 +213,15 @@ test('taught points are saved as a program that servolab playback runs', async (
   assert.match(prog, /name = "first"/);
   const r = spawnSync(bin, ['playback', file, '--out', join(dir, 'out')], { cwd: root, encoding: 'utf8' });
   assert.equal(r.status, 0, `servolab playback: ${r.stderr}`);
+  // the same program played back in the page: one row per point
+  await page.getByTestId('playback').click();
+  await page.waitForFunction(() => document.querySelectorAll('[data-testid=playback-table] tr').length === 3, null, { timeout: 60000 });
+  // the tool jogged 10 mm down (through /api/ik from the current q)
+  const z = async () => Number((await text('tool-pos')).match(/z (-?[\d.e-]+) m/)[1]);
+  const z0 = await z();
+  await page.getByTestId('tool-z-').click();
+  await page.waitForFunction((b) => !document.querySelector('[data-testid=tool-pos]').textContent.includes(`z ${b} m`), String(z0));
+  assert.ok(Math.abs(z0 - (await z()) - 0.01) < 1e-3, `tool z ${z0} → ${await z()}`);
   await page.getByTestId('robot-panel').screenshot({ path: join(shots, 'robot-program.png') });
   assert.deepEqual(consoleErrors, []);
 });
@@ -225,7 +234,8 @@ test('a sweep fills the family plots as its variants stream in', async () => {
   await page.getByTestId('sweep-joint').fill('1');
   const blank = await canvasColors('[data-testid=sweep-q] canvas');
   await page.getByTestId('sweep-start').click();
-  await page.waitForFunction(() => document.body.dataset.sweepFinished === '1', null, { timeout: 120000 });
+  await page.waitForFunction(() => document.body.dataset.sweepFinished === '1' || document.querySelector('[data-testid=sweep-error]').textContent !== '', null, { timeout: 120000 });
+  assert.equal(await page.getByTestId('sweep-error').textContent(), '');
   assert.equal(await page.getByTestId('sweep-progress').evaluate((e) => [e.value, e.max].join('/')), '3/3');
   assert.equal(await page.getByTestId('sweep-error').textContent(), '');
   assert.ok(await canvasColors('[data-testid=sweep-q] canvas') > blank);
