@@ -95,7 +95,7 @@ pub async fn sweep(State(lab): State<Arc<Lab>>, body: Result<Bytes, BytesRejecti
         let params = grid(grid_spec)?;
         let src = lab2.root.scenario("scenario", &scenario)?;
         sweep::check_params_in(&src.text, &src.base_dir, &params).map_err(ApiError::bad)?;
-        let joints = sweep::joints_of_interest(&src.scenario, joint.map(|j| j.saturating_sub(1)))
+        let joints = sweep::joints_of_interest(&src.scenario, joint)
             .map_err(|e| ApiError::bad(format!("joint: {}", e.message)))?;
         Ok((src, params, joints))
     })
