@@ -72,6 +72,7 @@ export class SweepPanel {
     }
     // per variant, the joint of interest: sweep summary.json's variant objects
     const heads = ['variant', 'params', 'status', 'overshoot [%]', 'settling [s]', 'peak |V| [V]', 'e_ss simulated [rad]'];
+    rows.sort((a, b) => (a.variant ?? 0) - (b.variant ?? 0));
     $('sweep-table').replaceChildren(table(heads, rows.map((r) => {
       const js = r.joints ?? [];
       const j = js[Math.min(Math.max(joint, 1), js.length) - 1] ?? {};

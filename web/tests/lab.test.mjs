@@ -242,6 +242,10 @@ test('a sweep fills the family plots as its variants stream in', async () => {
   // three variants in the table; K_d = 5 (ζ = 0.3) overshoots, K_d = 19 (ζ = 1) does not
   const rows = await page.locator('[data-testid=sweep-table] tr').count();
   assert.equal(rows, 4);
+  // K_d = 13: ζ = 0.7, overshoot e^(−πζ/√(1−ζ²)) = 4.599 % (the loop is exactly second order, no zero)
+  const over = Number(await page.locator('[data-testid=sweep-table] tr').nth(2).locator('td').nth(3).textContent());
+  const exact = 100 * Math.exp((-Math.PI * 0.7) / Math.sqrt(1 - 0.49));
+  assert.ok(Math.abs(over - exact) < 0.05, `overshoot at K_d = 13: ${over} %, exact ${exact} %`);
   await page.getByTestId('sweep-panel').screenshot({ path: join(shots, 'sweep.png') });
   assert.deepEqual(consoleErrors, []);
 });
