@@ -181,7 +181,7 @@ export class RobotPanel {
     $('jog').replaceChildren(...this.model.joints.map((j, i) => el('tr', {},
       el('th', {}, j.name),
       el('td', {}, el('button', { type: 'button', 'data-testid': `jog-${j.number}-`, onclick: () => this.jog(i, -1) }, '−')),
-      el('td', { 'data-testid': `q-${j.number}` }, fmt4(this.q[i])),
+      el('td', { 'data-testid': `q-${j.number}` }, (Math.abs(this.q[i]) < 5e-5 ? 0 : this.q[i]).toFixed(4)),
       el('td', {}, el('button', { type: 'button', 'data-testid': `jog-${j.number}+`, onclick: () => this.jog(i, 1) }, '+')))));
   }
 
@@ -250,8 +250,11 @@ export class RobotPanel {
       const program = await this.programToml();
       const r = await api('/api/playback', { program });
       const pts = r.points ?? [];
-      const keys = pts.length ? Object.keys(pts[0]).filter((k) => typeof pts[0][k] !== 'object') : [];
-      $('playback-table').replaceChildren(table(keys, pts.map((p) => keys.map((k) => (typeof p[k] === 'number' ? fmt4(p[k]) : String(p[k]))))));
+      // playback --json's per-point objects
+      const cols = [['name', 'point'], ['planned_arrival', 'planned [s]'], ['arrival_time', 'arrived [s]'], ['joint_error', 'joint err [rad]'],
+        ['tool_error', 'tool err [m]'], ['peak_voltage', 'peak |V| [V]'], ['reached', 'reached']];
+      const cell = (v) => (typeof v === 'number' ? fmt4(v) : v === true ? 'yes' : v === false ? 'NO' : String(v ?? '–'));
+      $('playback-table').replaceChildren(table(cols.map((c) => c[1]), pts.map((p) => cols.map(([k]) => cell(p[k])))));
       if (r.trace) {
         this.lab.lastRun = { model: this.source(), drives: this.drives(), names: this.model.joints.map((j) => j.name), trace: r.trace };
         await this.animateLastRun();
