@@ -58,8 +58,8 @@ export function fmt(x, digits = 10) {
   return String(Number(x.toPrecision(digits)));
 }
 
-/** Short display: 4 significant digits. */
-export const fmt4 = (x) => fmt(x, 4);
+/** Short display: 4 significant digits; below 10⁻³ in magnitude as 8.085e-6. */
+export const fmt4 = (x) => (typeof x === 'number' && x !== 0 && Math.abs(x) < 1e-3 ? x.toExponential(3).replace(/\.?0+e/, 'e') : fmt(x, 4));
 
 /** `f` called at most once per `ms`, with the last arguments (trailing edge). */
 export function debounce(f, ms) {
