@@ -45,8 +45,10 @@ export class SweepPanel {
           $('sweep-progress').value = 0;
           $('sweep-count').textContent = `0 / ${m.total}`;
         } else if (m.done !== undefined) {
-          $('sweep-progress').value = m.done;
-          $('sweep-count').textContent = `${m.done} / ${$('sweep-progress').max}`;
+          // lines of variants finished in parallel may come out of order: count them
+          const n = rows.length + 1;
+          $('sweep-progress').value = n;
+          $('sweep-count').textContent = `${n} / ${$('sweep-progress').max}`;
           const v = m.variant ?? {};
           const i = variants.findIndex((x) => x.variant === v.variant);
           const idx = i >= 0 ? i : rows.length;
@@ -56,7 +58,7 @@ export class SweepPanel {
           for (const k of ['q', 'error', 'voltage']) fam[k][idx] = resample(tr.time, tr[k], time);
           rows.push(v);
           redraw();
-          document.body.dataset.sweepDone = String(m.done);
+          document.body.dataset.sweepDone = String(rows.length);
         } else if (m.finished) {
           $('sweep-count').textContent += ' finished';
           document.body.dataset.sweepFinished = '1';
