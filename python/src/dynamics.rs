@@ -142,10 +142,7 @@ fn frame_index(model: &Model, frame: Option<&Bound<'_, PyAny>>) -> PyResult<usiz
         return Err(input(format!("frame: expected an index below {}, found {i}", m.frames().len())));
     }
     let name: String = frame.extract()?;
-    m.frame_index(&name).ok_or_else(|| {
-        let names: Vec<&str> = m.frames().iter().map(|f| f.name.as_str()).collect();
-        input(format!("frame: no frame '{name}' in {}; the frames are: {}", m.name(), names.join(", ")))
-    })
+    m.frame_named(&name).map_err(input)
 }
 
 /// The pose of ``frame`` (a name or index; default: the tool frame) in the base frame, a 4 × 4

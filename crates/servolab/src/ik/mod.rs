@@ -145,13 +145,7 @@ pub fn solve_query(model: &crate::Model, query: &IkQuery<'_>) -> Result<IkAnswer
         }
     };
     let frame = match query.frame {
-        Some(name) => model.frame_index(name).ok_or_else(|| {
-            let names: Vec<&str> = model.frames().iter().map(|f| f.name.as_str()).collect();
-            InputError::new(
-                "frame",
-                format!("no frame '{name}' in {}; the frames are: {}", model.name(), names.join(", ")),
-            )
-        })?,
+        Some(name) => model.frame_named(name)?,
         None => model.default_tool_frame(),
     };
     let seed = match query.seed {

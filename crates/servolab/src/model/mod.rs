@@ -238,6 +238,17 @@ impl Model {
         self.frames.iter().position(|f| f.name == name)
     }
 
+    /// [`Model::frame_index`], or an error (item `frame`) naming the model and its frames.
+    pub fn frame_named(&self, name: &str) -> Result<usize, crate::InputError> {
+        self.frame_index(name).ok_or_else(|| {
+            let names: Vec<&str> = self.frames.iter().map(|f| f.name.as_str()).collect();
+            crate::InputError::new(
+                "frame",
+                format!("no frame '{name}' in {}; the frames are: {}", self.name, names.join(", ")),
+            )
+        })
+    }
+
     /// The frame a tool sits on by default: the last frame on the deepest body of the
     /// first branch (for a serial arm, its last link or tool frame).
     pub fn default_tool_frame(&self) -> usize {
