@@ -98,7 +98,8 @@ pub fn slice1<'a>(a: &'a PyArrayLike1<'_, f64, AllowTypeChange>) -> Cow<'a, [f64
 }
 
 /// A 2-D float64 argument of shape (N, `cols`), row-major contiguous (copied when not);
-/// `name` names it in the error for another shape.
+/// `name` names it in the error for another shape. Finiteness is the caller's to check
+/// (the batches check each row in their parallel pass, see `first_non_finite`).
 pub fn rows2<'a>(
     name: &str,
     a: &'a PyArrayLike2<'_, f64, AllowTypeChange>,
@@ -115,8 +116,15 @@ pub fn rows2<'a>(
         Ok(s) => Cow::Borrowed(s),
         Err(_) => Cow::Owned(a.as_array().iter().copied().collect()),
     };
-    if let Some(i) = data.iter().position(|x| !x.is_finite()) {
-        return Err(input(format!("{name}[{}, {}]: expected a finite number, found {}", i / cols, i % cols, data[i])));
-    }
     Ok((shape[0], data))
+}
+
+/// The error for the first non-finite entry of a row-major (N, `cols`) argument, if any.
+pub fn first_non_finite(name: &str, data: &[f64], cols: usize) -> PyResult<()> {
+    match data.iter().position(|x| !x.is_finite()) {
+        Some(i) => {
+            Err(input(format!("{name}[{}, {}]: expected a finite number, found {}", i / cols, i % cols, data[i])))
+        }
+        None => Ok(()),
+    }
 }

@@ -2,7 +2,7 @@
 //! `rnea_derivatives`, `aba_derivatives`,
 //! `fk`, `jacobian`, `ik`, and the batches over (N, nv) arrays on every core.
 
-use crate::convert::{rows2, slice1, to_py};
+use crate::convert::{first_non_finite, rows2, slice1, to_py};
 use crate::errors::input;
 use crate::models::{Data, Model};
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArray3, PyArrayLike1, PyArrayLike2, PyArrayMethods};
@@ -11,6 +11,7 @@ use rayon::prelude::*;
 use servolab::dynamics::{self as dyn_, states::check_vector};
 use servolab::nalgebra::DMatrix;
 use servolab::{ik as ik_, kinematics, report};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 type Vector<'py> = Bound<'py, PyAny>;
 type Matrix<'py> = PyArrayLike2<'py, f64, AllowTypeChange>;
@@ -277,12 +278,22 @@ fn ik<'py>(
     to_py(py, &report::ik::json(&m, &answer))
 }
 
-/// Runs `f(data, row_inputs, out_row)` over the rows on every core, with one `Data` per
-/// worker, the GIL released; the same algorithm as the single call, so bit-for-bit equal.
 /// One row of a batch: the model, a worker's `Data`, the row's inputs, the row's output.
 type RowFn<'a> = dyn Fn(&servolab::model::Model, &mut servolab::Data, &[&[f64]], &mut [f64]) + Sync + 'a;
 
-fn batch(py: Python<'_>, model: &Model, inputs: &[&[f64]], rows: usize, out_len: usize, f: &RowFn<'_>) -> Vec<f64> {
+/// Runs `f(model, data, row_inputs, out_row)` over the rows on every core, with one `Data`
+/// per worker, the GIL released; the same algorithm as the single call, so bit for bit equal.
+/// Each row's inputs are checked finite in the same parallel pass (a row with a NaN or an
+/// infinity is skipped); when one was not, the error names the first such entry, scanning
+/// `inputs` in order as `names` name them.
+fn batch(
+    py: Python<'_>,
+    model: &Model,
+    (names, inputs): (&[&str], &[&[f64]]),
+    rows: usize,
+    out_len: usize,
+    f: &RowFn<'_>,
+) -> PyResult<Vec<f64>> {
     // rows per rayon task: enough work per task that the split and the per-task `Data`
     // cost nothing next to the dynamics (a UR5 rnea is a few hundred ns)
     const BLOCK: usize = 512;
@@ -290,13 +301,20 @@ fn batch(py: Python<'_>, model: &Model, inputs: &[&[f64]], rows: usize, out_len:
     let m = &*model.inner;
     let mut out = vec![0.0; rows * out_len];
     let width = out_len.max(1);
+    let non_finite = AtomicBool::new(false);
     let one_row = |data: &mut servolab::Data, (i, o): (usize, &mut [f64])| {
         // at most three inputs (q, v, a): no allocation per row
         let mut row: [&[f64]; 3] = [&[]; 3];
+        let mut finite = true;
         for (r, x) in row.iter_mut().zip(inputs) {
             *r = &x[i * n..(i + 1) * n];
+            finite &= r.iter().all(|x| x.is_finite());
         }
-        f(m, data, &row[..inputs.len()], o);
+        if finite {
+            f(m, data, &row[..inputs.len()], o);
+        } else {
+            non_finite.store(true, Ordering::Relaxed);
+        }
     };
     py.detach(|| match servolab::study::parallel::pool() {
         // the library's pool: fewer threads when all cannot start, none (this thread) at worst
@@ -315,7 +333,12 @@ fn batch(py: Python<'_>, model: &Model, inputs: &[&[f64]], rows: usize, out_len:
             out.chunks_mut(width).enumerate().for_each(|r| one_row(&mut data, r));
         }
     });
-    out
+    if non_finite.into_inner() {
+        for (name, x) in names.iter().zip(inputs) {
+            first_non_finite(name, x, n)?;
+        }
+    }
+    Ok(out)
 }
 
 /// Checks that every batch input has the same number of rows.
@@ -341,11 +364,11 @@ fn rnea_batch<'py>(
     let n = model.inner.nv();
     let ((nq, q), (nv_, v), (na, a)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("A", &a, n)?);
     let rows = same_rows(&["Q", "V", "A"], &[nq, nv_, na])?;
-    let out = batch(py, model, &[&q, &v, &a], rows, n, &|m, d, x, o| {
+    let out = batch(py, model, (&["Q", "V", "A"], &[&q, &v, &a]), rows, n, &|m, d, x, o| {
         let tau =
             if drives { dyn_::rnea_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::rnea(m, d, x[0], x[1], x[2]) };
         o.copy_from_slice(tau);
-    });
+    })?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 
@@ -363,11 +386,11 @@ fn aba_batch<'py>(
     let n = model.inner.nv();
     let ((nq, q), (nv_, v), (nt, t)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("TAU", &tau, n)?);
     let rows = same_rows(&["Q", "V", "TAU"], &[nq, nv_, nt])?;
-    let out = batch(py, model, &[&q, &v, &t], rows, n, &|m, d, x, o| {
+    let out = batch(py, model, (&["Q", "V", "TAU"], &[&q, &v, &t]), rows, n, &|m, d, x, o| {
         let qdd =
             if drives { dyn_::aba_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::aba(m, d, x[0], x[1], x[2]) };
         o.copy_from_slice(qdd);
-    });
+    })?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 
@@ -382,14 +405,14 @@ fn crba_batch<'py>(
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch(py, model, &[&q], rows, n * n, &|m, d, x, o| {
+    let out = batch(py, model, (&["Q"], &[&q]), rows, n * n, &|m, d, x, o| {
         let mm = if drives { dyn_::crba_with_drives(m, d, x[0]) } else { dyn_::crba(m, d, x[0]) };
         for i in 0..n {
             for j in 0..n {
                 o[i * n + j] = mm[(i, j)];
             }
         }
-    });
+    })?;
     PyArray1::from_vec(py, out).reshape([rows, n, n])
 }
 
@@ -398,7 +421,7 @@ fn crba_batch<'py>(
 fn gravity_batch<'py>(py: Python<'py>, model: &Model, q: Matrix<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch(py, model, &[&q], rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])));
+    let out = batch(py, model, (&["Q"], &[&q]), rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])))?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 

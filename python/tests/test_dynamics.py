@@ -134,6 +134,15 @@ def test_wrong_lengths_and_nan_name_the_argument():
     Q[3, 1] = np.nan
     with pytest.raises(servolab.InputError, match=r"^Q\[3, 1\]: expected a finite number, found NaN$"):
         servolab.gravity_batch(m, Q)
+    # checked in the parallel pass: a NaN deep in a large batch, past the first block of
+    # rows, is still named, and the first argument's bad entry is named before a later one's
+    Q, V, A = np.zeros((3000, 6)), np.zeros((3000, 6)), np.zeros((3000, 6))
+    V[1500, 4] = np.inf
+    with pytest.raises(servolab.InputError, match=r"^V\[1500, 4\]: expected a finite number, found inf$"):
+        servolab.rnea_batch(m, Q, V, A)
+    Q[2999, 0] = np.nan
+    with pytest.raises(servolab.InputError, match=r"^Q\[2999, 0\]: expected a finite number, found NaN$"):
+        servolab.rnea_batch(m, Q, V, A)
     with pytest.raises(servolab.InputError, match="no frame 'hand'"):
         servolab.fk(m, d, z, "hand")
     other = servolab.load("builtin:planar2")
