@@ -1,4 +1,5 @@
 //! Linear-systems analysis in s: real polynomials, transfer functions, Routh–Hurwitz,
+//! the exact linearization of the robot and its closed loop ([`linearize`]),
 //! frequency and step responses, root loci and the step-response metrics of docs/theory.md §6.
 //!
 //! Coefficients are in DESCENDING powers of s (MATLAB / python-control order):
@@ -26,6 +27,7 @@
 
 mod eig;
 mod grid;
+pub mod linearize;
 pub mod margins;
 pub mod poly;
 mod response;
