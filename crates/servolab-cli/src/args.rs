@@ -13,6 +13,11 @@ pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
     <[f64; 3]>::try_from(v.as_slice()).map_err(|_| format!("expected three numbers x,y,z, found {}", v.len()))
 }
 
+/// `v` as `a, b, c` with 4 decimals.
+pub fn list_text(v: &[f64]) -> String {
+    v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ")
+}
+
 /// `--inertia-check`, on every command that loads a model.
 #[derive(clap::Args, Clone, Copy, Debug)]
 pub struct InertiaArg {

@@ -3,11 +3,13 @@
 mod args;
 mod cmd_bench;
 mod cmd_compare;
+mod cmd_couple;
 mod cmd_demo;
 mod cmd_dynamics;
 mod cmd_ik;
 mod cmd_joints;
 mod cmd_lab;
+mod cmd_linearize;
 mod cmd_model;
 mod cmd_montecarlo;
 mod cmd_playback;
@@ -46,6 +48,12 @@ enum Command {
     /// The independent-joint model of every joint: J_eff over the workspace, rotor share,
     /// B_eff, K.
     Joints(cmd_joints::Args),
+    /// The closed loop of a scenario (robot, drives, P/PD/PID) linearized exactly at a pose:
+    /// A, B, its eigenvalues beside each joint's designed poles, the worst damping ratio.
+    Linearize(cmd_linearize::Args),
+    /// How good is the independent-joint design? The coupled loop linearized at random poses
+    /// and along a gear-ratio sweep, against the design: damping, pole shifts, plots.
+    Couple(cmd_couple::Args),
     /// Simulate a scenario: summary table, trace.csv, summary.json, plots, report.html.
     Run(cmd_run::Args),
     /// Sweep gains or any numeric key of a scenario: every variant of the grid in parallel,
@@ -140,6 +148,8 @@ fn main() -> ExitCode {
         Command::Ik(a) => cmd_ik::run(a),
         Command::Tune(a) => cmd_tune::run(*a),
         Command::Joints(a) => cmd_joints::run(a),
+        Command::Linearize(a) => cmd_linearize::run(a),
+        Command::Couple(a) => cmd_couple::run(a),
         Command::Run(a) => cmd_run::run(a),
         Command::Sweep(a) => cmd_sweep::run(a),
         Command::Montecarlo(a) => cmd_montecarlo::run(a),

@@ -215,8 +215,9 @@ pub struct ClosedLoop {
     pub min_damping_ratio: f64,
     /// The eigenvalue with the smallest damping ratio.
     pub least_damped: Complex,
-    /// Every designed pole paired with a distinct coupled eigenvalue (nearest pairs first):
-    /// (joint, designed pole, coupled eigenvalue). Eigenvalues the design has no pole for
+    /// Every designed pole paired with a distinct coupled eigenvalue, the pairing whose
+    /// largest distance is smallest (a bottleneck assignment): (joint, designed pole, coupled
+    /// eigenvalue), joint order. Eigenvalues the design has no pole for
     /// (armature currents, derivative filters) stay unpaired.
     pub pairs: Vec<(usize, Complex, Complex)>,
     /// The largest |λ_coupled − λ_designed| over the pairs [1/s].
@@ -434,26 +435,17 @@ fn compare_poles(
             least = l;
         }
     }
-    // greedy pairing, nearest first: every distance, sorted
+    // pairing: the matching of every designed pole to a distinct eigenvalue whose largest
+    // distance is smallest (a bottleneck assignment), so that joints with the same design
+    // cannot trade poles to look worse
     let designed: Vec<(usize, Complex)> =
         independent_poles.iter().enumerate().flat_map(|(k, p)| p.iter().map(move |&l| (k, l))).collect();
-    let mut dist: Vec<(f64, usize, usize)> = Vec::with_capacity(designed.len() * eigenvalues.len());
-    for (i, (_, p)) in designed.iter().enumerate() {
-        for (j, e) in eigenvalues.iter().enumerate() {
-            dist.push(((e - p).norm(), i, j));
-        }
-    }
-    dist.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let (mut used_d, mut used_e) = (vec![false; designed.len()], vec![false; eigenvalues.len()]);
-    let mut pairs = Vec::with_capacity(designed.len());
-    for (_, i, j) in dist {
-        if used_d[i] || used_e[j] {
-            continue;
-        }
-        used_d[i] = true;
-        used_e[j] = true;
-        pairs.push((designed[i].0, designed[i].1, eigenvalues[j]));
-    }
+    let matched = bottleneck_matching(&designed.iter().map(|d| d.1).collect::<Vec<_>>(), &eigenvalues);
+    let mut pairs: Vec<(usize, Complex, Complex)> = matched
+        .iter()
+        .enumerate()
+        .filter_map(|(i, j)| j.map(|j| (designed[i].0, designed[i].1, eigenvalues[j])))
+        .collect();
     pairs.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.re.total_cmp(&b.1.re)).then(a.1.im.total_cmp(&b.1.im)));
     let max_pole_shift = pairs.iter().map(|(_, p, e)| (e - p).norm()).fold(0.0, f64::max);
     let max_relative_pole_shift = pairs
@@ -475,4 +467,85 @@ fn compare_poles(
         max_relative_pole_shift,
         stable,
     }
+}
+
+/// For each of `from`, the index of a distinct element of `to` (`None` when `to` runs out),
+/// chosen so that the largest |to − from| over the pairs is as small as possible: the smallest
+/// distance threshold at which a bipartite matching covers every `from` (Kuhn's augmenting
+/// paths), found by bisection over the sorted distances; ties resolved towards the nearer
+/// partner by trying the candidates nearest first.
+fn bottleneck_matching(from: &[Complex], to: &[Complex]) -> Vec<Option<usize>> {
+    let (n, m) = (from.len(), to.len());
+    let dist = |i: usize, j: usize| {
+        let d = (to[j] - from[i]).norm();
+        if d.is_nan() {
+            f64::INFINITY
+        } else {
+            d
+        }
+    };
+    // each row's candidates, nearest first
+    let order: Vec<Vec<usize>> = (0..n)
+        .map(|i| {
+            let mut c: Vec<usize> = (0..m).collect();
+            c.sort_by(|&a, &b| dist(i, a).total_cmp(&dist(i, b)));
+            c
+        })
+        .collect();
+    let matching = |limit: f64| -> (usize, Vec<Option<usize>>) {
+        let mut owner: Vec<Option<usize>> = vec![None; m];
+        let mut count = 0;
+        for i in 0..n {
+            let mut seen = vec![false; m];
+            if augment(i, limit, &order, &dist, &mut owner, &mut seen) {
+                count += 1;
+            }
+        }
+        let mut of = vec![None; n];
+        for (j, o) in owner.iter().enumerate() {
+            if let Some(i) = o {
+                of[*i] = Some(j);
+            }
+        }
+        (count, of)
+    };
+    let full = n.min(m);
+    let mut cands: Vec<f64> = (0..n).flat_map(|i| (0..m).map(move |j| (i, j))).map(|(i, j)| dist(i, j)).collect();
+    cands.sort_by(f64::total_cmp);
+    cands.dedup();
+    let (mut lo, mut hi) = (0, cands.len());
+    while lo < hi {
+        let mid = (lo + hi) / 2;
+        if matching(cands[mid]).0 >= full {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    matching(cands.get(lo).copied().unwrap_or(f64::INFINITY)).1
+}
+
+/// Kuhn's augmenting path from row `i` through the candidates within `limit`.
+fn augment(
+    i: usize,
+    limit: f64,
+    order: &[Vec<usize>],
+    dist: &dyn Fn(usize, usize) -> f64,
+    owner: &mut [Option<usize>],
+    seen: &mut [bool],
+) -> bool {
+    for &j in &order[i] {
+        if dist(i, j) > limit {
+            break;
+        }
+        if seen[j] {
+            continue;
+        }
+        seen[j] = true;
+        if owner[j].is_none() || augment(owner[j].unwrap(), limit, order, dist, owner, seen) {
+            owner[j] = Some(i);
+            return true;
+        }
+    }
+    false
 }

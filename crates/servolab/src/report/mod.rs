@@ -45,6 +45,7 @@
 //! ```
 
 pub mod compare;
+pub mod couple;
 mod decimate;
 mod font;
 pub mod html;
