@@ -280,6 +280,8 @@ fn glyphs(label: &str, points: &[Complex], size: (f64, f64), diamond: bool, dash
                 y.push(p.im + b);
             }
         } else {
+            // the crosses a little larger, to show through the diamonds they sit under
+            let (dx, dy) = (1.5 * dx, 1.5 * dy);
             x.extend([p.re - dx, p.re + dx, f64::NAN, p.re - dx, p.re + dx]);
             y.extend([p.im - dy, p.im + dy, f64::NAN, p.im + dy, p.im - dy]);
         }
