@@ -51,7 +51,9 @@ fn linearize_bad_inputs() {
     assert_bad_input(&servolab(&["linearize", &s, "--at", "0,0.5,-2,0,0.5,inf"]), &["--at"]);
     // a model-based controller is not linearized: the error names controller.type
     let dir = tmpdir("linearize-ct");
-    let text = std::fs::read_to_string(&s).unwrap().replace("type = \"pd\"", "type = \"computed-torque\"")
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("type = \"pd\"", "type = \"computed-torque\"")
         .replace("derivative = \"measurement\"", "");
     let ct = write(&dir, "ct.toml", &text);
     assert_bad_input(&servolab(&["linearize", &ct]), &["controller.type", "computed-torque"]);

@@ -221,6 +221,7 @@ fn law(cl: &ClosedLoop, spec: &ControllerSpec, acts: &[ActuatorSpec], x: &[f64],
 }
 
 /// The closed loop's ẋ: the plant with the law applied continuously, and the controller states.
+#[allow(clippy::too_many_arguments)]
 fn closed_rhs(
     model: &Model,
     acts: &[ActuatorSpec],
@@ -260,8 +261,8 @@ fn check_closed_loop(name: &str, model: &Model, acts: &[ActuatorSpec], spec: &Co
     let dim = cl.linear.states.len();
     // at x₀ with r₀ the law applies u₀
     let u = law(&cl, spec, acts, &cl.linear.x0, &cl.r0, &op.qd);
-    for k in 0..model.nv() {
-        assert!((u[k] - cl.linear.u0[k]).abs() < 1e-9 * cl.linear.u0[k].abs().max(1.0), "{name}: u₀");
+    for (u, u0) in u.iter().zip(&cl.linear.u0) {
+        assert!((u - u0).abs() < 1e-9 * u0.abs().max(1.0), "{name}: u₀");
     }
     let f = |x: &[f64], r: &[f64], rd: &[f64]| closed_rhs(model, acts, spec, &cl, op, x, r, rd);
     let a = jacobian(&cl.linear.x0, dim, |x| f(x, &cl.r0, &op.qd));
