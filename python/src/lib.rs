@@ -11,6 +11,7 @@
 use pyo3::prelude::*;
 
 mod convert;
+mod couple;
 mod design;
 mod dynamics;
 mod errors;
@@ -28,5 +29,6 @@ fn _servolab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     design::register(m)?;
     sim::register(m)?;
     study::register(m)?;
+    couple::register(m)?;
     Ok(())
 }

@@ -355,6 +355,23 @@ fn without_coupling_the_eigenvalues_are_the_designed_poles() {
     with_inductance(&mut acts, 0.0);
     for (kind, zeta) in [(ControllerKind::Pd, 0.6), (ControllerKind::Pid, 0.7), (ControllerKind::P, 1.5)] {
         let spec = tuned(kind, &m, &acts, 25.0, zeta);
+        if kind != ControllerKind::Pid {
+            // the designed poles are −ζω ± ω√(ζ² − 1) (P takes the PD design's K_p only, so
+            // its ζ is B_eff / (2 J ω) instead: checked as roots below)
+            let cl = linearize::closed_loop(&m, &acts, &spec, &OperatingPoint::at_rest(&[0.0])).unwrap();
+            if kind == ControllerKind::Pd {
+                let (w, z) = (25.0, zeta);
+                let want =
+                    [Complex::new(-z * w, -w * (1.0 - z * z).sqrt()), Complex::new(-z * w, w * (1.0 - z * z).sqrt())];
+                for p in &want {
+                    assert!(
+                        cl.independent_poles[0].iter().any(|x| (x - p).norm() < 1e-9 * w),
+                        "{:?}",
+                        cl.independent_poles
+                    );
+                }
+            }
+        }
         for q in [-1.0, 0.3] {
             let cl = linearize::closed_loop(&m, &acts, &spec, &OperatingPoint::at_rest(&[q])).unwrap();
             let e = worst_pair(&cl);

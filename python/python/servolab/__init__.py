@@ -10,6 +10,7 @@ A thin layer over the Rust library (the same numbers, messages and files as the
   ``jacobian``, ``ik`` and the batches ``rnea_batch``, ``aba_batch``, ``crba_batch``,
   ``gravity_batch`` over (N, nv) arrays on every core;
 - design: ``tune`` (the dict of ``servolab tune --json``), ``joints``;
+- coupled vs independent: ``linearize`` (``servolab linearize --json``), ``couple``;
 - simulation: ``Setup``, ``run`` -> ``Run``, ``compare``, ``playback``;
 - studies: ``sweep`` and ``monte_carlo`` -> ``Study``, on this machine (``engine="local"``)
   or as Ray tasks on a cluster (``engine="ray"``).
@@ -44,6 +45,8 @@ from ._servolab import (
     gravity_batch,
     tune,
     joints,
+    linearize,
+    couple,
     run,
     compare,
     playback,
@@ -78,6 +81,8 @@ __all__ = [
     "gravity_batch",
     "tune",
     "joints",
+    "linearize",
+    "couple",
     "run",
     "compare",
     "playback",

@@ -104,6 +104,17 @@ def tune(
     plot: Optional[Path] = None,
 ) -> Dict[str, Any]: ...
 def joints(model: Model, samples: int = 1000, seed: int = 1) -> List[Dict[str, Any]]: ...
+def linearize(scenario: Union["Setup", Path, str], at: Optional[Sequence[float]] = None) -> Dict[str, Any]: ...
+def couple(
+    model: Model,
+    omega: float,
+    zeta: float = 1.0,
+    controller: str = "pd",
+    samples: int = 200,
+    seed: int = 1,
+    gear_ratios: Optional[Sequence[float]] = None,
+    at: Optional[Sequence[float]] = None,
+) -> Dict[str, Any]: ...
 
 class Setup:
     """A simulation set-up: a scenario, built from keyword arguments named like the scenario
