@@ -1,11 +1,12 @@
 //! The running controller from its spec: the independent-joint P/PD/PID, or a model-based
-//! law with its own model and the drives seen backwards. The one place that maps a
+//! law with its own model and the drives seen backwards, or the per-joint LQR's state feedback. The one place that maps a
 //! [`ControllerKind`] to a [`Controller`]: a new controller is a new kind, its spec and an
 //! arm here; the simulator does not change.
 
 use super::model_based::{DriveInverse, ModelBased};
 use super::pid::{Controller, IndependentPid, JointPid};
-use super::spec::ControllerSpec;
+use super::spec::{ControllerKind, ControllerSpec};
+use super::state_feedback::{JointStateFeedback, StateFeedback};
 use crate::actuator::ActuatorSpec;
 use crate::error::InputError;
 
@@ -20,6 +21,9 @@ pub fn build(spec: &ControllerSpec, actuators: &[ActuatorSpec], q0: &[f64]) -> R
             "controller.gains",
             format!("expected {n} entries (one per joint), found {}", spec.gains.len()),
         ));
+    }
+    if spec.kind == ControllerKind::Lqr {
+        return Ok(Box::new(state_feedback(spec, actuators)));
     }
     if spec.kind.is_independent() {
         return Ok(Box::new(independent_pid(spec, actuators)));
@@ -52,4 +56,18 @@ pub fn independent_pid(spec: &ControllerSpec, actuators: &[ActuatorSpec]) -> Ind
         })
         .collect();
     IndependentPid::new(spec.kind.name(), joints)
+}
+
+/// The per-joint LQR of `spec` on `actuators`: u = k_θ N (q_d − q) + k_θ̇ N (q̇_d − q̇) with
+/// [k_θ, k_θ̇] = [K_p, K_d] of `spec.gains`, saturated at each drive's limit.
+pub fn state_feedback(spec: &ControllerSpec, actuators: &[ActuatorSpec]) -> StateFeedback {
+    let joints = actuators
+        .iter()
+        .zip(&spec.gains)
+        .map(|(a, g)| {
+            let lin = a.actuator().linear();
+            JointStateFeedback { k: [g.kp, g.kd], gear_ratio: lin.gear_ratio, limit: lin.command_limit }
+        })
+        .collect();
+    StateFeedback::new(spec.kind.name(), joints)
 }

@@ -278,7 +278,7 @@ impl Controller for ModelBased {
                 }
             }
             // ModelBased::new refuses the independent-joint kinds
-            ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid => unreachable!("not a model-based law"),
+            ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid | ControllerKind::Lqr => unreachable!("not a model-based law"),
         }
     }
 

@@ -4,8 +4,9 @@
 //! ([`crate::scenario`]) fills it from `[controller]`, and code fills it directly
 //! ([`ControllerSpec::given`], [`ControllerSpec::tuned`]).
 
+use super::lqr::{joint_lqr, JointLqr, JointWeights};
 use super::pid::AntiWindup;
-use super::tuning::{design, Derivative, Design, DesignOptions, Gains, Plant};
+use super::tuning::{analyze, design, Derivative, Design, DesignOptions, Gains, Plant};
 use crate::actuator::ActuatorSpec;
 use crate::error::InputError;
 use crate::joint::{self, JointPlant};
@@ -28,17 +29,20 @@ pub enum ControllerKind {
     Feedforward,
     /// Computed torque: τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇) + F(q̇).
     ComputedTorque,
+    /// The per-joint LQR on the motor-side plant: u = k_θ (θ_d − θ) + k_θ̇ (θ̇_d − θ̇), K from
+    /// the Riccati equation ([`crate::control::lqr`]).
+    Lqr,
 }
 
 impl ControllerKind {
     /// Every type, in the order the schema lists them.
-    pub const ALL: [ControllerKind; 6] =
-        [Self::P, Self::Pd, Self::Pid, Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
+    pub const ALL: [ControllerKind; 7] =
+        [Self::P, Self::Pd, Self::Pid, Self::PdGravity, Self::Feedforward, Self::ComputedTorque, Self::Lqr];
 
     /// The model-based laws of [`crate::control::model_based`].
     pub const MODEL_BASED: [ControllerKind; 3] = [Self::PdGravity, Self::Feedforward, Self::ComputedTorque];
 
-    /// `"p"`, `"pd"`, `"pid"`, `"pd-gravity"`, `"feedforward"` or `"computed-torque"`.
+    /// `"p"`, `"pd"`, `"pid"`, `"pd-gravity"`, `"feedforward"`, `"computed-torque"` or `"lqr"`.
     pub fn name(self) -> &'static str {
         match self {
             Self::P => "p",
@@ -47,6 +51,7 @@ impl ControllerKind {
             Self::PdGravity => "pd-gravity",
             Self::Feedforward => "feedforward",
             Self::ComputedTorque => "computed-torque",
+            Self::Lqr => "lqr",
         }
     }
 
@@ -60,7 +65,7 @@ impl ControllerKind {
         Self::MODEL_BASED.contains(&self)
     }
 
-    /// Whether this is the independent-joint P, PD or PID.
+    /// Whether this is an independent-joint law: P, PD, PID or the per-joint LQR.
     pub fn is_independent(self) -> bool {
         !self.is_model_based()
     }
@@ -110,6 +115,9 @@ pub struct ControllerSpec {
     /// How `model` differs from the simulated robot (`[controller.model]`). For P, PD and
     /// PID, which use no model: mass scale 1 and the scenario's payload mass.
     pub model_error: ModelError,
+    /// Per joint, the LQR design (weights, K, poles) for type `lqr` (its `gains` are
+    /// K_p = k_θ, K_d = k_θ̇, K_i = 0); empty for the other types.
+    pub lqr: Vec<JointLqr>,
 }
 
 /// The error a model-based controller's model is built with (`[controller.model]`).
@@ -147,6 +155,7 @@ impl ControllerSpec {
             tuning: None,
             model: None,
             model_error: ModelError::EXACT,
+            lqr: Vec::new(),
         }
     }
 
@@ -162,6 +171,10 @@ impl ControllerSpec {
         tuning: &Tuning,
         steps: &[f64],
     ) -> Result<Self, TuneError> {
+        if kind == ControllerKind::Lqr {
+            let (gains, designs, lqr) = tune_lqr(model, actuators, tuning, None, steps)?;
+            return Ok(Self { designs, tuning: Some(tuning.clone()), lqr, ..Self::given(kind, gains) });
+        }
         let (gains, designs) = tune(kind, model, actuators, tuning, Self::DEFAULT_DERIVATIVE, steps)?;
         let spec = Self { designs, tuning: Some(tuning.clone()), ..Self::given(kind, gains) };
         Ok(if kind.is_model_based() { spec.with_model(model.clone(), ModelError::EXACT) } else { spec })
@@ -294,4 +307,64 @@ pub fn tune(
         designs.push(Some(d));
     }
     Ok((gains, designs))
+}
+
+/// The per-joint LQR weights unless told, from a tuning's ω: Q = diag(K_p², 0), R = 1 with
+/// K_p = ω² J / K the PD design's, so that k_θ = √(q_θ / r) = K_p — the PD's stiffness, the
+/// damping left to the Riccati equation (ζ = 1/√2 when B = 0, docs/theory.md §8).
+pub fn default_lqr_weights(plant: &Plant, omega: f64) -> JointWeights {
+    let kp = omega * omega * plant.inertia / plant.gain;
+    JointWeights { q_pos: kp * kp, q_vel: 0.0, r: 1.0 }
+}
+
+/// Per-joint LQR gains on `model`'s independent-joint plants (J_eff at `tuning.inertia_at`
+/// over its workspace sample, as [`tune`] takes it): the weights `weights[k]`, or
+/// [`default_lqr_weights`] from `tuning.omega[k]` when `None`. Returns the gains
+/// (K_p = k_θ, K_d = k_θ̇, K_i = 0), each loop's analysis as a PD on the measurement with
+/// those gains ([`analyze`]; its voltage check at `steps[k]`, 1 where a joint does not move)
+/// and the LQR designs.
+///
+/// Errors: a joint whose weights or plant the Riccati equation refuses, or whose loop cannot
+/// be analysed.
+pub fn tune_lqr(
+    model: &Model,
+    actuators: &[ActuatorSpec],
+    tuning: &Tuning,
+    weights: Option<&[JointWeights]>,
+    steps: &[f64],
+) -> Result<(Vec<Gains>, Vec<Option<Design>>, Vec<JointLqr>), TuneError> {
+    let n = model.nv();
+    let mut data = Data::new(model);
+    let stats = joint::inertia_stats(model, &mut data, tuning.samples, tuning.seed);
+    let (mut gains, mut designs, mut lqrs) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    for k in 0..n {
+        let s = &stats[k];
+        let d_kk = match tuning.inertia_at {
+            InertiaAt::Min => s.link_min,
+            InertiaAt::Mean => s.link_mean,
+            InertiaAt::Max => s.link_max,
+        };
+        let plant = Plant::from_joint(&JointPlant::new(model, k, actuators[k].actuator(), d_kk));
+        let fail = |cause: InputError| TuneError {
+            joint: k,
+            name: model.joint(k).name.clone(),
+            plant: Box::new(plant.clone()),
+            cause: Box::new(cause),
+        };
+        plant.validate().map_err(fail)?;
+        let w = match weights {
+            Some(w) => w[k],
+            None => default_lqr_weights(&plant, tuning.omega[k]),
+        };
+        let l = joint_lqr(&plant, &w).map_err(|e| fail(InputError::new("controller.lqr", e.to_string())))?;
+        let g = Gains { kp: l.k[0], kd: l.k[1], ki: 0.0 };
+        let mut opts = DesignOptions::new(1.0);
+        opts.ki = Some(0.0);
+        opts.step = if steps[k] != 0.0 { steps[k] } else { 1.0 };
+        let d = analyze(&plant, &g, &opts).map_err(fail)?;
+        gains.push(g);
+        designs.push(Some(d));
+        lqrs.push(l);
+    }
+    Ok((gains, designs, lqrs))
 }

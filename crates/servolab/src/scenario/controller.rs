@@ -7,7 +7,8 @@ use super::payload::Welded;
 use super::raw::PerJoint;
 use super::{raw, ActuatorSpec, AntiWindup, ControllerKind, ControllerSpec, InertiaAt, ModelError, ReferenceSettings};
 use crate::control::model_based::{DriveInverse, ModelBased};
-use crate::control::spec::{tune, Tuning};
+use crate::control::lqr::{JointLqr, JointWeights};
+use crate::control::spec::{tune, tune_lqr, Tuning};
 use crate::control::tuning::{Derivative, Design, Gains};
 use crate::error::InputError;
 use crate::joint;
@@ -28,13 +29,14 @@ pub(super) struct Robot<'a> {
 }
 
 /// The `controller.type` names and their kinds.
-pub(super) const CONTROLLER_TYPES: [(&str, ControllerKind); 6] = [
+pub(super) const CONTROLLER_TYPES: [(&str, ControllerKind); 7] = [
     ("p", ControllerKind::P),
     ("pd", ControllerKind::Pd),
     ("pid", ControllerKind::Pid),
     ("pd-gravity", ControllerKind::PdGravity),
     ("feedforward", ControllerKind::Feedforward),
     ("computed-torque", ControllerKind::ComputedTorque),
+    ("lqr", ControllerKind::Lqr),
 ];
 
 /// The `[controller]` keys of the independent-joint types only: the key, the types it
@@ -81,8 +83,23 @@ pub(super) fn replace_type(
         None => DEFAULTS.controller,
     };
     let ct = ControllerKind::ComputedTorque;
+    if kind != ControllerKind::Lqr {
+        c.lqr = None;
+    }
+    if let (Some(kp), None, ControllerKind::Lqr, true) = (&c.kp, &c.tune, kind, c.lqr.is_none()) {
+        return Err(cx.at(
+            "controller.kp",
+            format!(
+                "the gains are given for type = \"{}\"; type = \"lqr\" takes its gains from the Riccati equation: \
+                 give its weights ([controller.lqr] with q = [q_pos, q_vel], r = … or max_error = …) or tune \
+                 the gains ([controller.tune] with omega = …) to run this scenario under both",
+                written.name()
+            ),
+            kp,
+        ));
+    }
     if let (Some(kp), None) = (&c.kp, &c.tune) {
-        if (written == ct) != (kind == ct) {
+        if kind != ControllerKind::Lqr && (written == ct) != (kind == ct) {
             let (from, to) = if written == ct {
                 (
                     "joint-side accelerations K_p [1/s²], K_d [1/s]",
@@ -116,6 +133,11 @@ pub(super) fn replace_type(
                 (c.ki, c.anti_windup, c.tracking_time) = (None, None, None);
             }
         }
+        ControllerKind::Lqr => {
+            c.model = None;
+            (c.kp, c.kd, c.ki) = (None, None, None);
+            (c.derivative, c.derivative_filter, c.anti_windup, c.tracking_time) = (None, None, None, None);
+        }
         _ => (c.derivative, c.derivative_filter, c.anti_windup, c.tracking_time, c.ki) = (None, None, None, None, None),
     }
     Ok(kind)
@@ -145,7 +167,7 @@ pub(super) fn controller(
     };
 
     // keys of the other family: the first one written is the error
-    if kind.is_model_based() {
+    if kind.is_model_based() || kind == ControllerKind::Lqr {
         let spans = [
             c.derivative.as_ref().map(Spanned::span),
             c.derivative_filter.as_ref().map(Spanned::span),
@@ -153,7 +175,19 @@ pub(super) fn controller(
             c.tracking_time.as_ref().map(Spanned::span),
         ];
         misplaced_key(cx, "controller", PID_KEYS, &spans, |kinds| kinds.contains(&kind), controller_list, kind.name())?;
-    } else if c.model.is_some() {
+    }
+    if kind != ControllerKind::Lqr && c.lqr.is_some() {
+        let table = "controller.lqr";
+        return Err(cx.at_table(
+            table,
+            format!(
+                "[controller.lqr] applies to type = \"lqr\" only (the LQR's weights), found type \"{}\"",
+                kind.name()
+            ),
+            table,
+        ));
+    }
+    if !kind.is_model_based() && c.model.is_some() {
         let table = "controller.model";
         return Err(cx.at_table(
             table,
@@ -184,7 +218,21 @@ pub(super) fn controller(
     // gains: given or tuned, exactly one
     let given = [("kp", &c.kp), ("kd", &c.kd), ("ki", &c.ki)];
     let first_given = given.iter().find_map(|(k, v)| v.as_ref().map(|v| (*k, v)));
+    let mut lqr = Vec::new();
     let (gains, designs, tuning) = match (first_given, &c.tune) {
+        (Some((k, v)), _) if kind == ControllerKind::Lqr => {
+            return Err(cx.at(
+                &format!("controller.{k}"),
+                "type = \"lqr\" takes its gains from the Riccati equation, not given: remove kp, kd and ki and \
+                 give the weights ([controller.lqr] with q = [q_pos, q_vel], r = … or max_error = …)",
+                v,
+            ))
+        }
+        (None, _) if kind == ControllerKind::Lqr => {
+            let (g, d, t, l) = lqr_gains(cx, robot, c, reference)?;
+            lqr = l;
+            (g, d, t)
+        }
         (Some((k, v)), Some(_)) => {
             return Err(cx.at(
                 &format!("controller.{k}"),
@@ -270,6 +318,7 @@ pub(super) fn controller(
         tuning,
         model: controller_model,
         model_error,
+        lqr,
     })
 }
 
@@ -403,15 +452,8 @@ pub(super) fn given_gains(
 
 pub(super) type Tuned = (Vec<Gains>, Vec<Option<Design>>, Option<Tuning>);
 
-pub(super) fn tuned_gains(
-    cx: &Ctx,
-    model: &Model,
-    t: &raw::RawTune,
-    kind: ControllerKind,
-    derivative: Derivative,
-    actuators: &[ActuatorSpec],
-    reference: &ReferenceSettings,
-) -> Result<Tuned, InputError> {
+/// The `[controller.tune]` table read: ω, ζ, which J_eff, the K_i margin, the sample.
+pub(super) fn tuning_of(cx: &Ctx, model: &Model, t: &raw::RawTune) -> Result<Tuning, InputError> {
     let n = model.nv();
     let table = "controller.tune";
     let Some(omega_v) = &t.omega else {
@@ -462,9 +504,183 @@ pub(super) fn tuned_gains(
         None => DEFAULTS.seed,
     };
 
-    let tuning = Tuning { omega, zeta, inertia_at, ki_margin, samples, seed };
-    let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
+    Ok(Tuning { omega, zeta, inertia_at, ki_margin, samples, seed })
+}
+
+pub(super) fn tuned_gains(
+    cx: &Ctx,
+    model: &Model,
+    t: &raw::RawTune,
+    kind: ControllerKind,
+    derivative: Derivative,
+    actuators: &[ActuatorSpec],
+    reference: &ReferenceSettings,
+) -> Result<Tuned, InputError> {
+    let table = "controller.tune";
+    let tuning = tuning_of(cx, model, t)?;
+    let steps: Vec<f64> = (0..model.nv()).map(|k| reference.step(k)).collect();
     let (gains, designs) = tune(kind, model, actuators, &tuning, derivative, &steps)
         .map_err(|e| cx.at_table(table, e.to_string(), table))?;
     Ok((gains, designs, Some(tuning)))
+}
+
+/// The per-joint LQR of `[controller.lqr]`: Q = diag(q_pos, q_vel), R = r (`q = [q_pos,
+/// q_vel]` for every joint, or `q_pos`, `q_vel` per joint; r default 1), or Bryson's rule
+/// (`max_error` [rad, joint side], optional `max_velocity_error` [rad/s], `max_voltage` [V],
+/// default the drive's V_max); without either, the weights from `[controller.tune]`'s ω
+/// ([`crate::control::spec::default_lqr_weights`]). J_eff as `[controller.tune]` says (its inertia_at, samples,
+/// seed), else the mean over the default sample.
+fn lqr_gains(
+    cx: &Ctx,
+    robot: &Robot,
+    c: &raw::RawController,
+    reference: &ReferenceSettings,
+) -> Result<(Vec<Gains>, Vec<Option<Design>>, Option<Tuning>, Vec<JointLqr>), InputError> {
+    let model = robot.model;
+    let n = model.nv();
+    let table = "controller.lqr";
+    let tuning = c.tune.as_ref().map(|t| tuning_of(cx, model, t)).transpose()?;
+    let l = c.lqr.as_ref();
+    let key = |k: &str| format!("{table}.{k}");
+    let get = |f: fn(&raw::RawLqr) -> &Option<Spanned<PerJoint>>| l.and_then(|l| f(l).as_ref());
+    let (q, q_pos, q_vel, r) = (l.and_then(|l| l.q.as_ref()), get(|l| &l.q_pos), get(|l| &l.q_vel), get(|l| &l.r));
+    let (max_error, max_vel, max_voltage) =
+        (get(|l| &l.max_error), get(|l| &l.max_velocity_error), get(|l| &l.max_voltage));
+    if let (Some(_), Some(v)) = (q, q_pos.or(q_vel)) {
+        let which = if q_pos.is_some() { "q_pos" } else { "q_vel" };
+        return Err(cx.at(
+            &key(which),
+            format!("expected either q = [q_pos, q_vel] (every joint) or q_pos, q_vel (per joint), found both ({which})"),
+            v,
+        ));
+    }
+    let diagonal = q.is_some() || q_pos.is_some() || q_vel.is_some();
+    if let (true, Some(v)) = (diagonal, max_error) {
+        return Err(cx.at(
+            &key("max_error"),
+            "expected either the weights (q, r) or Bryson's rule (max_error, max_voltage), found both",
+            v,
+        ));
+    }
+    if max_error.is_none() {
+        for (name, v) in [("max_velocity_error", max_vel), ("max_voltage", max_voltage)] {
+            if let Some(v) = v {
+                return Err(cx.at(
+                    &key(name),
+                    format!("{name} is a Bryson's-rule key: expected max_error = … [rad] with it, found none"),
+                    v,
+                ));
+            }
+        }
+    }
+    if let (Some(_), Some(v)) = (max_error, r) {
+        return Err(cx.at(&key("r"), "Bryson's rule sets r = 1 / max_voltage²: give max_voltage, not r", v));
+    }
+    let positive_list = |name: &str, v: &Spanned<PerJoint>, zero_ok: bool| -> Result<Vec<f64>, InputError> {
+        let xs = per_joint(cx, &key(name), v, n)?;
+        match xs.iter().enumerate().find(|(_, x)| if zero_ok { **x < 0.0 } else { **x <= 0.0 }) {
+            Some((k, x)) => Err(cx.at(
+                &key(name),
+                format!("expected values {} 0, found {x} for joint {}", if zero_ok { "≥" } else { ">" }, k + 1),
+                v,
+            )),
+            None => Ok(xs),
+        }
+    };
+    let weights: Option<Vec<JointWeights>> = if diagonal {
+        let (qp, qv) = match q {
+            Some(v) => match v.get_ref()[..] {
+                [a, b] if a.is_finite() && b.is_finite() && a > 0.0 && b >= 0.0 => (vec![a; n], vec![b; n]),
+                [a, b] => {
+                    return Err(cx.at(
+                        &key("q"),
+                        format!("expected q_pos > 0 and q_vel ≥ 0 (finite), found [{a}, {b}]"),
+                        v,
+                    ))
+                }
+                _ => {
+                    return Err(cx.at(
+                        &key("q"),
+                        format!(
+                            "expected [q_pos, q_vel] (the two diagonal weights of Q, every joint; per joint: q_pos = \
+                             …, q_vel = …), found a list of {}",
+                            v.get_ref().len()
+                        ),
+                        v,
+                    ))
+                }
+            },
+            None => {
+                let qp = match q_pos {
+                    Some(v) => positive_list("q_pos", v, false)?,
+                    None => {
+                        return Err(cx.at_table(
+                            &key("q_pos"),
+                            "expected q_pos = … > 0 with q_vel (without a position weight the position costs nothing)",
+                            table,
+                        ))
+                    }
+                };
+                let qv = match q_vel {
+                    Some(v) => positive_list("q_vel", v, true)?,
+                    None => vec![0.0; n],
+                };
+                (qp, qv)
+            }
+        };
+        let r = match r {
+            Some(v) => positive_list("r", v, false)?,
+            None => vec![1.0; n],
+        };
+        Some((0..n).map(|k| JointWeights { q_pos: qp[k], q_vel: qv[k], r: r[k] }).collect())
+    } else if let Some(e_v) = max_error {
+        let e = positive_list("max_error", e_v, false)?;
+        let ev = max_vel.map(|v| positive_list("max_velocity_error", v, false)).transpose()?;
+        let vmax = match max_voltage {
+            Some(v) => positive_list("max_voltage", v, false)?,
+            None => {
+                let mut out = Vec::with_capacity(n);
+                for (k, a) in robot.actuators.iter().enumerate() {
+                    match a.actuator().linear().command_limit {
+                        Some(l) => out.push(l),
+                        None => {
+                            return Err(cx.at_table(
+                                &key("max_voltage"),
+                                format!(
+                                    "expected max_voltage = … [V] > 0: joint {} '{}' has no voltage limit to take it from",
+                                    k + 1,
+                                    model.joint(k).name
+                                ),
+                                table,
+                            ))
+                        }
+                    }
+                }
+                out
+            }
+        };
+        Some(
+            (0..n)
+                .map(|k| {
+                    let gear = robot.actuators[k].actuator().linear().gear_ratio;
+                    JointWeights::bryson(gear, e[k], ev.as_ref().map(|v| v[k]), vmax[k])
+                })
+                .collect(),
+        )
+    } else if tuning.is_some() {
+        None
+    } else {
+        return Err(cx.at_table(
+            table,
+            "type = \"lqr\" expected its weights ([controller.lqr] with q = [q_pos, q_vel], r = … or max_error = …, \
+             max_voltage = …) or a [controller.tune] table (omega = …) to take them from, found neither",
+            if l.is_some() { table } else { "controller" },
+        ));
+    };
+    // J_eff's sample: the tune table's, else the defaults (its ω is not used with weights)
+    let design_tuning = tuning.clone().unwrap_or_else(|| Tuning::new(n, f64::NAN, DEFAULTS.zeta));
+    let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
+    let (gains, designs, lqr) = tune_lqr(model, robot.actuators, &design_tuning, weights.as_deref(), &steps)
+        .map_err(|e| cx.at_table(table, e.to_string(), if l.is_some() { table } else { "controller" }))?;
+    Ok((gains, designs, tuning, lqr))
 }

@@ -64,6 +64,21 @@ pub(super) struct RawController {
     pub tune: Option<RawTune>,
     /// `[controller.model]`: the model-based controller's own model.
     pub model: Option<RawControllerModel>,
+    /// `[controller.lqr]`: the LQR's weights.
+    pub lqr: Option<RawLqr>,
+}
+
+/// `[controller.lqr]`: Q = diag(q_pos, q_vel) and R = r, or Bryson's rule.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLqr {
+    pub q: S<Vec<f64>>,
+    pub q_pos: S<PerJoint>,
+    pub q_vel: S<PerJoint>,
+    pub r: S<PerJoint>,
+    pub max_error: S<PerJoint>,
+    pub max_velocity_error: S<PerJoint>,
+    pub max_voltage: S<PerJoint>,
 }
 
 #[derive(Deserialize)]
