@@ -24,7 +24,7 @@
 //! its default grid), [`step::StepRule::Exact`] refines the same quantities on the
 //! continuous response.
 
-mod eig;
+pub(crate) mod eig;
 mod grid;
 pub mod margins;
 pub mod poly;

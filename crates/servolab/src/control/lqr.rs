@@ -187,9 +187,11 @@ pub fn care(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f6
     let (res, x) = best;
     let k = &r_inv_bt * &x;
     let poles = sorted(eigenvalues(&(a - b * &k)));
-    if !res.is_finite() || poles.iter().any(|p| !(p.re < 0.0)) {
+    let worst = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+    if !res.is_finite() || !(worst < 0.0) {
         return Err(LqrError::NoConvergence(format!(
-            "relative residual {res:e}, closed-loop poles not all in the open left half-plane"
+            "the solution found (relative residual {res:e}) leaves a closed-loop pole at Re λ = {worst:e}, not \
+             stabilizing: modes nearly unreachable from B or unseen by Q"
         )));
     }
     Ok(Care { x, k, poles, residual: res, iterations })
@@ -237,9 +239,24 @@ fn min_sym_eigenvalue(m: &DMatrix<f64>) -> f64 {
     m.clone().symmetric_eigenvalues().iter().copied().fold(f64::INFINITY, f64::min)
 }
 
-/// The eigenvalues of a real square matrix.
+/// The eigenvalues of a real square matrix: balanced (LAPACK `dgebal`), reduced to upper
+/// Hessenberg form, then the Francis double-shift QR (EISPACK `hqr`,
+/// [`crate::analysis`]'s kernels); nalgebra's real Schur form if that does not converge.
 pub fn eigenvalues(m: &DMatrix<f64>) -> Vec<Complex> {
-    m.complex_eigenvalues().iter().copied().collect()
+    let n = m.nrows();
+    if n == 0 {
+        return Vec::new();
+    }
+    let bal = crate::analysis::eig::gebal(m, true);
+    let h = bal.b.clone().hessenberg().h();
+    let mut rows: Vec<f64> = (0..n * n).map(|i| h[(i / n, i % n)]).collect();
+    // below the subdiagonal is zero by construction; clear round-off there
+    for i in 0..n {
+        for j in 0..i.saturating_sub(1) {
+            rows[i * n + j] = 0.0;
+        }
+    }
+    crate::analysis::eig::hqr(&mut rows, n).unwrap_or_else(|| m.complex_eigenvalues().iter().copied().collect())
 }
 
 /// `v` sorted by real part, then imaginary part.
