@@ -192,3 +192,120 @@ fn problems_without_a_stabilizing_solution_are_refused_with_the_reason() {
         assert!(matches!(e, LqrError::Weight(_)), "{w:?}: {e}");
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// type = "lqr" in a scenario: the weights, the gains, the run, the refusals
+
+use servolab::control::ControllerKind;
+use servolab::scenario::{parse_scenario, Scenario};
+use std::path::Path;
+
+/// The Puma moving every joint a little, tuned at ω = 40 (as tests/scenario.rs's MINIMAL),
+/// with `extra` appended (a `[controller]` table, `[controller.lqr]`).
+fn puma_text(controller: &str) -> String {
+    format!(
+        "model = \"builtin:puma560\"\n[simulation]\nduration = 1.5\n[reference]\ntarget = [0.03, 0.02, -0.04, 0.05, \
+         0.0, -0.05]\n{controller}"
+    )
+}
+
+fn parse(text: &str) -> Result<Scenario, servolab::InputError> {
+    parse_scenario(text, Path::new(".")).map_err(|e| match e {
+        servolab::Error::Input(e) => e,
+        e => panic!("{e}"),
+    })
+}
+
+#[test]
+fn a_scenario_lqr_takes_the_riccati_gains_on_each_joints_plant() {
+    let s = parse(&puma_text("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1e4, 0.5]\nr = 0.25\n")).unwrap();
+    assert_eq!(s.controller.kind, ControllerKind::Lqr);
+    // the same plants a tuned PD's design takes (J_eff at the mean of the default sample)
+    let pd = parse(&puma_text("[controller]\ntype = \"pd\"\n[controller.tune]\nomega = 40.0\n")).unwrap();
+    let w = JointWeights { q_pos: 1e4, q_vel: 0.5, r: 0.25 };
+    for k in 0..6 {
+        let plant = &pd.controller.designs[k].as_ref().unwrap().plant;
+        assert_eq!(&s.controller.designs[k].as_ref().unwrap().plant, plant);
+        let want = closed_form(plant, &w);
+        let g = s.controller.gains[k];
+        assert!((g.kp - want[0]).abs() < 1e-9 * want[0] && (g.kd - want[1]).abs() < 1e-9 * want[1], "joint {k}");
+        assert_eq!(g.ki, 0.0);
+        assert_eq!(s.controller.lqr[k].weights, w);
+        // the analysis of the loop is the PD's with these gains: its poles are the LQR's
+        let d = s.controller.designs[k].as_ref().unwrap();
+        for (a, b) in sorted(d.pd.poles.clone()).iter().zip(&s.controller.lqr[k].poles) {
+            assert!((a - b).norm() < 1e-9 * b.norm(), "joint {k}: {a} vs {b}");
+        }
+    }
+    // per joint: q_pos, q_vel, r lists
+    let s2 = parse(&puma_text(
+        "[controller]\ntype = \"lqr\"\n[controller.lqr]\nq_pos = [1e4, 1e4, 1e4, 1e4, 1e4, 4e4]\nq_vel = 0.5\nr = 0.25\n",
+    ))
+    .unwrap();
+    assert_eq!(s2.controller.gains[..5], s.controller.gains[..5]);
+    assert!((s2.controller.gains[5].kp - 2.0 * s.controller.gains[5].kp).abs() < 1e-9 * s2.controller.gains[5].kp);
+}
+
+#[test]
+fn brysons_rule_and_the_tuned_default_give_the_expected_stiffness() {
+    // max_error 0.01 rad at the joint, the drive's V_max = 40 V: k_θ = V_max / (|N| e)
+    let s = parse(&puma_text("[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_error = 0.01\n")).unwrap();
+    for k in 0..6 {
+        let n = s.actuators[k].actuator().linear().gear_ratio;
+        let want = 40.0 / (n.abs() * 0.01);
+        assert!((s.controller.gains[k].kp - want).abs() < 1e-9 * want, "joint {k}");
+    }
+    // no [controller.lqr]: from [controller.tune]'s ω, k_θ = the PD design's K_p
+    let text = puma_text("[controller]\ntype = \"lqr\"\n[controller.tune]\nomega = 40.0\n");
+    let s = parse(&text).unwrap();
+    let pd = parse(&text.replace("\"lqr\"", "\"pd\"")).unwrap();
+    for k in 0..6 {
+        let (a, b) = (s.controller.gains[k].kp, pd.controller.gains[k].kp);
+        assert!((a - b).abs() < 1e-9 * b, "joint {k}: {a} vs {b}");
+        assert_eq!(s.controller.lqr[k].weights.q_vel, 0.0);
+    }
+}
+
+#[test]
+fn bad_lqr_keys_are_named_with_their_line() {
+    let bad = |controller: &str, key: &str, line: usize, word: &str| {
+        let e = parse(&puma_text(controller)).unwrap_err();
+        assert_eq!((e.item.as_str(), e.line), (key, Some(line)), "{e}");
+        assert!(e.message.contains(word), "expected '{word}' in: {e}");
+    };
+    // lines: 6 [controller], 7 type, 8 [controller.lqr], 9 …
+    bad("[controller]\ntype = \"lqr\"\nkp = 3.0\n", "controller.kp", 8, "Riccati");
+    bad("[controller]\ntype = \"lqr\"\n", "controller.lqr", 6, "found neither");
+    bad("[controller]\ntype = \"pid\"\nkp = 1\nkd = 1\nki = 1\n[controller.lqr]\nr = 1\n", "controller.lqr", 11, "\"lqr\" only");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 2.0, 3.0]\n", "controller.lqr.q", 9, "list of 3");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [0.0, 2.0]\n", "controller.lqr.q", 9, "q_pos > 0");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nr = -1\n", "controller.lqr.r", 10, "> 0");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nq_pos = 1\n", "controller.lqr.q_pos", 10, "both");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nmax_error = 1\n", "controller.lqr.max_error", 10, "both");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_error = 0.1\nr = 2\n", "controller.lqr.r", 10, "max_voltage");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_voltage = 10\n", "controller.lqr.max_voltage", 9, "max_error");
+    bad("[controller]\ntype = \"lqr\"\nderivative = \"error\"\n[controller.lqr]\nr = 1\n", "controller.derivative", 8, "only");
+    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq_pos = [1, 2]\n", "controller.lqr.q_pos", 9, "6 values");
+}
+
+#[test]
+fn an_lqr_run_settles_and_its_summary_holds_the_gains() {
+    let s = parse(&puma_text("[controller]\ntype = \"lqr\"\n[controller.tune]\nomega = 40.0\n")).unwrap();
+    let out = servolab::sim::Simulator::new(&s).run();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    let rows = servolab::study::summarize(&s, &out);
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.controller, "lqr");
+        let l = r.lqr.as_ref().unwrap();
+        assert_eq!(l.k, [r.kp, r.kd]);
+        assert_eq!(l.poles.len(), 2);
+        assert!(l.poles.iter().all(|p| p[0] < 0.0));
+        assert_eq!(r.status, servolab::analysis::sampled::JointStatus::Settled, "joint {k}: {r:?}");
+    }
+    let json = serde_json::to_value(&rows).unwrap();
+    assert!(json[0]["lqr"]["k"].is_array() && json[0]["lqr"]["poles"][0].is_array());
+    // the other types keep their summary as it was: no lqr key
+    let pd = parse(&puma_text("[controller]\ntype = \"pd\"\n[controller.tune]\nomega = 40.0\n")).unwrap();
+    let rows = servolab::study::summarize(&pd, &servolab::sim::Simulator::new(&pd).run());
+    assert!(serde_json::to_value(&rows).unwrap()[0].get("lqr").is_none());
+}

@@ -1213,7 +1213,7 @@ fn minimal_controller(keys: &str) -> String {
 
 #[test]
 fn the_model_based_types_take_the_designs_pd_gains_or_omega_squared() {
-    assert_eq!(ControllerKind::ALL.len(), 6);
+    assert_eq!(ControllerKind::ALL.len(), 7);
     for kind in ControllerKind::ALL {
         assert_eq!(ControllerKind::parse(kind.name()), Some(kind));
         assert_eq!(kind.is_model_based(), ControllerKind::MODEL_BASED.contains(&kind));

@@ -51,7 +51,8 @@
 //!
 //! [controller]
 //! type = "pid"                     # "p" | "pd" | "pid" (independent joint) |
-//!                                  # "pd-gravity" | "feedforward" | "computed-torque" (model based)
+//!                                  # "pd-gravity" | "feedforward" | "computed-torque" (model based) |
+//!                                  # "lqr" (per-joint LQR, [controller.lqr])
 //! derivative = "measurement"       # "measurement" (−K_d θ̇) | "error" (K_d ė, the lecture's PID); p/pd/pid only
 //! derivative_filter = 0.0          # [s] ≥ 0: time constant of a first-order filter on the derivative (0: none); p/pd/pid only
 //! anti_windup = "clamp"            # "none" | "clamp" | "back-calculation" (type = "pid" only)
@@ -73,6 +74,15 @@
 //! [controller.model]               # model-based types only: the controller's own model of the robot
 //! mass_scale = 1.2                 # > 0: every link's mass and inertia × this (the drives stay exact)
 //! payload_mass = 0.0               # [kg] ≥ 0: the payload mass the controller believes it carries
+//!
+//! [controller.lqr]                 # type = "lqr" only: the weights of each joint's LQR on its
+//!                                  # motor-side states (θ, θ̇); without them, from [controller.tune]'s ω
+//! q = [1e4, 0.0]                   # Q = diag(q_pos [1/rad²] > 0, q_vel [s²/rad²] ≥ 0), every joint;
+//!                                  # or per joint: q_pos = …, q_vel = … (number or per-joint list)
+//! r = 1.0                          # R [1/V²] > 0, number or per-joint list (default 1)
+//! # OR Bryson's rule: max_error = 0.01 ([rad] at the joint: q_pos = 1/(N e)²),
+//! # max_velocity_error = … ([rad/s], optional: q_vel = 1/(N ė)²), max_voltage = … ([V]: r = 1/V²,
+//! # default the drive's V_max)
 //!
 //! [reference]
 //! type = "step"                    # "step" | "cubic" | "quintic" | "lspb" (alias "trapezoidal") | "via"
@@ -206,6 +216,14 @@
 //! - **Gains given.** `kp` is required (finite, > 0); `kd` for every type but `"p"` (finite;
 //!   ≥ 0 for `"computed-torque"`); `ki` for `"pid"` (finite, ≥ 0). A gain the type does not
 //!   use is an error.
+//! - **LQR** (`type = "lqr"`, [`crate::control::lqr`]). Per joint, the LQR of the same
+//!   motor-side plant a tuned design uses (J_eff as `[controller.tune]` says, else the mean
+//!   over the default sample), weighted by `[controller.lqr]`, or without it by
+//!   [`crate::control::spec::default_lqr_weights`] from `[controller.tune]`'s ω (q_pos = K_p²
+//!   of the PD design, q_vel = 0, r = 1: the PD's stiffness, the damping the Riccati
+//!   equation's). Its gains are K_p = k_θ, K_d = k_θ̇ ([`crate::control::StateFeedback`]:
+//!   u = k_θ N (q_d − q) + k_θ̇ N (q̇_d − q̇)); given gains, `derivative`, `derivative_filter`,
+//!   `anti_windup` and `tracking_time` do not apply.
 //! - **Model-based types** ([`crate::control::model_based`]: the laws and their units). Tuned,
 //!   `"pd-gravity"` and `"feedforward"` take the design's PD gains (motor side, K_i = 0) and
 //!   `"computed-torque"` takes K_p = ω², K_d = 2ζω per joint (joint side, the error dynamics

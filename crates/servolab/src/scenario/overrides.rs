@@ -56,6 +56,12 @@ pub const NUMERIC_KEYS: &[(&str, NumericKind)] = &[
     ("controller.tune.seed", NumericKind::Integer),
     ("controller.model.mass_scale", NumericKind::Number),
     ("controller.model.payload_mass", NumericKind::Number),
+    ("controller.lqr.q_pos", NumericKind::PerJoint),
+    ("controller.lqr.q_vel", NumericKind::PerJoint),
+    ("controller.lqr.r", NumericKind::PerJoint),
+    ("controller.lqr.max_error", NumericKind::PerJoint),
+    ("controller.lqr.max_velocity_error", NumericKind::PerJoint),
+    ("controller.lqr.max_voltage", NumericKind::PerJoint),
     ("reference.target", NumericKind::PerJoint),
     ("reference.at", NumericKind::Number),
     ("reference.duration", NumericKind::Number),
@@ -290,6 +296,8 @@ fn default_of(key: &str, j: &OverrideJoints) -> Option<Vec<f64>> {
         "initial.qd" | "disturbance.torque" | "disturbance.sine_amplitude" => Some(vec![0.0; n]),
         "controller.tune.zeta" => Some(vec![super::DEFAULTS.zeta; n]),
         "controller.tune.ki_margin" => Some(vec![super::DEFAULTS.ki_margin; n]),
+        "controller.lqr.q_vel" => Some(vec![0.0; n]),
+        "controller.lqr.r" => Some(vec![1.0; n]),
         _ => None,
     }
 }

@@ -20,5 +20,5 @@ pub mod tracking;
 pub mod tune;
 
 pub use crate::analysis::sampled::JointStatus;
-pub use summary::{design_warnings, linear_checks, summarize, JointSummary};
+pub use summary::{design_warnings, linear_checks, summarize, JointSummary, LqrSummary};
 pub use tracking::{tracking_metrics, TrackingMetrics};

@@ -34,8 +34,8 @@ pub const REST_BAND: f64 = 1e-3;
 pub struct JointSummary {
     /// Joint name.
     pub joint: String,
-    /// The controller type: `p`, `pd`, `pid`, `pd-gravity`, `feedforward` or
-    /// `computed-torque`.
+    /// The controller type: `p`, `pd`, `pid`, `pd-gravity`, `feedforward`,
+    /// `computed-torque` or `lqr` (K_p = k_θ, K_d = k_θ̇).
     pub controller: String,
     /// K_p: motor side in command units (V/rad, N·m/rad for a torque source); for computed
     /// torque the joint-side acceleration gain [1/s²] (and K_d [1/s]).
@@ -92,6 +92,38 @@ pub struct JointSummary {
     pub saturated_fraction: f64,
     /// Largest |d_k| along the run [N·m].
     pub max_disturbance: f64,
+    /// Type `lqr`: the joint's LQR (its weights, K = [k_θ, k_θ̇] — the `kp`, `kd` above — and
+    /// closed-loop poles); absent for the other types.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lqr: Option<LqrSummary>,
+}
+
+/// One joint's LQR in a run's summary.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LqrSummary {
+    /// q_θ [1/rad², motor side].
+    pub q_pos: f64,
+    /// q_θ̇ [s²/rad², motor side].
+    pub q_vel: f64,
+    /// r [1/V²].
+    pub r: f64,
+    /// [k_θ, k_θ̇] (V/rad, V·s/rad, motor side).
+    pub k: [f64; 2],
+    /// eig(A − B K) as [re, im].
+    pub poles: Vec<[f64; 2]>,
+}
+
+impl LqrSummary {
+    /// The summary of `l`.
+    pub fn of(l: &crate::control::JointLqr) -> Self {
+        Self {
+            q_pos: l.weights.q_pos,
+            q_vel: l.weights.q_vel,
+            r: l.weights.r,
+            k: l.k,
+            poles: l.poles.iter().map(|p| [p.re, p.im]).collect(),
+        }
+    }
 }
 
 /// The summary rows of a run.
@@ -218,6 +250,7 @@ pub fn summarize(s: &Setup, out: &RunOutput) -> Vec<JointSummary> {
                 peak_voltage: peak,
                 saturated_fraction: saturated,
                 max_disturbance: out.max_disturbance.get(k).copied().unwrap_or(0.0),
+                lqr: c.lqr.get(k).map(LqrSummary::of),
             }
         })
         .collect()
