@@ -102,6 +102,7 @@ fn tune<'py>(
         move_to,
         move_from,
         move_time,
+        lqr: None,
     };
     let owned;
     let model: Option<&servolab::Model> = match model {

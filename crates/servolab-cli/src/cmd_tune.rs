@@ -91,6 +91,12 @@ pub struct Args {
     /// Duration of that move [s].
     #[arg(long, default_value_t = 1.0)]
     pub move_time: f64,
+    /// Also design the per-joint LQR on the same motor-side plant, states (θ, θ̇): weights
+    /// Q = diag(QPOS, QVEL) [1/rad², s²/rad²], R = R [1/V²] (QPOS > 0, QVEL ≥ 0, R > 0). Its
+    /// gains k_θ, k_θ̇ and poles are printed (JSON: lqr{k, poles}); without --omega (and
+    /// --kp/--kd) the PD/PID analysis is of the LQR's gains (K_p = k_θ, K_d = k_θ̇).
+    #[arg(long, value_name = "QPOS,QVEL,R", allow_hyphen_values = true)]
+    pub lqr: Option<String>,
     /// A drives file to attach motors to the model's joints (URDF models have none).
     #[arg(long)]
     pub drives: Option<PathBuf>,
@@ -164,6 +170,7 @@ fn report(a: &Args) -> Result<String> {
         move_to: list("--move-to", &a.move_to)?,
         move_from: list("--move-from", &a.move_from)?,
         move_time: a.move_time,
+        lqr: list("--lqr", &a.lqr)?,
     };
     let model = match &a.model {
         Some(spec) => Some(load_model(spec, None, a.drives.as_deref(), a.check)?),

@@ -204,6 +204,7 @@ pub fn tune_query(f: &Fields) -> Result<(TuneQuery, Option<String>, Option<Strin
         move_to: f.list("move_to")?,
         move_from: f.list("move_from")?,
         move_time: f.f64("move_time")?.unwrap_or(d.move_time),
+        lqr: f.list("lqr")?,
     };
     Ok((query, f.str("model")?, f.str("drives")?))
 }

@@ -72,13 +72,15 @@ pub enum DesignField {
     SettlingThreshold,
     /// The rise-time limits.
     RiseLimits,
+    /// The per-joint LQR's weights q_pos, q_vel, r.
+    Lqr,
 }
 
 impl DesignField {
     /// The quantity's name in messages: `inertia`, `damping`, `gain`, `gear_ratio`,
     /// `voltage_limit`, `zeta`, `omega`, `kp`, `kd`, `ki`, `ki_margin`, `step`, `joint`, `samples`,
     /// `inertia_at`, `move_from`, `move_to`, `move_time`, `seed`, `derivative`, `rule`,
-    /// `settling_threshold` or `rise_limits`.
+    /// `settling_threshold`, `rise_limits` or `lqr`.
     pub fn name(self) -> &'static str {
         match self {
             Self::Inertia => "inertia",
@@ -104,6 +106,7 @@ impl DesignField {
             Self::Rule => "rule",
             Self::SettlingThreshold => "settling_threshold",
             Self::RiseLimits => "rise_limits",
+            Self::Lqr => "lqr",
         }
     }
 }

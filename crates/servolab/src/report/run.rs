@@ -44,7 +44,7 @@ use serde_json::{json, Value};
 /// predicted for an unstable loop, e_ss simulated and settling time unless `status` is
 /// `settled`). `inertia_range` is `servolab tune`'s (the design's gains at J_eff's min, mean
 /// and max over the tuning's workspace sample, [`tuned_inertia`]) for a tuned P/PD/PID joint
-/// of a model, else null.
+/// of a model, else null. Type `lqr` adds `lqr: {q_pos, q_vel, r, k: [k_θ, k_θ̇], poles}`.
 pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
     let ranges = tuned_inertia(s);
     let joints: Vec<Value> = rows
@@ -55,7 +55,7 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
                 (Some(Some(st)), Some(Some(d))) => super::tune::inertia_range_json_over(st, d),
                 _ => Value::Null,
             };
-            json!({
+            let mut o = json!({
                 "joint": r.joint, "controller": r.controller, "kp": r.kp, "kd": r.kd, "ki": r.ki,
                 "ess_predicted": num(r.ess_predicted), "ess_simulated": num(r.ess_simulated),
                 "overshoot": opt(r.overshoot), "rise_time": opt(r.rise_time), "settling_time": opt(r.settling_time),
@@ -64,7 +64,11 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
                 "peak_voltage": num(r.peak_voltage), "saturated_fraction": r.saturated_fraction,
                 "max_disturbance": num(r.max_disturbance),
                 "inertia_range": range,
-            })
+            });
+            if let Some(l) = &r.lqr {
+                o["lqr"] = serde_json::to_value(l).expect("serializable");
+            }
+            o
         })
         .collect();
     json!({

@@ -150,7 +150,34 @@ pub fn json(jd: &JointDesign) -> Value {
         o.insert("joint".into(), joint_json(c, d));
         o.insert("inertia_range".into(), inertia_range_json(c, d));
     }
+    if let Some(l) = &jd.lqr {
+        o.insert("lqr".into(), l.to_json());
+    }
     v
+}
+
+/// The LQR's lines of [`text`]: weights, gains, poles with their ζ and ω_n.
+fn lqr_text(l: &crate::control::JointLqr) -> String {
+    let w = &l.weights;
+    let poles: Vec<String> = l
+        .poles
+        .iter()
+        .map(|p| {
+            let wn = p.norm();
+            let im = if p.im == 0.0 { String::new() } else { format!(" {} {:.6}i", if p.im < 0.0 { '−' } else { '+' }, p.im.abs()) };
+            format!("{:.6}{im} (ζ = {:.4}, ω_n = {:.4} rad/s)", p.re, -p.re / wn, wn)
+        })
+        .collect();
+    format!(
+        "\nLQR on the motor-side states (θ, θ̇), Q = diag({}, {}), R = {}: u = k_θ (θ_d − θ) + k_θ̇ (θ̇_d − θ̇)\n  \
+         k_θ = {:.6e} V/rad, k_θ̇ = {:.6e} V·s/rad\n  poles: {}\n",
+        w.q_pos,
+        w.q_vel,
+        w.r,
+        l.k[0],
+        l.k[1],
+        poles.join(", ")
+    )
 }
 
 fn poles_text(l: &LoopReport) -> String {
@@ -355,6 +382,9 @@ pub fn text(jd: &JointDesign) -> String {
     }
     if let Some(c) = ctx {
         s += &inertia_range_text(c, d);
+    }
+    if let Some(l) = &jd.lqr {
+        s += &lqr_text(l);
     }
     if !d.warnings.is_empty() {
         s += "\n";

@@ -19,6 +19,7 @@
 //! ```
 
 use crate::analysis::StepRule;
+use crate::control::lqr::{joint_lqr, JointLqr, JointWeights};
 use crate::control::tuning::{analyze, design, holding_warning, Design, DesignOptions, Gains, Plant};
 use crate::error::{DesignField, InputError};
 use crate::joint::{self, DisturbanceStats, InertiaStats, JointPlant};
@@ -39,6 +40,11 @@ pub struct JointDesignRequest<'a> {
     /// Given K_p and K_d (`ki` unused: the PID's K_i is `options.ki`) to analyse instead of
     /// designing from `options.zeta` and `options.omega` ([`analyze`]).
     pub gains: Option<Gains>,
+    /// The per-joint LQR's weights, to design it too ([`JointDesign::lqr`]).
+    pub lqr: Option<JointWeights>,
+    /// With `lqr` and no ω nor given gains: the PD/PID analysis is of the LQR's gains
+    /// (K_p = k_θ, K_d = k_θ̇), the loop it closes.
+    pub analyse_lqr: bool,
 }
 
 impl<'a> JointDesignRequest<'a> {
@@ -53,6 +59,8 @@ impl<'a> JointDesignRequest<'a> {
             options: exact(DesignOptions::new(omega)),
             voltage_limit: None,
             gains: None,
+            lqr: None,
+            analyse_lqr: false,
         })
     }
 
@@ -63,6 +71,8 @@ impl<'a> JointDesignRequest<'a> {
             options: exact(DesignOptions::new(omega)),
             voltage_limit: None,
             gains: None,
+            lqr: None,
+            analyse_lqr: false,
         }
     }
 
@@ -186,6 +196,8 @@ pub struct JointDesign {
     pub rule: StepRule,
     /// The model joint designed for (`None` for a bare plant).
     pub joint: Option<JointContext>,
+    /// The per-joint LQR on the same plant, when asked for ([`JointDesignRequest::lqr`]).
+    pub lqr: Option<JointLqr>,
 }
 
 /// What a model joint's design rests on.
@@ -236,14 +248,23 @@ pub fn design_joint(req: &JointDesignRequest<'_>) -> Result<JointDesign, InputEr
     if let Some(v) = req.voltage_limit {
         plant.voltage_limit = Some(v);
     }
-    let mut design = match &req.gains {
-        Some(g) => analyze(&plant, g, &req.options)?,
-        None => design(&plant, &req.options)?,
+    let lqr = match req.lqr {
+        Some(w) => {
+            plant.validate()?;
+            Some(joint_lqr(&plant, &w).map_err(|e| InputError::of(DesignField::Lqr, e.to_string()))?)
+        }
+        None => None,
+    };
+    let lqr_gains = lqr.as_ref().filter(|_| req.analyse_lqr).map(|l| Gains { kp: l.k[0], kd: l.k[1], ki: 0.0 });
+    let mut design = match (&req.gains, lqr_gains) {
+        (Some(g), _) => analyze(&plant, g, &req.options)?,
+        (None, Some(g)) => analyze(&plant, &g, &req.options)?,
+        (None, None) => design(&plant, &req.options)?,
     };
     if let Some(c) = &joint {
         design.warnings.extend(holding_warning(&plant, c.stats.gravity_max, "over the sampled workspace"));
     }
-    Ok(JointDesign { design, rule: req.options.step_options.rule, joint })
+    Ok(JointDesign { design, rule: req.options.step_options.rule, joint, lqr })
 }
 
 /// `values` as one value per joint of an `n`-joint model, or the error about `field`.
@@ -397,6 +418,10 @@ pub struct TuneQuery {
     pub move_from: Option<Vec<f64>>,
     /// Duration of that move [s] (default 1).
     pub move_time: f64,
+    /// The per-joint LQR's weights [q_pos, q_vel, r] (`--lqr QPOS,QVEL,R`): Q = diag(q_pos,
+    /// q_vel) on the motor-side states (θ, θ̇), R = r. Without ω or given gains the PD/PID
+    /// analysis is of the LQR's gains.
+    pub lqr: Option<Vec<f64>>,
 }
 
 impl Default for TuneQuery {
@@ -424,6 +449,7 @@ impl Default for TuneQuery {
             move_to: None,
             move_from: None,
             move_time: 1.0,
+            lqr: None,
         }
     }
 }
@@ -472,10 +498,13 @@ impl TuneQuery {
             }
             (None, None) => None,
         };
+        let lqr = self.lqr.as_deref().map(|v| lqr_weights(v, &name)).transpose()?;
+        let analyse_lqr = lqr.is_some() && self.omega.is_none() && given.is_none();
         let omega = match (self.omega, given) {
             (Some(w), _) => w,
-            // not used by the analysis of given gains
+            // not used by the analysis of given gains (nor of the LQR's)
             (None, Some(_)) => 1.0,
+            (None, None) if analyse_lqr => 1.0,
             (None, None) => {
                 return Err(err(
                     F::Omega,
@@ -568,7 +597,7 @@ impl TuneQuery {
             }
         };
         let gains = given.map(|(kp, kd)| Gains { kp, kd, ki: 0.0 });
-        Ok(JointDesignRequest { plant, options, voltage_limit: self.vmax, gains })
+        Ok(JointDesignRequest { plant, options, voltage_limit: self.vmax, gains, lqr, analyse_lqr })
     }
 
     /// The model's joint the query names, its J_eff choice and its move.
@@ -626,4 +655,19 @@ impl TuneQuery {
             ..joint
         })
     }
+}
+
+/// The weights `[q_pos, q_vel, r]` of `--lqr QPOS,QVEL,R` checked: three finite numbers,
+/// q_pos > 0, q_vel ≥ 0, r > 0. The error is about [`DesignField::Lqr`].
+pub fn lqr_weights(v: &[f64], name: &dyn Fn(DesignField) -> String) -> Result<JointWeights, InputError> {
+    let found = v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+    let [q_pos, q_vel, r] = v[..] else {
+        return Err(InputError::of(
+            DesignField::Lqr,
+            format!("expected three weights QPOS,QVEL,R (Q = diag(QPOS, QVEL), R = R), found {} values '{found}'", v.len()),
+        ));
+    };
+    let w = JointWeights { q_pos, q_vel, r };
+    w.validate().map_err(|m| InputError::of(DesignField::Lqr, format!("{m} (in {} '{found}')", name(DesignField::Lqr))))?;
+    Ok(w)
 }
