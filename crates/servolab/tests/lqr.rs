@@ -309,3 +309,65 @@ fn an_lqr_run_settles_and_its_summary_holds_the_gains() {
     let rows = servolab::study::summarize(&pd, &servolab::sim::Simulator::new(&pd).run());
     assert!(serde_json::to_value(&rows).unwrap()[0].get("lqr").is_none());
 }
+
+// ---------------------------------------------------------------------------------------
+// The multivariable LQR on the coupled model at a pose
+
+#[test]
+fn the_coupled_lqr_is_stable_at_its_pose_and_its_poles_are_eig_a_minus_bk() {
+    let at = "[0.0, 0.7853981633974483, -3.141592653589793, 0.0, 0.7853981633974483, 0.0]";
+    let text = format!(
+        "model = \"builtin:puma560\"\n[simulation]\nduration = 1.0\n[initial]\nq = {at}\n[reference]\ntarget = [0.03, \
+         0.805, -3.18, 0.05, 0.785, -0.05]\n[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_error = 0.01\ncoupled = \
+         true\n"
+    );
+    let s = parse(&text).unwrap();
+    let c = s.controller.lqr_coupled.as_ref().expect("the coupled design");
+    assert_eq!((c.k.nrows(), c.k.ncols()), (6, 12));
+    // the design pose defaults to the initial q
+    assert_eq!(c.at, s.initial_q);
+    // A, B are the open-loop linearization of robot + drives there (analysis::linearize)
+    let lin = servolab::analysis::linearize::plant(
+        &s.model,
+        &s.actuators,
+        &servolab::analysis::linearize::OperatingPoint::at_rest(&c.at),
+    )
+    .unwrap();
+    assert_eq!((&lin.a, &lin.b), (&c.a, &c.b));
+    // its closed loop: eig(A − B K) (the linearization module's own eigenvalue routine), all stable
+    let want = sorted(servolab::analysis::linearize::eigenvalues(&(&c.a - &c.b * &c.k)));
+    assert_eq!(want.len(), 12);
+    for (p, w) in c.poles.iter().zip(&want) {
+        assert!((p - w).norm() < 1e-9 * w.norm(), "{p} vs {w}");
+    }
+    assert!(c.poles.iter().all(|p| p.re < 0.0), "{:?}", c.poles);
+    // every joint's command sees the others' errors: K is not block diagonal
+    let off: f64 = (0..6).flat_map(|i| (0..6).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| c.k[(i, j)].abs()).sum();
+    assert!(off > 0.0);
+    // it runs and settles on the small move from the design pose
+    let out = servolab::sim::Simulator::new(&s).run();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    for r in servolab::study::summarize(&s, &out) {
+        assert_eq!(r.status, servolab::analysis::sampled::JointStatus::Settled, "{r:?}");
+    }
+    // at without coupled
+    let e = parse(&text.replace("coupled = true", "at = [0, 0, 0, 0, 0, 0]")).unwrap_err();
+    assert_eq!(e.item, "controller.lqr.at", "{e}");
+}
+
+#[test]
+fn without_coupling_the_coupled_lqr_is_the_per_joint_one() {
+    // a bare [plant] K / (J s² + B s) (one joint, N = 1, nothing to couple): the coupled
+    // model is the joint's own plant, so K is the per-joint closed form and so are the poles
+    let text = "[plant]\ninertia = 0.01\ndamping = 0.1\ngain = 2.0\n[simulation]\nduration = 0.5\n[reference]\ntarget = \
+                0.1\n[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [100.0, 0.1]\nr = 0.01\ncoupled = true\n";
+    let s = parse(text).unwrap();
+    let c = s.controller.lqr_coupled.as_ref().unwrap();
+    let p = Plant::new(0.01, 0.1, 2.0).unwrap();
+    let want = closed_form(&p, &JointWeights { q_pos: 100.0, q_vel: 0.1, r: 0.01 });
+    assert!((c.k[(0, 0)] - want[0]).abs() < 1e-9 * want[0] && (c.k[(0, 1)] - want[1]).abs() < 1e-9 * want[1], "{}", c.k);
+    for (a, b) in c.poles.iter().zip(&s.controller.lqr[0].poles) {
+        assert!((a - b).norm() < 1e-9 * b.norm(), "{a} vs {b}");
+    }
+    assert_eq!(c.u0, vec![0.0]);
+}

@@ -3,6 +3,7 @@
 //! [`ControllerKind`] to a [`Controller`]: a new controller is a new kind, its spec and an
 //! arm here; the simulator does not change.
 
+use super::coupled_lqr::CoupledStateFeedback;
 use super::model_based::{DriveInverse, ModelBased};
 use super::pid::{Controller, IndependentPid, JointPid};
 use super::spec::{ControllerKind, ControllerSpec};
@@ -21,6 +22,10 @@ pub fn build(spec: &ControllerSpec, actuators: &[ActuatorSpec], q0: &[f64]) -> R
             "controller.gains",
             format!("expected {n} entries (one per joint), found {}", spec.gains.len()),
         ));
+    }
+    if let (ControllerKind::Lqr, Some(c)) = (spec.kind, &spec.lqr_coupled) {
+        let limits = actuators.iter().map(|a| a.actuator().linear().command_limit).collect();
+        return Ok(Box::new(CoupledStateFeedback::new(c, limits)));
     }
     if spec.kind == ControllerKind::Lqr {
         return Ok(Box::new(state_feedback(spec, actuators)));

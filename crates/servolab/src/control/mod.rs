@@ -12,6 +12,7 @@
 //! error, step metrics, voltage — before anything is simulated.
 
 pub mod build;
+pub mod coupled_lqr;
 pub mod lqr;
 pub mod model_based;
 pub mod pid;
@@ -22,6 +23,7 @@ pub mod tuning;
 pub use build::{build, independent_pid};
 pub use model_based::{DriveInverse, ModelBased};
 pub use pid::{AntiWindup, ControlInput, Controller, IndependentPid, JointPid};
+pub use coupled_lqr::{coupled_lqr, CoupledLqr, CoupledStateFeedback};
 pub use lqr::{care, joint_lqr, Care, JointLqr, JointWeights, LqrError};
 pub use spec::{tune, ControllerKind, ControllerSpec, InertiaAt, ModelError, TuneError, Tuning};
 pub use state_feedback::{JointStateFeedback, StateFeedback};

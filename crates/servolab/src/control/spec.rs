@@ -118,6 +118,10 @@ pub struct ControllerSpec {
     /// Per joint, the LQR design (weights, K, poles) for type `lqr` (its `gains` are
     /// K_p = k_θ, K_d = k_θ̇, K_i = 0); empty for the other types.
     pub lqr: Vec<JointLqr>,
+    /// Type `lqr` with `[controller.lqr] coupled = true`: the multivariable LQR on the coupled
+    /// model at a pose, which then runs instead of the per-joint laws (`gains` hold the
+    /// diagonal of its K, motor side: K_p = K_kk / N_k, K_d = K_k,n+k / N_k).
+    pub lqr_coupled: Option<super::coupled_lqr::CoupledLqr>,
 }
 
 /// The error a model-based controller's model is built with (`[controller.model]`).
@@ -156,6 +160,7 @@ impl ControllerSpec {
             model: None,
             model_error: ModelError::EXACT,
             lqr: Vec::new(),
+            lqr_coupled: None,
         }
     }
 

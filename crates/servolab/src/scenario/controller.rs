@@ -218,7 +218,7 @@ pub(super) fn controller(
     // gains: given or tuned, exactly one
     let given = [("kp", &c.kp), ("kd", &c.kd), ("ki", &c.ki)];
     let first_given = given.iter().find_map(|(k, v)| v.as_ref().map(|v| (*k, v)));
-    let mut lqr = Vec::new();
+    let (mut lqr, mut lqr_coupled) = (Vec::new(), None);
     let (gains, designs, tuning) = match (first_given, &c.tune) {
         (Some((k, v)), _) if kind == ControllerKind::Lqr => {
             return Err(cx.at(
@@ -229,8 +229,8 @@ pub(super) fn controller(
             ))
         }
         (None, _) if kind == ControllerKind::Lqr => {
-            let (g, d, t, l) = lqr_gains(cx, robot, c, reference)?;
-            lqr = l;
+            let (g, d, t, l, cl) = lqr_gains(cx, robot, c, reference)?;
+            (lqr, lqr_coupled) = (l, cl);
             (g, d, t)
         }
         (Some((k, v)), Some(_)) => {
@@ -319,6 +319,7 @@ pub(super) fn controller(
         model: controller_model,
         model_error,
         lqr,
+        lqr_coupled,
     })
 }
 
@@ -524,6 +525,9 @@ pub(super) fn tuned_gains(
     Ok((gains, designs, Some(tuning)))
 }
 
+/// What [`lqr_gains`] gives: gains, designs, tuning, the per-joint LQRs, the coupled one.
+type LqrGains = (Vec<Gains>, Vec<Option<Design>>, Option<Tuning>, Vec<JointLqr>, Option<crate::control::CoupledLqr>);
+
 /// The per-joint LQR of `[controller.lqr]`: Q = diag(q_pos, q_vel), R = r (`q = [q_pos,
 /// q_vel]` for every joint, or `q_pos`, `q_vel` per joint; r default 1), or Bryson's rule
 /// (`max_error` [rad, joint side], optional `max_velocity_error` [rad/s], `max_voltage` [V],
@@ -535,7 +539,7 @@ fn lqr_gains(
     robot: &Robot,
     c: &raw::RawController,
     reference: &ReferenceSettings,
-) -> Result<(Vec<Gains>, Vec<Option<Design>>, Option<Tuning>, Vec<JointLqr>), InputError> {
+) -> Result<LqrGains, InputError> {
     let model = robot.model;
     let n = model.nv();
     let table = "controller.lqr";
@@ -680,7 +684,36 @@ fn lqr_gains(
     // J_eff's sample: the tune table's, else the defaults (its ω is not used with weights)
     let design_tuning = tuning.clone().unwrap_or_else(|| Tuning::new(n, f64::NAN, DEFAULTS.zeta));
     let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
-    let (gains, designs, lqr) = tune_lqr(model, robot.actuators, &design_tuning, weights.as_deref(), &steps)
+    let (mut gains, mut designs, lqr) = tune_lqr(model, robot.actuators, &design_tuning, weights.as_deref(), &steps)
         .map_err(|e| cx.at_table(table, e.to_string(), if l.is_some() { table } else { "controller" }))?;
-    Ok((gains, designs, tuning, lqr))
+    // the multivariable LQR on the coupled model at a pose
+    let coupled = l.and_then(|l| l.coupled.as_ref());
+    let at_v = l.and_then(|l| l.at.as_ref());
+    if let (Some(v), false) = (at_v, coupled.is_some_and(|c| *c.get_ref())) {
+        return Err(cx.at(&key("at"), "at is the coupled LQR's design pose: expected coupled = true with it", v));
+    }
+    let mut lqr_coupled = None;
+    if let Some(cv) = coupled.filter(|c| *c.get_ref()) {
+        let at = match at_v {
+            Some(v) => per_joint(cx, &key("at"), v, n)?,
+            None => robot.initial_q.to_vec(),
+        };
+        let w: Vec<JointWeights> = lqr.iter().map(|l| l.weights).collect();
+        let design = crate::control::coupled_lqr(model, robot.actuators, &at, &w)
+            .map_err(|e| cx.at(&key("coupled"), format!("{}: {}", e.item, e.message), cv))?;
+        // the diagonal of K, motor side, for the summary and the linear checks
+        for k in 0..n {
+            let gear = robot.actuators[k].actuator().linear().gear_ratio;
+            let g = Gains { kp: design.k[(k, k)] / gear, kd: design.k[(k, n + k)] / gear, ki: 0.0 };
+            if let Some(Some(d)) = designs.get(k) {
+                let mut opts = crate::control::tuning::DesignOptions::new(1.0);
+                opts.ki = Some(0.0);
+                opts.step = if steps[k] != 0.0 { steps[k] } else { 1.0 };
+                designs[k] = crate::control::tuning::analyze(&d.plant, &g, &opts).ok();
+            }
+            gains[k] = g;
+        }
+        lqr_coupled = Some(design);
+    }
+    Ok((gains, designs, tuning, lqr, lqr_coupled))
 }

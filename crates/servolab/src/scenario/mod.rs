@@ -83,6 +83,9 @@
 //! # OR Bryson's rule: max_error = 0.01 ([rad] at the joint: q_pos = 1/(N e)²),
 //! # max_velocity_error = … ([rad/s], optional: q_vel = 1/(N ė)²), max_voltage = … ([V]: r = 1/V²,
 //! # default the drive's V_max)
+//! coupled = false                  # true: the multivariable LQR on the coupled model (robot + drives
+//!                                  # linearized at rest), the same weights moved to the joint side
+//! at = [0.0, 0.8, -3.1, 0.0, 0.8, 0.0]   # [rad or m] its design pose (coupled only; default initial.q)
 //!
 //! [reference]
 //! type = "step"                    # "step" | "cubic" | "quintic" | "lspb" (alias "trapezoidal") | "via"

@@ -79,6 +79,8 @@ pub(super) struct RawLqr {
     pub max_error: S<PerJoint>,
     pub max_velocity_error: S<PerJoint>,
     pub max_voltage: S<PerJoint>,
+    pub coupled: S<bool>,
+    pub at: S<PerJoint>,
 }
 
 #[derive(Deserialize)]
