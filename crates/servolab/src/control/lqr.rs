@@ -1,5 +1,5 @@
 //! Linear–quadratic regulation: the continuous algebraic Riccati equation (CARE) and the
-//! per-joint LQR of the independent-joint plant (docs/theory.md §8).
+//! per-joint LQR of the independent-joint plant (docs/theory.md §11).
 //!
 //! For ẋ = A x + B u and the cost ∫ (xᵀ Q x + uᵀ R u) dt, the optimal law is u = −K x with
 //!

@@ -316,7 +316,7 @@ pub fn tune(
 
 /// The per-joint LQR weights unless told, from a tuning's ω: Q = diag(K_p², 0), R = 1 with
 /// K_p = ω² J / K the PD design's, so that k_θ = √(q_θ / r) = K_p — the PD's stiffness, the
-/// damping left to the Riccati equation (ζ = 1/√2 when B = 0, docs/theory.md §8).
+/// damping left to the Riccati equation (ζ = 1/√2 when B = 0, docs/theory.md §11).
 pub fn default_lqr_weights(plant: &Plant, omega: f64) -> JointWeights {
     let kp = omega * omega * plant.inertia / plant.gain;
     JointWeights { q_pos: kp * kp, q_vel: 0.0, r: 1.0 }
