@@ -13,10 +13,11 @@ fn f(v: &serde_json::Value) -> f64 {
 #[test]
 fn tune_lqr_prints_the_gains_and_poles_of_the_closed_form() {
     // J = 2e-3, B = 1e-2, K = 0.5; Q = diag(400, 3), R = 0.01
-    let (j, b, k, qp, qv, r) = (2e-3, 1e-2, 0.5, 400.0, 3.0, 0.01);
-    let out = servolab(&["tune", "--inertia", "2e-3", "--damping", "1e-2", "--gain", "0.5", "--lqr", "400,3,0.01", "--json"]);
+    let (j, b, k, qp, qv, r): (f64, f64, f64, f64, f64, f64) = (2e-3, 1e-2, 0.5, 400.0, 3.0, 0.01);
+    let out =
+        servolab(&["tune", "--inertia", "2e-3", "--damping", "1e-2", "--gain", "0.5", "--lqr", "400,3,0.01", "--json"]);
     let v = json_of(&out);
-    let k_pos: f64 = (qp / r as f64).sqrt();
+    let k_pos: f64 = (qp / r).sqrt();
     let k_vel = ((b * b + 2.0 * j * k * k_pos + k * k * qv / r) - 0.0f64).sqrt() / k - b / k;
     let got = v["lqr"]["k"].as_array().unwrap();
     assert!((f(&got[0]) - k_pos).abs() < 1e-9 * k_pos && (f(&got[1]) - k_vel).abs() < 1e-9 * k_vel, "{}", v["lqr"]);
@@ -29,14 +30,29 @@ fn tune_lqr_prints_the_gains_and_poles_of_the_closed_form() {
     // without --omega the PD analysis is the LQR's loop: K_p = k_θ, K_d = k_θ̇
     assert!((f(&v["kp"]) - k_pos).abs() < 1e-9 * k_pos && (f(&v["kd"]) - k_vel).abs() < 1e-9 * k_vel);
     // with --omega the PD design is its own and lqr sits beside it; the text says both
-    let v2 = json_of(&servolab(&["tune", "--inertia", "2e-3", "--damping", "1e-2", "--gain", "0.5", "--omega", "40", "--lqr", "400,3,0.01", "--json"]));
+    let v2 = json_of(&servolab(&[
+        "tune",
+        "--inertia",
+        "2e-3",
+        "--damping",
+        "1e-2",
+        "--gain",
+        "0.5",
+        "--omega",
+        "40",
+        "--lqr",
+        "400,3,0.01",
+        "--json",
+    ]));
     assert_eq!(v2["lqr"]["k"], v["lqr"]["k"]);
     assert!((f(&v2["kp"]) - 1600.0 * j / k).abs() < 1e-12);
     let text = servolab(&["tune", "--inertia", "2e-3", "--damping", "1e-2", "--gain", "0.5", "--lqr", "400,3,0.01"]);
     let text = String::from_utf8(text.stdout).unwrap();
     assert!(text.contains("LQR on the motor-side states") && text.contains("k_θ = 2.000000e2 V/rad"), "{text}");
     // no --lqr, no lqr key
-    assert!(json_of(&servolab(&["tune", "--inertia", "1", "--gain", "1", "--omega", "2", "--json"])).get("lqr").is_none());
+    assert!(json_of(&servolab(&["tune", "--inertia", "1", "--gain", "1", "--omega", "2", "--json"]))
+        .get("lqr")
+        .is_none());
 }
 
 #[test]
@@ -113,6 +129,10 @@ fn run_lqr_writes_its_gains_in_the_summary() {
         assert!(j["lqr"]["poles"].as_array().unwrap().iter().all(|p| f(&p[0]) < 0.0));
     }
     // a bad key: one line, exit 2
-    let bad = write(&dir, "bad.toml", &std::fs::read_to_string(&scenario).unwrap().replace("max_error = 0.01", "q = [1.0]"));
-    assert_bad_input(&servolab(&["run", &bad, "--out", out_dir.to_str().unwrap()]), &["bad.toml:9: controller.lqr.q", "list of 1"]);
+    let bad =
+        write(&dir, "bad.toml", &std::fs::read_to_string(&scenario).unwrap().replace("max_error = 0.01", "q = [1.0]"));
+    assert_bad_input(
+        &servolab(&["run", &bad, "--out", out_dir.to_str().unwrap()]),
+        &["bad.toml:9: controller.lqr.q", "list of 1"],
+    );
 }

@@ -276,15 +276,45 @@ fn bad_lqr_keys_are_named_with_their_line() {
     // lines: 6 [controller], 7 type, 8 [controller.lqr], 9 …
     bad("[controller]\ntype = \"lqr\"\nkp = 3.0\n", "controller.kp", 8, "Riccati");
     bad("[controller]\ntype = \"lqr\"\n", "controller.lqr", 6, "found neither");
-    bad("[controller]\ntype = \"pid\"\nkp = 1\nkd = 1\nki = 1\n[controller.lqr]\nr = 1\n", "controller.lqr", 11, "\"lqr\" only");
+    bad(
+        "[controller]\ntype = \"pid\"\nkp = 1\nkd = 1\nki = 1\n[controller.lqr]\nr = 1\n",
+        "controller.lqr",
+        11,
+        "\"lqr\" only",
+    );
     bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 2.0, 3.0]\n", "controller.lqr.q", 9, "list of 3");
     bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [0.0, 2.0]\n", "controller.lqr.q", 9, "q_pos > 0");
     bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nr = -1\n", "controller.lqr.r", 10, "> 0");
-    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nq_pos = 1\n", "controller.lqr.q_pos", 10, "both");
-    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nmax_error = 1\n", "controller.lqr.max_error", 10, "both");
-    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_error = 0.1\nr = 2\n", "controller.lqr.r", 10, "max_voltage");
-    bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_voltage = 10\n", "controller.lqr.max_voltage", 9, "max_error");
-    bad("[controller]\ntype = \"lqr\"\nderivative = \"error\"\n[controller.lqr]\nr = 1\n", "controller.derivative", 8, "only");
+    bad(
+        "[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nq_pos = 1\n",
+        "controller.lqr.q_pos",
+        10,
+        "both",
+    );
+    bad(
+        "[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1.0, 0.0]\nmax_error = 1\n",
+        "controller.lqr.max_error",
+        10,
+        "both",
+    );
+    bad(
+        "[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_error = 0.1\nr = 2\n",
+        "controller.lqr.r",
+        10,
+        "max_voltage",
+    );
+    bad(
+        "[controller]\ntype = \"lqr\"\n[controller.lqr]\nmax_voltage = 10\n",
+        "controller.lqr.max_voltage",
+        9,
+        "max_error",
+    );
+    bad(
+        "[controller]\ntype = \"lqr\"\nderivative = \"error\"\n[controller.lqr]\nr = 1\n",
+        "controller.derivative",
+        8,
+        "only",
+    );
     bad("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq_pos = [1, 2]\n", "controller.lqr.q_pos", 9, "6 values");
 }
 
@@ -342,7 +372,8 @@ fn the_coupled_lqr_is_stable_at_its_pose_and_its_poles_are_eig_a_minus_bk() {
     }
     assert!(c.poles.iter().all(|p| p.re < 0.0), "{:?}", c.poles);
     // every joint's command sees the others' errors: K is not block diagonal
-    let off: f64 = (0..6).flat_map(|i| (0..6).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| c.k[(i, j)].abs()).sum();
+    let off: f64 =
+        (0..6).flat_map(|i| (0..6).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| c.k[(i, j)].abs()).sum();
     assert!(off > 0.0);
     // it runs and settles on the small move from the design pose
     let out = servolab::sim::Simulator::new(&s).run();
@@ -359,13 +390,18 @@ fn the_coupled_lqr_is_stable_at_its_pose_and_its_poles_are_eig_a_minus_bk() {
 fn without_coupling_the_coupled_lqr_is_the_per_joint_one() {
     // a bare [plant] K / (J s² + B s) (one joint, N = 1, nothing to couple): the coupled
     // model is the joint's own plant, so K is the per-joint closed form and so are the poles
-    let text = "[plant]\ninertia = 0.01\ndamping = 0.1\ngain = 2.0\n[simulation]\nduration = 0.5\n[reference]\ntarget = \
+    let text =
+        "[plant]\ninertia = 0.01\ndamping = 0.1\ngain = 2.0\n[simulation]\nduration = 0.5\n[reference]\ntarget = \
                 0.1\n[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [100.0, 0.1]\nr = 0.01\ncoupled = true\n";
     let s = parse(text).unwrap();
     let c = s.controller.lqr_coupled.as_ref().unwrap();
     let p = Plant::new(0.01, 0.1, 2.0).unwrap();
     let want = closed_form(&p, &JointWeights { q_pos: 100.0, q_vel: 0.1, r: 0.01 });
-    assert!((c.k[(0, 0)] - want[0]).abs() < 1e-9 * want[0] && (c.k[(0, 1)] - want[1]).abs() < 1e-9 * want[1], "{}", c.k);
+    assert!(
+        (c.k[(0, 0)] - want[0]).abs() < 1e-9 * want[0] && (c.k[(0, 1)] - want[1]).abs() < 1e-9 * want[1],
+        "{}",
+        c.k
+    );
     for (a, b) in c.poles.iter().zip(&s.controller.lqr[0].poles) {
         assert!((a - b).norm() < 1e-9 * b.norm(), "{a} vs {b}");
     }

@@ -54,7 +54,10 @@ pub fn coupled_lqr(
 ) -> Result<CoupledLqr, InputError> {
     let n = model.nv();
     if weights.len() != n {
-        return Err(InputError::new("controller.lqr", format!("expected {n} weights (one per joint), found {}", weights.len())));
+        return Err(InputError::new(
+            "controller.lqr",
+            format!("expected {n} weights (one per joint), found {}", weights.len()),
+        ));
     }
     if let Some(k) = actuators.iter().position(|a| matches!(a, ActuatorSpec::Motor(m) if m.inductance > 0.0)) {
         return Err(InputError::new(
@@ -79,8 +82,8 @@ pub fn coupled_lqr(
         }
     });
     let r = DMatrix::from_fn(n, n, |i, j| if i == j { weights[i].r } else { 0.0 });
-    let Care { k, poles, .. } =
-        care(&lin.a, &lin.b, &q, &r).map_err(|e| InputError::new("controller.lqr", format!("the coupled model at {at:?}: {e}")))?;
+    let Care { k, poles, .. } = care(&lin.a, &lin.b, &q, &r)
+        .map_err(|e| InputError::new("controller.lqr", format!("the coupled model at {at:?}: {e}")))?;
     Ok(CoupledLqr { at: at.to_vec(), a: lin.a, b: lin.b, k, u0: lin.u0, poles, weights: weights.to_vec() })
 }
 

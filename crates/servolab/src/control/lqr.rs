@@ -156,7 +156,7 @@ pub fn care(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f6
     check_symmetric("R", r)?;
     let r_min = min_sym_eigenvalue(r);
     let r_chol = nalgebra::Cholesky::new(r.clone());
-    if m == 0 || r_chol.is_none() || !(r_min > 0.0) {
+    if m == 0 || r_chol.is_none() || r_min.is_nan() || r_min <= 0.0 {
         return Err(LqrError::RNotPositive { min_eigenvalue: r_min });
     }
     let q_min = min_sym_eigenvalue(q);
@@ -188,7 +188,7 @@ pub fn care(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f6
     let k = &r_inv_bt * &x;
     let poles = sorted(eigenvalues(&(a - b * &k)));
     let worst = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
-    if !res.is_finite() || !(worst < 0.0) {
+    if !res.is_finite() || worst.is_nan() || worst >= 0.0 {
         return Err(LqrError::NoConvergence(format!(
             "the solution found (relative residual {res:e}) leaves a closed-loop pole at Re λ = {worst:e}, not \
              stabilizing: modes nearly unreachable from B or unseen by Q"

@@ -21,10 +21,10 @@ pub mod state_feedback;
 pub mod tuning;
 
 pub use build::{build, independent_pid};
-pub use model_based::{DriveInverse, ModelBased};
-pub use pid::{AntiWindup, ControlInput, Controller, IndependentPid, JointPid};
 pub use coupled_lqr::{coupled_lqr, CoupledLqr, CoupledStateFeedback};
 pub use lqr::{care, joint_lqr, Care, JointLqr, JointWeights, LqrError};
+pub use model_based::{DriveInverse, ModelBased};
+pub use pid::{AntiWindup, ControlInput, Controller, IndependentPid, JointPid};
 pub use spec::{tune, ControllerKind, ControllerSpec, InertiaAt, ModelError, TuneError, Tuning};
 pub use state_feedback::{JointStateFeedback, StateFeedback};
 pub use tuning::{

@@ -278,7 +278,9 @@ impl Controller for ModelBased {
                 }
             }
             // ModelBased::new refuses the independent-joint kinds
-            ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid | ControllerKind::Lqr => unreachable!("not a model-based law"),
+            ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid | ControllerKind::Lqr => {
+                unreachable!("not a model-based law")
+            }
         }
     }
 

@@ -322,6 +322,9 @@ pub fn default_lqr_weights(plant: &Plant, omega: f64) -> JointWeights {
     JointWeights { q_pos: kp * kp, q_vel: 0.0, r: 1.0 }
 }
 
+/// What [`tune_lqr`] gives: per joint the gains, the loop's analysis and the LQR design.
+pub type TunedLqr = (Vec<Gains>, Vec<Option<Design>>, Vec<JointLqr>);
+
 /// Per-joint LQR gains on `model`'s independent-joint plants (J_eff at `tuning.inertia_at`
 /// over its workspace sample, as [`tune`] takes it): the weights `weights[k]`, or
 /// [`default_lqr_weights`] from `tuning.omega[k]` when `None`. Returns the gains
@@ -337,7 +340,7 @@ pub fn tune_lqr(
     tuning: &Tuning,
     weights: Option<&[JointWeights]>,
     steps: &[f64],
-) -> Result<(Vec<Gains>, Vec<Option<Design>>, Vec<JointLqr>), TuneError> {
+) -> Result<TunedLqr, TuneError> {
     let n = model.nv();
     let mut data = Data::new(model);
     let stats = joint::inertia_stats(model, &mut data, tuning.samples, tuning.seed);

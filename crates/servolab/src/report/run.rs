@@ -194,7 +194,8 @@ fn ess_lines(trace: &Trace, base: f64, sign: f64, r: &JointSummary) -> Vec<plot:
 /// another reference, a model-based controller, a joint without a design or that does not move.
 fn predicted_step(s: &Setup, out: &RunOutput, j: usize) -> Option<plot::Series> {
     let ReferenceKind::Step { at } = s.reference.kind else { return None };
-    if !matches!(s.controller.kind, ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid | ControllerKind::Lqr) {
+    if !matches!(s.controller.kind, ControllerKind::P | ControllerKind::Pd | ControllerKind::Pid | ControllerKind::Lqr)
+    {
         return None;
     }
     let design = s.controller.designs.get(j)?.as_ref()?;

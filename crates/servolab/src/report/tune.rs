@@ -164,7 +164,11 @@ fn lqr_text(l: &crate::control::JointLqr) -> String {
         .iter()
         .map(|p| {
             let wn = p.norm();
-            let im = if p.im == 0.0 { String::new() } else { format!(" {} {:.6}i", if p.im < 0.0 { '−' } else { '+' }, p.im.abs()) };
+            let im = if p.im == 0.0 {
+                String::new()
+            } else {
+                format!(" {} {:.6}i", if p.im < 0.0 { '−' } else { '+' }, p.im.abs())
+            };
             format!("{:.6}{im} (ζ = {:.4}, ω_n = {:.4} rad/s)", p.re, -p.re / wn, wn)
         })
         .collect();

@@ -6,8 +6,8 @@ use super::defaults::DEFAULTS;
 use super::payload::Welded;
 use super::raw::PerJoint;
 use super::{raw, ActuatorSpec, AntiWindup, ControllerKind, ControllerSpec, InertiaAt, ModelError, ReferenceSettings};
-use crate::control::model_based::{DriveInverse, ModelBased};
 use crate::control::lqr::{JointLqr, JointWeights};
+use crate::control::model_based::{DriveInverse, ModelBased};
 use crate::control::spec::{tune, tune_lqr, Tuning};
 use crate::control::tuning::{Derivative, Design, Gains};
 use crate::error::InputError;
@@ -554,7 +554,9 @@ fn lqr_gains(
         let which = if q_pos.is_some() { "q_pos" } else { "q_vel" };
         return Err(cx.at(
             &key(which),
-            format!("expected either q = [q_pos, q_vel] (every joint) or q_pos, q_vel (per joint), found both ({which})"),
+            format!(
+                "expected either q = [q_pos, q_vel] (every joint) or q_pos, q_vel (per joint), found both ({which})"
+            ),
             v,
         ));
     }
@@ -615,16 +617,15 @@ fn lqr_gains(
                 }
             },
             None => {
-                let qp = match q_pos {
-                    Some(v) => positive_list("q_pos", v, false)?,
-                    None => {
-                        return Err(cx.at_table(
+                let qp =
+                    match q_pos {
+                        Some(v) => positive_list("q_pos", v, false)?,
+                        None => return Err(cx.at_table(
                             &key("q_pos"),
                             "expected q_pos = … > 0 with q_vel (without a position weight the position costs nothing)",
                             table,
-                        ))
-                    }
-                };
+                        )),
+                    };
                 let qv = match q_vel {
                     Some(v) => positive_list("q_vel", v, true)?,
                     None => vec![0.0; n],
@@ -651,10 +652,10 @@ fn lqr_gains(
                             return Err(cx.at_table(
                                 &key("max_voltage"),
                                 format!(
-                                    "expected max_voltage = … [V] > 0: joint {} '{}' has no voltage limit to take it from",
-                                    k + 1,
-                                    model.joint(k).name
-                                ),
+                                "expected max_voltage = … [V] > 0: joint {} '{}' has no voltage limit to take it from",
+                                k + 1,
+                                model.joint(k).name
+                            ),
                                 table,
                             ))
                         }

@@ -664,10 +664,14 @@ pub fn lqr_weights(v: &[f64], name: &dyn Fn(DesignField) -> String) -> Result<Jo
     let [q_pos, q_vel, r] = v[..] else {
         return Err(InputError::of(
             DesignField::Lqr,
-            format!("expected three weights QPOS,QVEL,R (Q = diag(QPOS, QVEL), R = R), found {} values '{found}'", v.len()),
+            format!(
+                "expected three weights QPOS,QVEL,R (Q = diag(QPOS, QVEL), R = R), found {} values '{found}'",
+                v.len()
+            ),
         ));
     };
     let w = JointWeights { q_pos, q_vel, r };
-    w.validate().map_err(|m| InputError::of(DesignField::Lqr, format!("{m} (in {} '{found}')", name(DesignField::Lqr))))?;
+    w.validate()
+        .map_err(|m| InputError::of(DesignField::Lqr, format!("{m} (in {} '{found}')", name(DesignField::Lqr))))?;
     Ok(w)
 }
