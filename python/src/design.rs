@@ -34,14 +34,17 @@ fn keyword_error(e: InputError) -> PyErr {
 /// ``gain``). Design for ``omega`` [rad/s] and ``zeta`` (default 1), or analyse given gains
 /// ``kp`` and ``kd``; ``ki`` the PID's integral gain (default: the Routh bound /
 /// ``ki_margin``). ``rule="exact"`` (default) or ``"python-control"`` for the step metrics.
-/// ``plot`` a directory to write the Bode, root-locus and step plots into.
+/// ``plot`` a directory to write the Bode, root-locus and step plots into. ``lqr=(q_pos,
+/// q_vel, r)`` adds the per-joint LQR of the same plant (``servolab tune --lqr``): the dict's
+/// ``lqr`` holds ``k`` = [k_θ, k_θ̇] and ``poles``; without ``omega`` or given gains the PD
+/// analysis is of the LQR's gains.
 #[pyfunction]
 #[pyo3(signature = (
     model=None, *, joint=None, inertia=None, damping=None, gain=None, omega=None, zeta=None,
     kp=None, kd=None, ki=None, ki_margin=10.0, step=1.0, vmax=None, inertia_at="mean",
     samples=1000, seed=1, derivative="error", rule="exact", settling_threshold=0.02,
     rise_limits=(0.1, 0.9), move_to=None, move_from=None, move_time=1.0, drives=None,
-    inertia_check="default", plot=None
+    inertia_check="default", plot=None, lqr=None
 ))]
 fn tune<'py>(
     py: Python<'py>,
@@ -71,6 +74,7 @@ fn tune<'py>(
     drives: Option<PathBuf>,
     inertia_check: &str,
     plot: Option<PathBuf>,
+    lqr: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let joint = match joint {
         None => None,
@@ -102,7 +106,7 @@ fn tune<'py>(
         move_to,
         move_from,
         move_time,
-        lqr: None,
+        lqr,
     };
     let owned;
     let model: Option<&servolab::Model> = match model {
