@@ -137,8 +137,8 @@ fn text_output_has_both_tables() {
 
 #[test]
 fn unknown_controller_lists_the_valid_ones() {
-    let out = servolab(&["compare", &tracking(), "--controllers", "pid,lqr"]);
-    assert_bad_input(&out, &["lqr", "p, pd, pid, pd-gravity, feedforward, computed-torque"]);
+    let out = servolab(&["compare", &tracking(), "--controllers", "pid,mpc"]);
+    assert_bad_input(&out, &["mpc", "p, pd, pid, pd-gravity, feedforward, computed-torque, lqr"]);
     let out = servolab(&["compare", &tracking(), "--controllers", "pid,pid"]);
     assert_bad_input(&out, &["twice"]);
 }

@@ -407,3 +407,18 @@ fn without_coupling_the_coupled_lqr_is_the_per_joint_one() {
     }
     assert_eq!(c.u0, vec![0.0]);
 }
+
+#[test]
+fn linearize_sees_the_per_joint_lqr_as_its_law_and_refuses_the_coupled_one() {
+    use servolab::analysis::linearize::{closed_loop, OperatingPoint};
+    let s = parse(&puma_text("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1e4, 0.5]\nr = 0.25\n")).unwrap();
+    let op = OperatingPoint::at_rest(&s.initial_q);
+    let cl = closed_loop(&s.model, &s.actuators, &s.controller, &op).unwrap();
+    assert!(cl.stable);
+    // u = k_θ N (r − q) + k_θ̇ N (ṙ − q̇): the reference rate enters with k_θ̇ N (∂u/∂ṙ ≠ 0)
+    assert!(cl.b_rate.iter().any(|x| *x != 0.0));
+    let text = puma_text("[controller]\ntype = \"lqr\"\n[controller.lqr]\nq = [1e4, 0.5]\nr = 0.25\ncoupled = true\n");
+    let s = parse(&text).unwrap();
+    let e = closed_loop(&s.model, &s.actuators, &s.controller, &op).unwrap_err();
+    assert_eq!(e.item, "controller.lqr.coupled");
+}

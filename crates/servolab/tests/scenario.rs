@@ -568,7 +568,12 @@ fn wrong_types_and_values_are_named() {
         4,
         &["\"rk4\"", "\"rk5\""],
     );
-    bad(&(MINIMAL.to_string() + "[controller]\ntype = \"lqr\"\n"), "controller.type", 9, &["\"pid\"", "\"lqr\""]);
+    bad(
+        &(MINIMAL.to_string() + "[controller]\ntype = \"mpc\"\n"),
+        "controller.type",
+        9,
+        &["\"pid\"", "\"lqr\"", "\"mpc\""],
+    );
     bad(&minimal("omega = 40.0", "omega = 40.0\nzeta = -1"), "controller.tune.zeta", 8, &["> 0"]);
     bad(&minimal("omega = 40.0", "omega = 40.0\nsamples = 0"), "controller.tune.samples", 8, &["≥ 1"]);
     bad(

@@ -307,6 +307,13 @@ pub fn closed_loop(
             ),
         ));
     }
+    if spec.lqr_coupled.is_some() {
+        return Err(InputError::new(
+            "controller.lqr.coupled",
+            "the coupled LQR's closed loop is its own design's A − B K (control::CoupledLqr::poles); \
+             linearize takes independent-joint laws (p, pd, pid, per-joint lqr)",
+        ));
+    }
     let n = model.nv();
     if spec.gains.len() != n {
         return Err(InputError::new(
@@ -319,7 +326,8 @@ pub fn closed_loop(
     let np = open.states.len();
     let gains: Vec<Gains> = spec.gains.clone();
     let gear: Vec<f64> = actuators.iter().map(|a| a.actuator().linear().gear_ratio).collect();
-    let on_error = spec.derivative == Derivative::Error;
+    // the per-joint LQR, u = k_θ N (r − q) + k_θ̇ N (ṙ − q̇), is the PD with its derivative on the error
+    let on_error = spec.derivative == Derivative::Error || spec.kind == ControllerKind::Lqr;
     // the derivative term at the operating point (ṙ₀ = q̇₀: none on the error)
     let d0: Vec<f64> = (0..n).map(|k| if on_error { 0.0 } else { -gains[k].kd * gear[k] * op.qd[k] }).collect();
     let mut states = open.states.clone();
