@@ -568,7 +568,12 @@ fn wrong_types_and_values_are_named() {
         4,
         &["\"rk4\"", "\"rk5\""],
     );
-    bad(&(MINIMAL.to_string() + "[controller]\ntype = \"lqr\"\n"), "controller.type", 9, &["\"pid\"", "\"lqr\""]);
+    bad(
+        &(MINIMAL.to_string() + "[controller]\ntype = \"mpc\"\n"),
+        "controller.type",
+        9,
+        &["\"pid\"", "\"lqr\"", "\"mpc\""],
+    );
     bad(&minimal("omega = 40.0", "omega = 40.0\nzeta = -1"), "controller.tune.zeta", 8, &["> 0"]);
     bad(&minimal("omega = 40.0", "omega = 40.0\nsamples = 0"), "controller.tune.samples", 8, &["≥ 1"]);
     bad(
@@ -1213,7 +1218,7 @@ fn minimal_controller(keys: &str) -> String {
 
 #[test]
 fn the_model_based_types_take_the_designs_pd_gains_or_omega_squared() {
-    assert_eq!(ControllerKind::ALL.len(), 6);
+    assert_eq!(ControllerKind::ALL.len(), 7);
     for kind in ControllerKind::ALL {
         assert_eq!(ControllerKind::parse(kind.name()), Some(kind));
         assert_eq!(kind.is_model_based(), ControllerKind::MODEL_BASED.contains(&kind));
