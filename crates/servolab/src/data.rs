@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
 /// every call: the algorithms then allocate nothing.
 ///
 /// Body quantities are in world (base) coordinates, about the world origin, except those of
-/// [`crate::dynamics::rnea`] and [`crate::dynamics::crba`], in each body's own frame.
+/// [`crate::dynamics::rnea`] and (on shallow trees) [`crate::dynamics::crba`], in each body's own frame.
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Joint torques/forces τ from [`crate::dynamics::rnea`] (len nv) [N·m or N].

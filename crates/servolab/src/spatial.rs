@@ -109,23 +109,22 @@ impl Transform {
     /// Expresses a rigid-body inertia given in child coordinates in parent coordinates.
     #[inline]
     pub fn act_inertia(&self, y: &Inertia) -> Inertia {
-        // I_O' = R I_O Rᵀ − u pᵀ − p uᵀ − m p pᵀ + (2 u·p + m p·p) 1,  u = R h;  h' = u + m p
+        // I_O' = R I_O Rᵀ − u pᵀ − p uᵀ − m p pᵀ + (2 u·p + m p·p) 1,  u = R h;  h' = u + m p.
+        // With w = u + ½ m p: u pᵀ + p uᵀ + m p pᵀ = w pᵀ + p wᵀ and 2 u·p + m p·p = 2 w·p.
         let r = &self.rot;
         let p = &self.trans;
         let u = r * y.h;
         let a = r * y.rot; // R I_O
-        let m = y.mass;
-        let diag = 2.0 * u.dot(p) + m * p.dot(p);
+        let mp = y.mass * p;
+        let w = u + 0.5 * mp;
+        let diag = 2.0 * w.dot(p);
         // the six entries of the symmetric result: (A Rᵀ)_ij = Σ_k A_ik R_jk
         let e = |i: usize, j: usize| {
-            a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)]
-                - u[i] * p[j]
-                - p[i] * u[j]
-                - m * p[i] * p[j]
+            a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)] - (w[i] * p[j] + p[i] * w[j])
         };
         let (xx, yy, zz) = (e(0, 0) + diag, e(1, 1) + diag, e(2, 2) + diag);
         let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
-        Inertia { mass: m, h: u + m * p, rot: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
+        Inertia { mass: y.mass, h: u + mp, rot: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
     }
 
     /// The 3-vector `[roll, pitch, yaw]` of the rotation, as URDF's rpy.

@@ -1,11 +1,12 @@
 //! Rigid-body dynamics D(q) q̈ + C(q, q̇) q̇ + g(q) = τ (docs/theory.md §1) and the drive terms
 //! of §2, on a [`Model`] with a scratch [`Data`].
 //!
-//! Two conventions, each where it measured faster (README, Speed): [`rnea`] and [`crba`]
-//! work in each body's own frame, whose z axis is the joint axis (S = e_z: S q̇ is one
-//! number, Sᵀ f one component of f, and the body inertias are constants of the model);
-//! [`aba`], [`coriolis`] and [`gravity`] carry the body inertias to the world once per call
-//! (Pinocchio 3's convention), so their backward passes add 6×6 blocks without transforms.
+//! Two conventions, each where it measured faster (README, Speed): [`rnea`] works in each
+//! body's own frame, whose z axis is the joint axis (S = e_z: S q̇ is one number, Sᵀ f one
+//! component of f, and the body inertias are constants of the model); [`aba`], [`coriolis`]
+//! and [`gravity`] carry the body inertias to the world once per call (Pinocchio 3's
+//! convention), so their backward passes add 6×6 blocks without transforms; [`crba`] takes
+//! the body frames on trees with few ancestors per joint and the world on deeper ones.
 //! All of them are allocation-free.
 //!
 //! The rigid-body functions ([`rnea`], [`crba`], [`aba`], [`coriolis`], [`gravity`]) leave
@@ -20,11 +21,12 @@ mod derivatives;
 mod energy;
 mod gravity;
 mod rnea;
+mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
 pub use coriolis::coriolis;
-pub use crba::{crba, crba_with_drives};
+pub use crba::{crba, crba_in, crba_with_drives, Convention};
 pub use derivatives::{
     aba_derivatives, aba_derivatives_with_drives, rnea_derivatives, rnea_derivatives_with_drives, AbaDerivatives,
     DerivativeData, RneaDerivatives,
@@ -44,7 +46,7 @@ pub(crate) fn joint_transform(model: &Model, i: usize, qi: f64) -> Transform {
     match model.kinds[i] {
         JointKind::Revolute => {
             // X = P · Rz(q): mix the first two columns of P's rotation
-            let (s, c) = qi.sin_cos();
+            let (s, c) = sincos::sin_cos(qi);
             let r = &x.rot;
             let c0 = r.column(0);
             let c1 = r.column(1);

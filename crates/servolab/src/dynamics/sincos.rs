@@ -1,0 +1,117 @@
+//! sin and cos of a joint angle together, inline: a joint transform needs both, and the C
+//! library's `sincos` (about 110 instructions a call under callgrind) was 15 % of the CRBA
+//! on the UR5 and 6 % of the ABA.
+//!
+//! The method is fdlibm's (Sun Microsystems, 1993; FreeBSD's `k_sin.c`, `k_cos.c` and the
+//! medium case of `e_rem_pio2.c`): x = k π/2 + r with |r| ≤ π/4 by Cody–Waite reduction
+//! against π/2 split in three parts of 33 bits, then fdlibm's minimax polynomials on r
+//! (their error below 2⁻⁵⁸ on |r| ≤ π/4) and the quadrant k mod 4. For |x| < 2²⁰ the result is
+//! within about one unit in the last place of the correctly rounded value (the test sweeps
+//! it against the C library); beyond that, and for non-finite x, the C library's own.
+
+/// Past this |x| the three-part reduction loses accuracy: the C library's `sin_cos` instead.
+const MEDIUM: f64 = 1_048_576.0; // 2²⁰
+
+/// (sin x, cos x).
+#[inline(always)]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() <= std::f64::consts::FRAC_PI_4 {
+        return (kernel_sin(x), kernel_cos(x));
+    }
+    if !(x.abs() < MEDIUM) {
+        return x.sin_cos();
+    }
+    // fdlibm's constants: 2/π and π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33 + 33 + 53 bits)
+    const INV_PIO2: f64 = 6.36619772367581382433e-01;
+    const PIO2_1: f64 = 1.57079632673412561417e+00;
+    const PIO2_2: f64 = 6.07710050630396597660e-11;
+    const PIO2_3: f64 = 2.02226624871116645580e-21;
+    let k = (x * INV_PIO2).round();
+    // k < 2²⁰ and 33-bit constants: k PIO2_1 and k PIO2_2 are exact, and so is x − k PIO2_1
+    // (Sterbenz: the two are within a factor 2)
+    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+    let (s, c) = (kernel_sin(r), kernel_cos(r));
+    match (k as i64) & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// sin r for |r| ≤ π/4 (fdlibm's `__kernel_sin` with no tail).
+#[inline(always)]
+fn kernel_sin(x: f64) -> f64 {
+    const S1: f64 = -1.66666666666666324348e-01;
+    const S2: f64 = 8.33333333332248946124e-03;
+    const S3: f64 = -1.98412698298579493134e-04;
+    const S4: f64 = 2.75573137070700676789e-06;
+    const S5: f64 = -2.50507602534068634195e-08;
+    const S6: f64 = 1.58969099521155010221e-10;
+    let z = x * x;
+    let w = z * z;
+    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let v = z * x;
+    x + v * (S1 + z * r)
+}
+
+/// cos r for |r| ≤ π/4 (fdlibm's `__kernel_cos` with no tail).
+#[inline(always)]
+fn kernel_cos(x: f64) -> f64 {
+    const C1: f64 = 4.16666666666666019037e-02;
+    const C2: f64 = -1.38888888888741095749e-03;
+    const C3: f64 = 2.48015872894767294178e-05;
+    const C4: f64 = -2.75573143513906633035e-07;
+    const C5: f64 = 2.08757232129817482790e-09;
+    const C6: f64 = -1.13596475577881948265e-11;
+    let z = x * x;
+    let w = z * z;
+    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    w + (((1.0 - w) - hz) + z * r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Within 2 units in the last place of the C library's (itself correctly rounded to
+    /// within 1 ulp) on a dense sweep of joint angles, at the quadrant boundaries, at large
+    /// and tiny arguments; the C library's own past 2²⁰ and for non-finite x.
+    #[test]
+    fn agrees_with_the_c_library() {
+        let ulps = |a: f64, b: f64| {
+            if a == b {
+                return 0.0;
+            }
+            (a - b).abs() / (f64::EPSILON * a.abs().max(b.abs()).max(f64::MIN_POSITIVE))
+        };
+        let mut xs: Vec<f64> = (-400_000..=400_000).map(|k| k as f64 * 2.5e-4).collect(); // ±100 rad
+        for k in -64..=64 {
+            let b = k as f64 * std::f64::consts::FRAC_PI_4;
+            xs.extend([b, b.next_up(), b.next_down(), b + 1e-9, b - 1e-9]);
+        }
+        xs.extend([0.0, -0.0, 1e-300, -1e-20, 1e-8, 12345.678, -98765.4321, 1_048_575.0, 2e6, -3.3e10]);
+        let mut worst = (0.0f64, 0.0f64);
+        for &x in &xs {
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            // near a zero of sin or cos the relative error is no measure: compare to 1 ulp of 1
+            let es = ulps(s, s0).min((s - s0).abs() / f64::EPSILON);
+            let ec = ulps(c, c0).min((c - c0).abs() / f64::EPSILON);
+            worst = (worst.0.max(es), worst.1.max(ec));
+            assert!(es <= 2.0 && ec <= 2.0, "x = {x:e}: ({s:e}, {c:e}) vs ({s0:e}, {c0:e})");
+        }
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let (s, c) = sin_cos(x);
+            assert!(s.is_nan() && c.is_nan(), "{x}");
+        }
+        // and the identity, to rounding
+        for &x in xs.iter().step_by(97) {
+            let (s, c) = sin_cos(x);
+            assert!((s * s + c * c - 1.0).abs() <= 4.0 * f64::EPSILON, "x = {x}");
+        }
+        assert!(worst.0 <= 2.0 && worst.1 <= 2.0, "{worst:?}");
+    }
+}
