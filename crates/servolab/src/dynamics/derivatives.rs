@@ -34,11 +34,12 @@
 //!
 //! All functions are allocation-free after `Data::new`.
 
+use super::aba::backward_sweep;
 use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction};
 use crate::model::{Model, NO_PARENT};
 use crate::spatial::{skew, Force, Inertia, Mat3, Motion, Vec3};
 use crate::Data;
-use nalgebra::{DMatrix, Matrix6, Vector6};
+use nalgebra::{DMatrix, Vector6};
 
 /// Results and scratch of [`rnea_derivatives`] and [`aba_derivatives`], part of [`Data`]
 /// (`data.derivatives`). Matrices are nv × nv; entry (i, j) is ∂(output i)/∂(input j).
@@ -80,12 +81,7 @@ pub struct DerivativeData {
     /// ∂F/∂q_i and ∂F/∂q̇_i of i's subtree
     dfdq: Vec<Force>,
     dfdv: Vec<Force>,
-    // articulated-body algorithm and D⁻¹
-    ia: Vec<Matrix6<f64>>,
-    pa: Vector6s,
-    u: Vector6s,
-    dinv: Vec<f64>,
-    uu: Vec<f64>,
+    // D⁻¹ (the articulated-body algorithm's own buffers are those of [`Data`])
     /// per column c of D⁻¹: the articulated bias force of the backward pass
     fcol: Vector6s,
     /// (i n + c): the acceleration of body i for a unit torque at joint c (c ≥ i)
@@ -119,11 +115,6 @@ impl DerivativeData {
             yt: vec![Vec3::zeros(); n],
             dfdq: vec![Force::zero(); n],
             dfdv: vec![Force::zero(); n],
-            ia: vec![Matrix6::zeros(); n],
-            pa: vec![Vector6::zeros(); n],
-            u: vec![Vector6::zeros(); n],
-            dinv: vec![0.0; n],
-            uu: vec![0.0; n],
             fcol: vec![Vector6::zeros(); n],
             acol: vec![Vector6::zeros(); n * n],
         }
@@ -234,13 +225,9 @@ fn rnea_derivatives_impl<'a>(
     for i in 0..n {
         kinematics(model, data, i, q[i], qd[i]);
         let d = &mut data.derivatives;
-        let p = model.parents[i];
-        let (vp, ap) = if p == NO_PARENT { (Motion::zero(), a0) } else { (d.v[p], d.a[p]) };
-        let s = data.s[i];
-        let a = ap + d.sdot[i].scaled(qd[i]) + s.scaled(qdd[i]);
-        d.a[i] = a;
-        d.f[i] = d.yc[i].apply(&a) + d.bias[i];
-        d.dadq[i] = ap.cross(&s) + vp.cross(&d.sdot[i]);
+        let ap = parent_acceleration(model, d, i, a0);
+        let a = ap + d.sdot[i].scaled(qd[i]) + data.s[i].scaled(qdd[i]);
+        body_forces(model, d, &data.s[i], i, &ap, a);
     }
     backward(model, data, true);
     let d = &mut data.derivatives;
@@ -281,6 +268,29 @@ fn kinematics(model: &Model, data: &mut Data, i: usize, qi: f64, qdi: f64) {
     d.aa[i] = wi + wi.transpose() - vc - vc.transpose() - skew(&h.ang);
     d.p[i] = h.lin;
     d.yc[i] = y;
+}
+
+/// a_λ(i), the acceleration of body i's parent (a_0 = −g at the root).
+#[inline(always)]
+fn parent_acceleration(model: &Model, d: &DerivativeData, i: usize, a0: Motion) -> Motion {
+    let p = model.parents[i];
+    if p == NO_PARENT {
+        a0
+    } else {
+        d.a[p]
+    }
+}
+
+/// Body i's acceleration a_i, its force f_i = Y_i a_i + v_i ×* h_i and δa of ∂/∂q_i,
+/// a_λ(i) × S_i + v_λ(i) × Ṡ_i, from its parent's acceleration `ap` (the forward passes of
+/// both derivatives).
+#[inline(always)]
+fn body_forces(model: &Model, d: &mut DerivativeData, s: &Motion, i: usize, ap: &Motion, a: Motion) {
+    let p = model.parents[i];
+    let vp = if p == NO_PARENT { Motion::zero() } else { d.v[p] };
+    d.a[i] = a;
+    d.f[i] = d.yc[i].apply(&a) + d.bias[i];
+    d.dadq[i] = ap.cross(s) + vp.cross(&d.sdot[i]);
 }
 
 /// B δ for the blocks (p, A) of B: (lin −2 p × δω, ang A δω).
@@ -362,7 +372,8 @@ fn mirror_upper(m: &mut DMatrix<f64>) {
 /// columns sharing each column of a, skipping the b's zeros (the entries of joints on
 /// different branches). Allocation-free, unlike nalgebra's `gemm`, whose matrixmultiply
 /// kernel allocates its packing buffers. On x86-64 with AVX2 and FMA (detected at run time)
-/// the same loops run 4 wide with fused multiply-adds.
+/// sixteen rows of both outputs are held in registers while the sum runs over k, four wide
+/// with fused multiply-adds, in the same order as the plain loops.
 fn neg_products(
     a: &DMatrix<f64>,
     b1: &DMatrix<f64>,
@@ -382,10 +393,71 @@ fn neg_products(
     neg_products_body(n, a, b1, b2, o1, o2, |o, x, y| o - x * y);
 }
 
+/// [`neg_products`] with AVX2 and FMA: for each output column j and each block of 16 (then
+/// 4) rows, the 2 × 4 (then 2 × 1) accumulators stay in registers over k; the last n mod 4
+/// rows run as scalar fused multiply-adds.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn neg_products_fma(n: usize, a: &[f64], b1: &[f64], b2: &[f64], o1: &mut [f64], o2: &mut [f64]) {
-    neg_products_body(n, a, b1, b2, o1, o2, |o, x, y| (-x).mul_add(y, o));
+    use std::arch::x86_64::*;
+    assert!(a.len() >= n * n && b1.len() >= n * n && b2.len() >= n * n && o1.len() >= n * n && o2.len() >= n * n);
+    let ap = a.as_ptr();
+    for j in 0..n {
+        let (x1s, x2s) = (&b1[j * n..(j + 1) * n], &b2[j * n..(j + 1) * n]);
+        let mut r = 0;
+        // SAFETY (all loads and stores below): r + width ≤ n and k < n, so every index is
+        // below n · n, the lengths asserted above
+        while r + 16 <= n {
+            let mut acc1 = [_mm256_setzero_pd(); 4];
+            let mut acc2 = [_mm256_setzero_pd(); 4];
+            for k in 0..n {
+                let (x1, x2) = (x1s[k], x2s[k]);
+                if x1 == 0.0 && x2 == 0.0 {
+                    continue;
+                }
+                let (v1, v2) = (_mm256_set1_pd(x1), _mm256_set1_pd(x2));
+                for (b, (s1, s2)) in acc1.iter_mut().zip(acc2.iter_mut()).enumerate() {
+                    let y = unsafe { _mm256_loadu_pd(ap.add(k * n + r + 4 * b)) };
+                    *s1 = _mm256_fnmadd_pd(v1, y, *s1);
+                    *s2 = _mm256_fnmadd_pd(v2, y, *s2);
+                }
+            }
+            for b in 0..4 {
+                unsafe {
+                    _mm256_storeu_pd(o1.as_mut_ptr().add(j * n + r + 4 * b), acc1[b]);
+                    _mm256_storeu_pd(o2.as_mut_ptr().add(j * n + r + 4 * b), acc2[b]);
+                }
+            }
+            r += 16;
+        }
+        while r + 4 <= n {
+            let (mut s1, mut s2) = (_mm256_setzero_pd(), _mm256_setzero_pd());
+            for k in 0..n {
+                let (x1, x2) = (x1s[k], x2s[k]);
+                if x1 == 0.0 && x2 == 0.0 {
+                    continue;
+                }
+                let y = unsafe { _mm256_loadu_pd(ap.add(k * n + r)) };
+                s1 = _mm256_fnmadd_pd(_mm256_set1_pd(x1), y, s1);
+                s2 = _mm256_fnmadd_pd(_mm256_set1_pd(x2), y, s2);
+            }
+            unsafe {
+                _mm256_storeu_pd(o1.as_mut_ptr().add(j * n + r), s1);
+                _mm256_storeu_pd(o2.as_mut_ptr().add(j * n + r), s2);
+            }
+            r += 4;
+        }
+        for row in r..n {
+            let (mut s1, mut s2) = (0.0f64, 0.0f64);
+            for k in 0..n {
+                let y = a[k * n + row];
+                s1 = (-x1s[k]).mul_add(y, s1);
+                s2 = (-x2s[k]).mul_add(y, s2);
+            }
+            o1[j * n + row] = s1;
+            o2[j * n + row] = s2;
+        }
+    }
 }
 
 #[inline(always)]
@@ -437,57 +509,27 @@ fn aba_derivatives_impl<'a>(
     // forward: (q, q̇) => poses, S, v, Ṡ, Y, B; articulated inertias start as Y
     for i in 0..n {
         kinematics(model, data, i, q[i], qd[i]);
-        let d = &mut data.derivatives;
-        d.ia[i] = d.yc[i].to_matrix();
-        d.pa[i] = d.bias[i].to_vector();
+        let d = &data.derivatives;
+        data.ia[i] = d.yc[i].to_matrix();
+        data.pa[i] = d.bias[i].to_vector();
+        data.c[i] = d.sdot[i].scaled(qd[i]);
     }
-    // backward: articulated inertias and bias forces; the upper triangle of D⁻¹ up to the
-    // terms from the ancestors' accelerations
-    {
-        let d = &mut data.derivatives;
+    // backward: the ABA's sweep; with it the upper triangle of D⁻¹ up to the terms from the
+    // ancestors' accelerations (D⁻¹_ij, j in i's subtree: the unit torque at j seen at i)
+    backward_sweep(model, data, qd, tau, drives, None, |d, i, s, u, dinv| {
+        let end = model.subtree_end[i];
         let minv = &mut d.dqdd_dtau;
-        for i in (0..n).rev() {
-            let s = data.s[i].to_vector();
-            let c = (d.sdot[i].scaled(qd[i])).to_vector();
-            let u = d.ia[i] * s;
-            let mut di = s.dot(&u);
-            let mut taui = tau[i];
-            if drives {
-                di += model.armature[i];
-                taui -= drive_friction(model, i, qd[i]);
-            }
-            let dinv = 1.0 / di;
-            let uu = taui - s.dot(&d.pa[i]);
-            d.u[i] = u;
-            d.dinv[i] = dinv;
-            d.uu[i] = uu;
-            // D⁻¹_ij, j in the subtree: the unit torque at j seen at i
-            let end = model.subtree_end[i];
-            minv[(i, i)] = dinv;
-            d.fcol[i] = u * dinv;
-            for j in i + 1..end {
-                let m = -dinv * s.dot(&d.fcol[j]);
-                minv[(i, j)] = m;
-                d.fcol[j] += u * m;
-            }
-            for j in end..n {
-                minv[(i, j)] = 0.0;
-            }
-            let p = model.parents[i];
-            if p != NO_PARENT {
-                let mut ia = d.ia[i];
-                for col in 0..6 {
-                    let k = u[col] * dinv;
-                    for row in 0..6 {
-                        ia[(row, col)] -= u[row] * k;
-                    }
-                }
-                let pa: Vector6<f64> = d.pa[i] + ia * c + u * (uu * dinv);
-                d.ia[p] += ia;
-                d.pa[p] += pa;
-            }
+        minv[(i, i)] = dinv;
+        d.fcol[i] = u * dinv;
+        for j in i + 1..end {
+            let m = -dinv * s.dot(&d.fcol[j]);
+            minv[(i, j)] = m;
+            d.fcol[j] += u * m;
         }
-    }
+        for j in end..n {
+            minv[(i, j)] = 0.0;
+        }
+    });
     // forward: q̈, a, f and δa; the rest of D⁻¹ (the ancestors' accelerations per column)
     let a0 = base_acceleration(model);
     {
@@ -495,15 +537,12 @@ fn aba_derivatives_impl<'a>(
         for i in 0..n {
             let s = data.s[i];
             let p = model.parents[i];
-            let (vp, ap) = if p == NO_PARENT { (Motion::zero(), a0) } else { (d.v[p], d.a[p]) };
-            let a = ap + d.sdot[i].scaled(qd[i]);
-            let (u, dinv) = (d.u[i], d.dinv[i]);
-            let qddi = dinv * (d.uu[i] - u.dot(&a.to_vector()));
+            let ap = parent_acceleration(model, d, i, a0);
+            let a = ap + data.c[i];
+            let (u, dinv) = (data.u[i], data.dinv[i]);
+            let qddi = dinv * (data.uu[i] - u.dot(&a.to_vector()));
             data.qdd[i] = qddi;
-            let a = a + s.scaled(qddi);
-            d.a[i] = a;
-            d.f[i] = d.yc[i].apply(&a) + d.bias[i];
-            d.dadq[i] = ap.cross(&s) + vp.cross(&d.sdot[i]);
+            body_forces(model, d, &s, i, &ap, a + s.scaled(qddi));
             // D⁻¹_ic −= D_i⁻¹ U_iᵀ a_λ(i)(c), then a_i(c) = a_λ(i)(c) + S_i D⁻¹_ic, for c ≥ i
             let s6 = s.to_vector();
             let has_children = model.subtree_end[i] > i + 1;
@@ -542,6 +581,40 @@ fn aba_derivatives_impl<'a>(
 mod tests {
     use super::*;
     use crate::spatial::Transform;
+
+    /// The register-blocked AVX2 products give the plain loops' numbers bit for bit (the same
+    /// fused multiply-adds in the same order), for sizes with every kind of remainder rows,
+    /// zeros in the b's skipped alike.
+    #[test]
+    fn blocked_products_match_the_plain_loops() {
+        let mut rng = crate::rng::SplitMix64::new(7);
+        for n in [1, 3, 4, 5, 15, 16, 17, 20, 21, 33] {
+            let mut m = || DMatrix::from_fn(n, n, |_, _| rng.range(-1.0, 1.0));
+            let (a, mut b1, mut b2) = (m(), m(), m());
+            for k in 0..n {
+                b1[(k, n - 1 - k)] = 0.0;
+                b2[(k, n - 1 - k)] = 0.0;
+            }
+            b2[(0, 0)] = 0.0;
+            let (mut o1, mut o2) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            neg_products(&a, &b1, &b2, &mut o1, &mut o2);
+            let (mut p1, mut p2) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            #[cfg(target_arch = "x86_64")]
+            let fused = std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+            #[cfg(not(target_arch = "x86_64"))]
+            let fused = false;
+            let (s1, s2) = (b1.as_slice(), b2.as_slice());
+            let (q1, q2) = (p1.as_mut_slice(), p2.as_mut_slice());
+            if fused {
+                neg_products_body(n, a.as_slice(), s1, s2, q1, q2, |o, x, y| (-x).mul_add(y, o));
+            } else {
+                neg_products_body(n, a.as_slice(), s1, s2, q1, q2, |o, x, y| o - x * y);
+            }
+            assert_eq!(o1, p1, "n = {n}");
+            assert_eq!(o2, p2, "n = {n}");
+            assert!((&o1 + &a * &b1).norm() < 1e-12 * n as f64, "n = {n}");
+        }
+    }
 
     /// The blocks (p, A) of B reproduce v×* Y − Y v× + (· ×* h) built from 6 × 6 matrices.
     #[test]
