@@ -11,11 +11,11 @@ use nalgebra::DMatrix;
 /// Allocation-free.
 ///
 /// Featherstone's CRBA (Table 6.2), in one of two conventions by the shape of the tree:
-/// - for few ancestors per joint (the UR5, n (n − 1)/2 ≤ 3 n), in body coordinates
+/// - for few ancestors per joint (at most 4 on average: the UR5, the Panda), in body coordinates
 ///   ([`crba_body`], Pinocchio's local convention): each body's joint axis is its z axis, so
 ///   the force Yᶜ_i S_i is a column of the composite inertia and S_jᵀ f one component of f
 ///   carried to joint j's frame; the last carry, to a root, computes that component only;
-/// - for more (the Panda, long chains), in world coordinates ([`crba_world`]): one inertia
+/// - for more (long chains), in world coordinates ([`crba_world`]): one inertia
 ///   transform per body, then one 6-vector product per (ancestor, descendant) pair where the
 ///   body form needs a force transform.
 ///
@@ -47,9 +47,10 @@ pub fn crba_in<'a>(model: &Model, data: &'a mut Data, q: &[f64], convention: Con
     &data.mass
 }
 
-/// Past this many (ancestor, descendant) pairs per joint, [`crba_world`] is the faster
-/// (callgrind on the UR5, the Panda and the 30-joint chain, README Speed).
-const WORLD_PAIRS_PER_JOINT: usize = 3;
+/// Past this many (ancestor, descendant) pairs per joint, [`crba_world`] is the faster: a
+/// pair costs about 90 instructions in body coordinates and 35 in world, a body about 210
+/// more in world (callgrind on the UR5, the Panda and the 30-joint chain, README Speed).
+const WORLD_PAIRS_PER_JOINT: usize = 4;
 
 /// The number of (ancestor, descendant) joint pairs: Σ_i (size of i's subtree − 1), the
 /// off-diagonal entries of D's upper triangle that can be nonzero (n (n − 1) / 2 for a chain).
@@ -57,9 +58,11 @@ fn ancestor_pairs(model: &Model) -> usize {
     (0..model.nv()).map(|i| model.subtree_end[i] - i - 1).sum()
 }
 
-/// The upper triangle of D (column k: rows k and its ancestors) in body coordinates, as
-/// Pinocchio's local convention: the forces Yᶜ_k S_k of a subtree's columns, in `data.f`,
-/// are carried to the parent's frame together, one transform held for the whole block.
+/// The upper triangle of D (column i: rows i and its ancestors) in body coordinates, as
+/// Pinocchio's local convention: column i's force Yᶜ_i S_i carried up the path to the root,
+/// one transform per ancestor (the last, to a root, only the one component it needs).
+/// Carrying a subtree's columns together as a block, Pinocchio's way, measured 10 % more
+/// instructions here (the block goes through memory; one column stays in registers).
 fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
     let n = model.nv();
     // forward: q => joint transforms; composites start as the bodies' own inertias
@@ -67,38 +70,36 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
         data.local_pose[i] = joint_transform(model, i, q[i]);
         data.ycrb[i] = model.inertias[i];
     }
-    // backward: composite inertias; D_ik = S_iᵀ (X_i…k Yᶜ_k S_k) for k in i's subtree
+    // backward: composite inertias; D_ji = S_jᵀ (X_j…i Yᶜ_i S_i) up the path to the root
     let mass = data.mass.as_mut_slice(); // column-major: (r, c) at c n + r
     for i in (0..n).rev() {
         let y = data.ycrb[i];
-        data.f[i] = match model.kinds[i] {
+        let col = &mut mass[i * n..(i + 1) * n];
+        let mut f = match model.kinds[i] {
             // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
             JointKind::Revolute => Force { ang: y.rot.column(2).into(), lin: Vec3::new(-y.h.y, y.h.x, 0.0) },
             // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
             JointKind::Prismatic => Force { ang: Vec3::new(y.h.y, -y.h.x, 0.0), lin: Vec3::new(0.0, 0.0, y.mass) },
         };
+        col[i] = axis_component(model, i, &f);
+        let mut j = i;
+        let mut p = model.parents[j];
+        while p != NO_PARENT {
+            let x = &data.local_pose[j];
+            if model.parents[p] == NO_PARENT {
+                col[p] = carried_axis_component(model, p, x, &f);
+                break;
+            }
+            f = x.act_force(&f);
+            col[p] = axis_component(model, p, &f);
+            j = p;
+            p = model.parents[j];
+        }
         let p = model.parents[i];
-        // a root's row beyond the diagonal was written by its children (below)
-        let end = if p == NO_PARENT { i + 1 } else { model.subtree_end[i] };
-        for k in i..end {
-            mass[k * n + i] = axis_component(model, i, &data.f[k]);
+        if p != NO_PARENT {
+            let yp = data.local_pose[i].act_inertia(&y);
+            data.ycrb[p] += yp;
         }
-        if p == NO_PARENT {
-            continue;
-        }
-        let x = data.local_pose[i];
-        if model.parents[p] == NO_PARENT {
-            // the parent is a root: only its row is left to fill, one component per column
-            for k in i..end {
-                mass[k * n + p] = carried_axis_component(model, p, &x, &data.f[k]);
-            }
-        } else {
-            for f in &mut data.f[i..end] {
-                *f = x.act_force(f);
-            }
-        }
-        let yp = x.act_inertia(&y);
-        data.ycrb[p] += yp;
     }
 }
 

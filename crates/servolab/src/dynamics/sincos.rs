@@ -26,7 +26,10 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     const PIO2_1: f64 = 1.57079632673412561417e+00;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
-    let k = (x * INV_PIO2).round();
+    // k = x 2/π rounded to nearest: adding and taking away 1.5 · 2⁵² rounds in the FPU
+    // (|x 2/π| < 2²⁰), where `f64::round` is a call into libm
+    const ROUNDER: f64 = 6_755_399_441_055_744.0;
+    let k = (x * INV_PIO2 + ROUNDER) - ROUNDER;
     // k < 2²⁰ and 33-bit constants: k PIO2_1 and k PIO2_2 are exact, and so is x − k PIO2_1
     // (Sterbenz: the two are within a factor 2)
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
