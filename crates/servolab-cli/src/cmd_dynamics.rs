@@ -66,12 +66,21 @@ fn push_vec(out: &mut String, key: &str, v: &[f64], bad: &mut Overflow) {
 }
 
 fn push_num(out: &mut String, x: f64) {
-    if x.is_finite() {
-        // serde_json's float formatting: shortest round-trip representation
-        out.push_str(&serde_json::Number::from_f64(x).map_or("null".to_string(), |n| n.to_string()));
-    } else {
-        out.push_str("null");
+    match serde_json::Number::from_f64(x) {
+        // serde_json's float formatting (shortest round-trip), written in place: no allocation
+        Some(n) => {
+            let _ = write!(out, "{n}");
+        }
+        None => out.push_str("null"),
     }
+}
+
+/// The most bytes one output line can take for `n` joints: every number at most 24
+/// characters (ryu's longest) and a separator, the brackets and the keys. Reserved once, so
+/// that writing a line never grows the buffer.
+fn line_capacity(n: usize) -> usize {
+    let entries = 4 * n + 7 * n * n; // tau, gravity, qdd (n each), mass, coriolis, 5 derivatives (n² each)
+    entries * 25 + 9 * (n + 2) + 256
 }
 
 fn push_mat(out: &mut String, key: &str, m: &servolab::nalgebra::DMatrix<f64>, bad: &mut Overflow) {
@@ -95,16 +104,18 @@ fn push_mat(out: &mut String, key: &str, m: &servolab::nalgebra::DMatrix<f64>, b
     out.push(']');
 }
 
-/// Computes one output line for one parsed state into `out`; `Err(entry)` names the first
-/// output that overflowed (not a finite number).
+/// Computes one output line for one parsed state into `out` (reserved with
+/// [`line_capacity`]); `tau_buf` (len nv) holds the τ of the derivatives. Allocation-free
+/// but for an overflow: `Err(entry)` names the first output that is not a finite number.
 fn evaluate(
     model: &Model,
     data: &mut Data,
     s: &State,
-    drives: bool,
-    derivatives: bool,
+    flags: (bool, bool),
+    tau_buf: &mut [f64],
     out: &mut String,
 ) -> Result<(), String> {
+    let (drives, derivatives) = flags;
     let mut bad = None;
     let tau = if drives {
         rnea_with_drives(model, data, &s.q, &s.qd, &s.qdd)
@@ -138,14 +149,11 @@ fn evaluate(
             push_mat(out, key, m, &mut bad);
         }
         // without a tau on the line, forward dynamics at the τ of the line's q̈
-        let tau = match &s.tau {
-            Some(t) => t.clone(),
-            None => data.tau.as_slice().to_vec(),
-        };
+        tau_buf.copy_from_slice(s.tau.as_deref().unwrap_or(data.tau.as_slice()));
         let a = if drives {
-            aba_derivatives_with_drives(model, data, &s.q, &s.qd, &tau)
+            aba_derivatives_with_drives(model, data, &s.q, &s.qd, tau_buf)
         } else {
-            aba_derivatives(model, data, &s.q, &s.qd, &tau)
+            aba_derivatives(model, data, &s.q, &s.qd, tau_buf)
         };
         for (key, m) in [("dqdd_dq", a.dqdd_dq), ("dqdd_dqd", a.dqdd_dqd), ("dqdd_dtau", a.dqdd_dtau)] {
             out.push(',');
@@ -162,7 +170,8 @@ fn stream(model: &Model, input: &mut Lines, drives: bool, derivatives: bool, w: 
     let n = model.nv();
     let name = input.path().to_path_buf();
     let mut data = Data::new(model);
-    let mut out = String::new();
+    let mut out = String::with_capacity(line_capacity(n));
+    let mut tau_buf = vec![0.0; n];
     let mut first = true;
     loop {
         if input.will_wait() {
@@ -177,7 +186,7 @@ fn stream(model: &Model, input: &mut Lines, drives: bool, derivatives: bool, w: 
         first = false;
         if let Some(s) = state {
             out.clear();
-            if let Err(entry) = evaluate(model, &mut data, &s, drives, derivatives, &mut out) {
+            if let Err(entry) = evaluate(model, &mut data, &s, (drives, derivatives), &mut tau_buf, &mut out) {
                 let e = InputError::new(
                     entry,
                     "overflowed (not a finite number): the state's values are too large for this model",
@@ -241,4 +250,40 @@ pub fn run(a: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::counting_alloc::allocations;
+
+    /// Computing and writing a line allocates nothing once the buffers exist (the state's
+    /// parse, serde_json's, is apart), with the derivatives and a tau, on the UR5.
+    #[test]
+    fn a_line_is_computed_and_written_without_allocating() {
+        assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 64]))) > 0);
+        let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf");
+        let model = servolab::model::load(urdf, &Default::default()).unwrap();
+        let n = model.nv();
+        let mut data = Data::new(&model);
+        let mut out = String::with_capacity(line_capacity(n));
+        let mut tau_buf = vec![0.0; n];
+        // large-magnitude numbers, the longest to print
+        let v = |k: f64| (0..n).map(|i| -1.234_567_890_123_4e-7 * (k + i as f64)).collect::<Vec<_>>();
+        let with_tau = State { q: v(1.0), qd: v(2.0), qdd: v(3.0), tau: Some(v(4.0)) };
+        let without = State { tau: None, ..with_tau.clone() };
+        for s in [&with_tau, &without] {
+            for flags in [(false, true), (false, false)] {
+                let count = allocations(|| {
+                    out.clear();
+                    evaluate(&model, &mut data, s, flags, &mut tau_buf, &mut out).unwrap();
+                });
+                assert_eq!(count, 0, "{flags:?}: {count} allocations");
+                assert!(out.len() <= line_capacity(n), "{} > {}", out.len(), line_capacity(n));
+            }
+        }
+        // the line is what serde_json reads back
+        let line: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(line["tau"].as_array().unwrap().len(), n);
+    }
 }

@@ -15,6 +15,10 @@ mod cmd_run;
 mod cmd_sweep;
 mod cmd_teach;
 mod cmd_tune;
+// the test binary's global allocator counts, for the allocation-free tests
+#[cfg(test)]
+#[path = "../tests/common/counting_alloc.rs"]
+mod counting_alloc;
 mod interrupt;
 mod output;
 
