@@ -74,5 +74,14 @@ fn tune_json_gives_poles_and_zeta_across_the_j_eff_range() {
         let want = 0.7 * (jm / x["j_eff"].as_f64().unwrap()).sqrt();
         assert!((z - want).abs() < 1e-9, "{}: ζ {z}, want {want}", x["at"]);
     }
-    assert_eq!(r[1]["pd"]["poles"], j["poles"]);
+    // the range's mean J (the mean of J_m + d_kk/N²) is the design's (J_m + the mean d_kk/N²)
+    // to rounding, and so are the poles
+    let (pr, pd) = (r[1]["pd"]["poles"].as_array().unwrap(), j["poles"].as_array().unwrap());
+    assert_eq!(pr.len(), pd.len());
+    for (a, b) in pr.iter().zip(pd) {
+        for i in 0..2 {
+            let (a, b) = (a[i].as_f64().unwrap(), b[i].as_f64().unwrap());
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "pole {a} vs the design's {b}");
+        }
+    }
 }

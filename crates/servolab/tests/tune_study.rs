@@ -324,7 +324,9 @@ fn run_summary_has_tunes_inertia_range_per_tuned_joint() {
     let design = s.controller.designs[1].as_ref().unwrap();
     let mean = &range[1];
     assert_eq!(mean["at"], "mean");
-    assert_eq!(mean["j_eff"].as_f64().unwrap(), design.plant.inertia, "designed at the mean");
+    // the mean of J_m + d_kk/N² against J_m + (mean d_kk)/N²: the same number to rounding
+    let (jm, jd) = (mean["j_eff"].as_f64().unwrap(), design.plant.inertia);
+    assert!((jm - jd).abs() <= 1e-12 * jd, "designed at the mean: {jm} vs {jd}");
     for (p, q) in mean["pd"]["poles"].as_array().unwrap().iter().zip(&design.pd.poles) {
         assert!(
             (p[0].as_f64().unwrap() - q.re).abs() <= 1e-9 * q.norm()
