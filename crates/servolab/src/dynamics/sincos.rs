@@ -9,6 +9,9 @@
 //! within about one unit in the last place of the correctly rounded value (the test sweeps
 //! it against the C library); beyond that, and for non-finite x, the C library's own.
 
+// fdlibm's constants as it prints them (each rounds to the double fdlibm uses)
+#![allow(clippy::excessive_precision)]
+
 /// Past this |x| the three-part reduction loses accuracy: the C library's `sin_cos` instead.
 const MEDIUM: f64 = 1_048_576.0; // 2²⁰
 
@@ -18,11 +21,11 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         return (kernel_sin(x), kernel_cos(x));
     }
-    if !(x.abs() < MEDIUM) {
+    if x.is_nan() || x.abs() >= MEDIUM {
         return x.sin_cos();
     }
-    // fdlibm's constants: 2/π and π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33 + 33 + 53 bits)
-    const INV_PIO2: f64 = 6.36619772367581382433e-01;
+    // 2/π and fdlibm's π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33 + 33 + 53 bits)
+    const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
