@@ -400,14 +400,13 @@ fn a_table_with_only_a_gear_ratio_modifies_the_drive() {
     j4.voltage_limit = Some(24.0);
     assert_eq!((model.joint(0).drive.as_ref(), model.joint(3).drive.as_ref()), (Some(&j1), Some(&j4)));
     assert_eq!(model.joint(1).drive, puma.joint(1).drive);
-    // a merged drive that is impossible is refused, naming the field and the line
-    // (J_m = 1e10 is possible with N = 107.8, N = 1e150 with J_m = 0; together N² J_m = inf)
+    // a drive past the physical ranges is refused, naming the field and the line (J_m = 1e3,
+    // the largest rotor inertia accepted, is possible with N = 107.8; N = 1e150 is past the
+    // ranges of `DRIVE_RANGES`, whose products N² J_m stay finite, and refused as it is read)
     let mut model = puma.clone();
-    apply_drives(&mut model, &parse_drives("[drives.joint2]\nrotor_inertia = 1e10\n").unwrap()).unwrap();
-    let before = model.clone();
-    let e = apply_drives(&mut model, &parse_drives("# N\n[drives.joint2]\ngear_ratio = 1e150\n").unwrap()).unwrap_err();
-    check(&e, "drives.joint2.gear_ratio", Some(2), &["finite"]);
-    assert_eq!(model.joints(), before.joints(), "untouched on error");
+    apply_drives(&mut model, &parse_drives("[drives.joint2]\nrotor_inertia = 1e3\n").unwrap()).unwrap();
+    let e = parse_drives("# N\n[drives.joint2]\ngear_ratio = 1e150\n").unwrap_err();
+    check(&e, "drives.joint2.gear_ratio", Some(3), &["[1e-3, 1e5]", "1e150"]);
 }
 
 #[test]

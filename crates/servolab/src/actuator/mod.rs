@@ -150,14 +150,75 @@ impl Drive {
         positive("resistance", self.resistance)?;
         positive("voltage_limit", self.voltage_limit)?;
         positive("current_limit", self.current_limit)?;
-        match self.inductance {
-            Some(x) if !(x.is_finite() && x >= 0.0) => {
-                Err(("inductance", format!("expected a finite number ≥ 0, found {x}")))
-            }
-            _ => Ok(()),
+        if let Some(x) = self.inductance.filter(|x| !(x.is_finite() && *x >= 0.0)) {
+            return Err(("inductance", format!("expected a finite number ≥ 0, found {x}")));
         }
+        self.check_ranges()
+    }
+
+    /// Whether each field's magnitude lies in its [`DRIVE_RANGES`] range (0 is accepted where
+    /// the field allows 0: J_m, B_m, T_c±, L_a). Signs and finiteness are [`Drive::validate`]'s.
+    fn check_ranges(&self) -> Result<(), (&'static str, String)> {
+        for r in &DRIVE_RANGES {
+            let Some(v) = crate::model::drives::drive_field(self, r.field) else { continue };
+            let m = v.abs();
+            if (m == 0.0 && r.zero_ok) || (r.min..=r.max).contains(&m) {
+                continue;
+            }
+            let what = if r.signed { "|value|" } else { "a value" };
+            return Err((
+                r.field,
+                format!(
+                    "expected {what} in [{:e}, {:e}]{}{} (the range of a physical drive), found {v:e}",
+                    r.min,
+                    r.max,
+                    if r.unit.is_empty() { String::new() } else { format!(" {}", r.unit) },
+                    if r.zero_ok { ", or 0" } else { "" }
+                ),
+            ));
+        }
+        Ok(())
     }
 }
+
+/// The range one drive field's magnitude may take ([`DRIVE_RANGES`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriveRange {
+    /// The field, as [`crate::model::DRIVE_FIELDS`] names it.
+    pub field: &'static str,
+    /// Smallest magnitude accepted (other than 0 when `zero_ok`).
+    pub min: f64,
+    /// Largest magnitude accepted.
+    pub max: f64,
+    /// Whether 0 is accepted.
+    pub zero_ok: bool,
+    /// Whether the field is signed (its magnitude is checked).
+    pub signed: bool,
+    /// The unit, for the message.
+    pub unit: &'static str,
+}
+
+/// The magnitudes a drive's fields may take: three or more decades beyond the drives of real
+/// machines on each side (micro-motors have R_a ≈ 100 Ω and K_t ≈ 1e-3 N·m/A, the largest
+/// servo motors R_a ≈ 0.01 Ω and K_t ≈ 10 N·m/A; gearboxes run from 1 to about 1e4), so that
+/// a value outside is a typo or a unit slip, never a machine. Inside these ranges every
+/// derived term (N² J_m, K_t K_b / R_a, K_t V_max / R_a) stays a finite double; a value such
+/// as R_a = 1e-300 made a run fail later with "torque not finite". [`Drive::validate`]
+/// applies them, so a drives file, a DH table's drive, a scenario's `drives.*` keys, a sweep
+/// of them, a plant and a model built in code all get them.
+pub const DRIVE_RANGES: [DriveRange; 11] = [
+    DriveRange { field: "rotor_inertia", min: 1e-12, max: 1e3, zero_ok: true, signed: false, unit: "kg·m²" },
+    DriveRange { field: "viscous_friction", min: 1e-12, max: 1e4, zero_ok: true, signed: false, unit: "N·m·s/rad" },
+    DriveRange { field: "coulomb_pos", min: 1e-12, max: 1e4, zero_ok: true, signed: false, unit: "N·m" },
+    DriveRange { field: "coulomb_neg", min: 1e-12, max: 1e4, zero_ok: true, signed: true, unit: "N·m" },
+    DriveRange { field: "gear_ratio", min: 1e-3, max: 1e5, zero_ok: false, signed: true, unit: "" },
+    DriveRange { field: "torque_constant", min: 1e-6, max: 1e3, zero_ok: false, signed: false, unit: "N·m/A" },
+    DriveRange { field: "back_emf", min: 1e-6, max: 1e3, zero_ok: false, signed: false, unit: "V·s/rad" },
+    DriveRange { field: "resistance", min: 1e-6, max: 1e6, zero_ok: false, signed: false, unit: "Ω" },
+    DriveRange { field: "inductance", min: 1e-12, max: 1e3, zero_ok: true, signed: false, unit: "H" },
+    DriveRange { field: "voltage_limit", min: 1e-3, max: 1e6, zero_ok: false, signed: false, unit: "V" },
+    DriveRange { field: "current_limit", min: 1e-6, max: 1e6, zero_ok: false, signed: false, unit: "A" },
+];
 
 /// The actuator of one joint, as a simulation drives it.
 #[derive(Clone, Debug, PartialEq)]

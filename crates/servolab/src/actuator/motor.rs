@@ -92,6 +92,24 @@ impl DcMotor {
         }
     }
 
+    /// The drive this motor is (no Coulomb friction: the motor does not hold it), for
+    /// [`Drive::validate`].
+    pub fn to_drive(&self) -> Drive {
+        Drive {
+            rotor_inertia: self.rotor_inertia,
+            viscous_friction: self.viscous_friction,
+            coulomb_pos: 0.0,
+            coulomb_neg: 0.0,
+            gear_ratio: self.gear_ratio,
+            torque_constant: Some(self.torque_constant),
+            back_emf: Some(self.back_emf),
+            resistance: Some(self.resistance),
+            inductance: Some(self.inductance),
+            voltage_limit: self.voltage_limit,
+            current_limit: self.current_limit,
+        }
+    }
+
     /// B_eff = B_m + K_t K_b / R_a [N·m·s/rad], motor side.
     pub fn effective_damping(&self) -> f64 {
         self.viscous_friction + self.torque_constant * self.back_emf / self.resistance

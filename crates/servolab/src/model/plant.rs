@@ -78,7 +78,13 @@ pub fn plant_model(p: &PlantSpec) -> Result<Model, InputError> {
         voltage_limit: p.voltage_limit,
         current_limit: None,
     };
-    drive.validate().map_err(|(field, m)| InputError::new(field, m))?;
+    // the drive's ranges, named by the plant's keys (K_t = K, K_b = B / K, J_m = J)
+    drive.validate().map_err(|(field, m)| match field {
+        "torque_constant" => InputError::new("gain", format!("{m} (K_t = K at R_a = 1 Ω)")),
+        "back_emf" => InputError::new("damping", format!("{m} (K_b = B / K at R_a = 1 Ω)")),
+        "rotor_inertia" => InputError::new("inertia", format!("{m} (J_m = J)")),
+        _ => InputError::new(field, m),
+    })?;
     let mut b = ModelBuilder::new("plant");
     let mut joint = JointSpec::revolute(PLANT_JOINT, None, Transform::identity(), Vec3::from([0.0, 0.0, 1.0]));
     joint.continuous = true;

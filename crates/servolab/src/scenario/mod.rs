@@ -523,7 +523,17 @@ fn resolve(
         payload,
     };
     // the check every run passes (Simulator::try_new), here so that a scenario that loads runs
-    scenario.check()?;
+    scenario.check().map_err(|e| {
+        // at the line of the key it names, when the file writes that key
+        let key = e.item.split('[').next().unwrap_or("").to_string();
+        let line = check::table_line(text, &key);
+        let written = text.lines().nth(line - 1).is_some_and(|l| l.contains(key.rsplit('.').next().unwrap_or("")));
+        if e.line.is_none() && written && !key.is_empty() {
+            e.at_line(line)
+        } else {
+            e
+        }
+    })?;
     Ok(scenario)
 }
 

@@ -95,7 +95,7 @@ pub(super) fn simulation(
     // a run that could never finish, or whose trace would not fit in memory, is refused here,
     // by the check every run passes, at the line of the key it names
     let settings = SimulationSettings { duration, dt, integrator, rtol, atol, control_period, record_period };
-    settings.check_work(n).map_err(|e| {
+    settings.check().and_then(|()| settings.check_work(n)).map_err(|e| {
         let span = |v: &Option<Spanned<f64>>| v.as_ref().map_or(duration_span.clone(), |v| v.span());
         let at = match e.item.as_str() {
             "simulation.control_rate" => s.control_rate.as_ref().map_or(duration_span.clone(), |v| v.span()),

@@ -102,17 +102,86 @@ impl Setup {
                 return Err(InputError::new(key, format!("expected {n} entries (one per joint), found {len}")));
             }
         }
-        for (key, v) in [("initial.q", &self.initial_q), ("initial.qd", &self.initial_qd)] {
+        for (key, v, max, unit) in [
+            ("initial.q", &self.initial_q, MAX_INITIAL_Q, "rad or m"),
+            ("initial.qd", &self.initial_qd, MAX_INITIAL_QD, "rad/s or m/s"),
+        ] {
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
                 return Err(InputError::new(
                     key,
                     format!("expected finite numbers, found {} for joint {}", v[k], k + 1),
                 ));
             }
+            // a state no robot reaches is bad input, not a divergence of the run
+            if let Some(k) = v.iter().position(|x| x.abs() > max) {
+                return Err(InputError::new(
+                    key,
+                    format!("expected |value| ≤ {max:e} {unit}, found {:e} for joint {}", v[k], k + 1),
+                ));
+            }
         }
         self.simulation.check()?;
+        self.check_timing()?;
+        for (k, a) in self.actuators.iter().enumerate() {
+            let ActuatorSpec::Motor(m) = a else { continue };
+            m.to_drive().validate().map_err(|(field, m)| InputError::new(format!("drives.{field}[{}]", k + 1), m))?;
+        }
         self.check_electrical()?;
         self.simulation.check_work(n)
+    }
+
+    /// Whether the times and rates of the reference, the disturbance and the controller's
+    /// filter make sense for this run: a step's `at` finite, ≥ 0 and before the run ends (a
+    /// later step never happens); the disturbance's start finite and its sine frequency finite,
+    /// ≥ 0 and at most the Nyquist frequency 1 / (2 dt) of the integrator's step (a faster sine
+    /// is sampled as noise); the derivative filter's time constant finite, ≥ 0 and at most the
+    /// duration (a longer one filters the whole run away).
+    ///
+    /// Errors: the first that does not, named by its scenario key.
+    pub fn check_timing(&self) -> Result<(), InputError> {
+        let duration = self.simulation.duration;
+        if let ReferenceKind::Step { at } = self.reference.kind {
+            if !(at.is_finite() && at >= 0.0 && at < duration) {
+                return Err(InputError::new(
+                    "reference.at",
+                    format!(
+                        "expected a step time 0 ≤ at < duration = {} s (a later step never happens), found {} s",
+                        crate::format::format_sig(duration, 6),
+                        crate::format::format_sig(at, 6)
+                    ),
+                ));
+            }
+        }
+        let d = &self.disturbance;
+        if !d.start.is_finite() {
+            return Err(InputError::new("disturbance.start", format!("expected a finite time [s], found {}", d.start)));
+        }
+        let nyquist = 0.5 / self.simulation.dt;
+        if !(d.sine_frequency.is_finite() && d.sine_frequency >= 0.0 && d.sine_frequency <= nyquist) {
+            return Err(InputError::new(
+                "disturbance.sine_frequency",
+                format!(
+                    "expected a frequency 0 ≤ f ≤ 1 / (2 dt) = {} Hz (the Nyquist frequency of the step dt = {} s), \
+                     found {} Hz",
+                    crate::format::format_sig(nyquist, 6),
+                    crate::format::format_sig(self.simulation.dt, 6),
+                    crate::format::format_sig(d.sine_frequency, 6)
+                ),
+            ));
+        }
+        let tf = self.controller.derivative_filter;
+        if !(tf.is_finite() && tf >= 0.0 && tf <= duration) {
+            return Err(InputError::new(
+                "controller.derivative_filter",
+                format!(
+                    "expected a time constant 0 ≤ T_f ≤ duration = {} s (0: no filter; a longer one filters the \
+                     whole run away), found {} s",
+                    crate::format::format_sig(duration, 6),
+                    crate::format::format_sig(tf, 6)
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Whether each motor's electrical time constant τ_e = L_a / R_a can be integrated at
@@ -196,6 +265,14 @@ impl Setup {
         Ok(out)
     }
 }
+
+/// The largest |q(0)| a setup accepts [rad or m]: 10⁶ rad is 160 000 turns of a continuous
+/// joint (its double then still resolves 1e-10 rad); beyond, an initial state is a typo.
+pub const MAX_INITIAL_Q: f64 = 1e6;
+
+/// The largest |q̇(0)| a setup accepts [rad/s or m/s]: 10⁴ rad/s is about 95 000 rpm at the
+/// joint, past any machine's; beyond, the run would only report a divergence.
+pub const MAX_INITIAL_QD: f64 = 1e4;
 
 /// The shortest electrical time constant L_a/R_a the adaptive integrator is given, as a
 /// fraction of its largest step dt ([`Setup::check_electrical`]): a shorter one makes it take
@@ -286,6 +363,17 @@ impl SimulationSettings {
         positive("simulation.record_rate", 1.0 / self.record_period)?;
         if let Some(p) = self.control_period {
             positive("simulation.control_rate", 1.0 / p)?;
+            if p > self.duration {
+                return Err(InputError::new(
+                    "simulation.control_rate",
+                    format!(
+                        "expected a control rate ≥ 1 / duration = {} Hz (at least one control period in the run), \
+                         found {} Hz",
+                        crate::format::format_sig(1.0 / self.duration, 6),
+                        crate::format::format_sig(1.0 / p, 6)
+                    ),
+                ));
+            }
         }
         if self.dt > self.duration {
             return Err(InputError::new(
@@ -294,6 +382,33 @@ impl SimulationSettings {
             ));
         }
         Ok(())
+    }
+
+    /// What the trace will record that the settings do not say: the trace samples on the
+    /// control grid, every round(record_period / period) control periods (at least one), so a
+    /// record rate above the control rate, or one whose period is not a whole number of control
+    /// periods, is recorded at another rate. One line each, naming `simulation.record_rate`.
+    pub fn warnings(&self) -> Vec<String> {
+        let period = self.control_period.unwrap_or(self.dt);
+        let grid = if self.control_period.is_some() {
+            "control period(s)"
+        } else {
+            "step(s) dt (control_rate = \"continuous\")"
+        };
+        let ratio = self.record_period / period;
+        let every = ratio.round().max(1.0);
+        if (ratio - every).abs() <= 1e-9 * every {
+            return Vec::new();
+        }
+        let rate = |p: f64| crate::format::format_sig(1.0 / p, 6);
+        vec![format!(
+            "simulation.record_rate: {} Hz is recorded as {} Hz, every {} {grid} of {} s (the trace samples on \
+             the control grid)",
+            rate(self.record_period),
+            rate(every * period),
+            every,
+            crate::format::format_sig(period, 6),
+        )]
     }
 
     /// The work these settings ask of a run of `n` joints: control periods, integrator steps

@@ -275,9 +275,11 @@ pub fn linear_checks(s: &Setup) -> Vec<Option<Design>> {
 /// each, `joint N 'NAME': LIMIT: MESSAGE`: only the controller in use's (a PD run says no PID
 /// warning), the voltage of a step only for joints whose reference moves, and for every
 /// joint with a command limit the holding-torque check r·|g|max/K against it (|g|max the
-/// larger of |g_k| at the reference's start and target).
+/// larger of |g_k| at the reference's start and target). First, the settings' own
+/// ([`SimulationSettings::warnings`](crate::sim::SimulationSettings::warnings): a record rate
+/// moved onto the control grid).
 pub fn design_warnings(s: &Setup) -> Vec<String> {
-    let mut out = Vec::new();
+    let mut out = s.simulation.warnings();
     let c = &s.controller;
     let mut data = Data::new(&s.model);
     let g_start = dynamics::gravity(&s.model, &mut data, &s.reference.start).to_vec();
