@@ -26,6 +26,10 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// With --json, print each joint's extreme configurations (`q_min`, `q_max`) on any model;
+    /// by default only up to 64 joints (`configurations_omitted` says which).
+    #[arg(long)]
+    pub configurations: bool,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -37,7 +41,8 @@ pub fn run(a: Args) -> Result<()> {
 fn report(a: &Args) -> Result<String> {
     samples(a.samples)?;
     let model = load_model(&a.model, None, a.drives.as_deref(), a.check)?;
-    let survey = joint::survey(&model, a.samples, a.seed);
+    let configurations = a.json && (a.configurations || model.nv() <= joint::SURVEY_CONFIGURATIONS_MAX_JOINTS);
+    let survey = joint::survey_with(&model, a.samples, a.seed, configurations);
     Ok(if a.json {
         format!("{}\n", serde_json::to_string_pretty(&joints::json(&survey))?)
     } else {

@@ -60,14 +60,28 @@ pub struct Data {
 impl Data {
     /// Buffers sized for `model`.
     pub fn new(model: &Model) -> Self {
+        Self::sized(model, model.nv())
+    }
+
+    /// Buffers for the algorithms of O(n) memory alone — [`crate::dynamics::crba_diagonal`],
+    /// [`crate::dynamics::gravity`], the RNEA, forward kinematics — with the n × n matrices
+    /// (`mass`, `coriolis`, the derivatives') left empty (0 × 0): a model of n joints then takes
+    /// O(n) memory, where [`Data::new`] takes about 112 n² bytes (2.8 GB for 5000 joints). An
+    /// algorithm that fills one of those matrices panics on it.
+    pub fn without_matrices(model: &Model) -> Self {
+        Self::sized(model, 0)
+    }
+
+    /// Buffers for `model` with its n × n matrices `m` × m (n or 0).
+    fn sized(model: &Model, m: usize) -> Self {
         let n = model.nv();
         let nf = model.frames().len();
         Self {
             tau: DVector::zeros(n),
             qdd: DVector::zeros(n),
             lock_torque: DVector::zeros(n),
-            mass: DMatrix::zeros(n, n),
-            coriolis: DMatrix::zeros(n, n),
+            mass: DMatrix::zeros(m, m),
+            coriolis: DMatrix::zeros(m, m),
             gravity: DVector::zeros(n),
             body_pose: vec![Transform::identity(); n],
             frame_pose: vec![Transform::identity(); nf],
@@ -89,7 +103,7 @@ impl Data {
             b_p: vec![Vec3::zeros(); n],
             b_22: vec![Mat3::zeros(); n],
             ds: vec![Motion::zero(); n],
-            derivatives: crate::dynamics::DerivativeData::new(model),
+            derivatives: crate::dynamics::DerivativeData::sized(n, m),
         }
     }
 }

@@ -111,7 +111,21 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// numbers. The mean is over the samples; min and max are the sampled extremes (the true
 /// extremes lie at or beyond them).
 pub fn inertia_stats(model: &Model, data: &mut Data, samples: usize, seed: u64) -> Vec<InertiaStats> {
+    inertia_stats_with(model, data, samples, seed, true)
+}
+
+/// [`inertia_stats`], keeping each joint's `q_min` and `q_max` only when `configurations`
+/// (else they are empty): without them the stats take O(n) memory, with them O(n²) — 400 MB
+/// for a 5000-joint chain. d_kk comes from [`dynamics::crba_diagonal`], O(n) per sample.
+pub fn inertia_stats_with(
+    model: &Model,
+    data: &mut Data,
+    samples: usize,
+    seed: u64,
+    configurations: bool,
+) -> Vec<InertiaStats> {
     let n = model.nv();
+    let mut diagonal = vec![0.0; n];
     let samples = samples.max(1);
     let mut rng = SplitMix64::new(seed);
     let mut stats: Vec<InertiaStats> = (0..n)
@@ -137,10 +151,10 @@ pub fn inertia_stats(model: &Model, data: &mut Data, samples: usize, seed: u64) 
         .collect();
     for _ in 0..samples {
         let q = rng.configuration(model);
-        dynamics::crba(model, data, &q);
+        dynamics::crba_diagonal(model, data, &q, &mut diagonal);
         dynamics::gravity(model, data, &q);
         for (k, s) in stats.iter_mut().enumerate() {
-            let d_kk = data.mass[(k, k)];
+            let d_kk = diagonal[k];
             let j = s.rotor_inertia + d_kk / (s.gear_ratio * s.gear_ratio);
             s.link_mean += d_kk;
             s.mean += j;
@@ -148,11 +162,15 @@ pub fn inertia_stats(model: &Model, data: &mut Data, samples: usize, seed: u64) 
             s.link_max = s.link_max.max(d_kk);
             if j < s.min {
                 s.min = j;
-                s.q_min.clone_from(&q);
+                if configurations {
+                    s.q_min.clone_from(&q);
+                }
             }
             if j > s.max {
                 s.max = j;
-                s.q_max.clone_from(&q);
+                if configurations {
+                    s.q_max.clone_from(&q);
+                }
             }
             s.gravity_max = s.gravity_max.max(data.gravity[k].abs());
         }
@@ -353,12 +371,25 @@ pub struct Survey {
 
 /// The [`Survey`] of `model` over `samples` configurations drawn from `seed`.
 pub fn survey(model: &Model, samples: usize, seed: u64) -> Survey {
-    let mut data = Data::new(model);
+    survey_with(model, samples, seed, true)
+}
+
+/// Most joints whose survey `servolab joints --json` prints with the configurations of each
+/// joint's extremes (`q_min`, `q_max`; `--configurations` asks for them on any model): each is
+/// n numbers, so n joints print 2 n² of them — 50 million for a 5000-joint chain.
+pub const SURVEY_CONFIGURATIONS_MAX_JOINTS: usize = 64;
+
+/// [`survey`], keeping the configurations of each joint's extremes (`q_min`, `q_max`) only
+/// when `configurations` ([`inertia_stats_with`]): linear memory in the number of joints
+/// without them.
+pub fn survey_with(model: &Model, samples: usize, seed: u64, configurations: bool) -> Survey {
+    // d_kk and g_k need no n × n matrix
+    let mut data = Data::without_matrices(model);
     Survey {
         model: model.name().to_string(),
         samples,
         seed,
-        stats: inertia_stats(model, &mut data, samples, seed),
+        stats: inertia_stats_with(model, &mut data, samples, seed, configurations),
         motors: (0..model.nv()).map(|k| dc_motor(model, k).ok()).collect(),
     }
 }

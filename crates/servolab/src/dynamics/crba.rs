@@ -61,6 +61,33 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64
     &data.mass
 }
 
+/// The diagonal of D(q), d_kk(q) for every joint, into `out` (len `model.nv()`): the CRBA's
+/// composite inertias without its walk up to the root, so O(n) where [`crba`] is O(n × depth),
+/// and bit for bit the diagonal [`crba`] computes. `data.mass` is neither read nor written
+/// (a survey of a 5000-joint chain never touches its n × n pages). Allocation-free.
+pub fn crba_diagonal(model: &Model, data: &mut Data, q: &[f64], out: &mut [f64]) {
+    check_len(model, "q", q);
+    let n = model.nv();
+    assert_eq!(out.len(), n, "out: expected {n} entries (model.nv()), found {}", out.len());
+    for i in 0..n {
+        data.local_pose[i] = joint_transform(model, i, q[i]);
+        data.ycrb[i] = model.inertias[i];
+    }
+    for i in (0..n).rev() {
+        let y = data.ycrb[i];
+        let f = match model.kinds[i] {
+            JointKind::Revolute => Force { ang: y.rot.column(2).into(), lin: Vec3::new(-y.h.y, y.h.x, 0.0) },
+            JointKind::Prismatic => Force { ang: Vec3::new(y.h.y, -y.h.x, 0.0), lin: Vec3::new(0.0, 0.0, y.mass) },
+        };
+        out[i] = axis_component(model, i, &f);
+        let p = model.parents[i];
+        if p != NO_PARENT {
+            let yp = data.local_pose[i].act_inertia(&y);
+            data.ycrb[p] += yp;
+        }
+    }
+}
+
 /// D(q) of [`crba`] plus the reflected rotor inertias N² J_m on the diagonal.
 /// Allocation-free.
 pub fn crba_with_drives<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {

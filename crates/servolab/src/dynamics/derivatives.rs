@@ -97,8 +97,13 @@ type Vector6s = Vec<Vector6<f64>>;
 impl DerivativeData {
     /// Buffers for `model`.
     pub fn new(model: &Model) -> Self {
-        let n = model.nv();
-        let z = || DMatrix::zeros(n, n);
+        Self::sized(model.nv(), model.nv())
+    }
+
+    /// Buffers for `n` joints whose n × n parts are `m` × m (`m` = 0: none, for a
+    /// [`Data::without_matrices`](crate::Data::without_matrices)).
+    pub(crate) fn sized(n: usize, m: usize) -> Self {
+        let z = || DMatrix::zeros(m, m);
         Self {
             dtau_dq: z(),
             dtau_dqd: z(),
@@ -125,7 +130,7 @@ impl DerivativeData {
             dinv: vec![0.0; n],
             uu: vec![0.0; n],
             fcol: vec![Vector6::zeros(); n],
-            acol: vec![Vector6::zeros(); n * n],
+            acol: vec![Vector6::zeros(); m * m],
         }
     }
 }

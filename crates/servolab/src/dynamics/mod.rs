@@ -24,7 +24,7 @@ pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
 pub use coriolis::coriolis;
-pub use crba::{crba, crba_with_drives};
+pub use crba::{crba, crba_diagonal, crba_with_drives};
 pub use derivatives::{
     aba_derivatives, aba_derivatives_with_drives, rnea_derivatives, rnea_derivatives_with_drives, AbaDerivatives,
     DerivativeData, RneaDerivatives,

@@ -8,7 +8,11 @@ use serde_json::{json, Value};
 /// [`InertiaStats`](crate::joint::InertiaStats) with `number`, the rotor shares, `variation`,
 /// `b_eff`, `k`, `voltage_limit` and `holding_voltage`, r·|g|max/K, the command that holds
 /// the largest sampled gravity torque at rest (null without a DC motor).
+/// `configurations_omitted`: true when the survey holds no configurations of the extremes
+/// ([`crate::joint::survey_with`]); the rows then have no `q_min` and `q_max` (each is a whole
+/// configuration, so with them the JSON grows as n²).
 pub fn json(survey: &Survey) -> Value {
+    let omitted = survey.stats.iter().any(|s| s.q_min.is_empty());
     let rows: Vec<Value> = survey
         .stats
         .iter()
@@ -16,6 +20,10 @@ pub fn json(survey: &Survey) -> Value {
         .map(|(s, m)| {
             let mut v = serde_json::to_value(s).expect("serializable");
             let o = v.as_object_mut().expect("object");
+            if omitted {
+                o.remove("q_min");
+                o.remove("q_max");
+            }
             o.insert("number".into(), json!(s.joint + 1));
             o.insert("rotor_share".into(), json!(s.rotor_share()));
             o.insert("rotor_share_min".into(), json!(s.rotor_share_min()));
@@ -28,7 +36,13 @@ pub fn json(survey: &Survey) -> Value {
             v
         })
         .collect();
-    json!({"model": survey.model, "samples": survey.samples, "seed": survey.seed, "joints": rows})
+    json!({
+        "model": survey.model,
+        "samples": survey.samples,
+        "seed": survey.seed,
+        "configurations_omitted": omitted,
+        "joints": rows
+    })
 }
 
 /// r·|g|max / K [V]: the voltage that holds the joint's largest sampled gravity torque.
