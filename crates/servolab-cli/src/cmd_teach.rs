@@ -2,7 +2,8 @@
 //!
 //! The teach pendant on a terminal or a script: one command per line on stdin (the commands
 //! of `servolab::program::teach::HELP`), replies on stdout, the program saved atomically to
-//! `--out` after every change. A terminal gets a prompt and errors that do not stop the
+//! `--out` after every change (before the session waits for the next command: the lines of a
+//! script already read ahead are carried out first, then saved once). A terminal gets a prompt and errors that do not stop the
 //! session; a script gets `teach: line N: …` on stderr for each failed line and exit code 2
 //! at the end, the points recorded being saved all the same.
 
@@ -118,7 +119,10 @@ pub fn run(a: Args) -> Result<()> {
     let mut session = Session { out, existed, written: false, dirty: false };
     let mut failures = 0usize;
     let mut first_failure: Option<String> = None;
-    let mut stdin = std::io::stdin().lock();
+    // our own buffer, so that what is already read ahead can be seen: a change is saved before
+    // the session waits for the next command, not before each of a script's buffered lines
+    // (which rewrote the whole program per line: O(n²) for n points)
+    let mut stdin = std::io::BufReader::with_capacity(1 << 16, std::io::stdin().lock());
     let mut buf = Vec::new();
     let mut line_no = 0usize;
     loop {
@@ -151,7 +155,8 @@ pub fn run(a: Args) -> Result<()> {
                 if reply.changed {
                     session.dirty = true;
                 }
-                if reply.changed || reply.save {
+                // saved now when asked, or when no further command is waiting already
+                if reply.save || (session.dirty && stdin.buffer().is_empty()) {
                     if let Err(e) = session.save(pendant.program(), reply.save) {
                         if !terminal {
                             return Err(e);

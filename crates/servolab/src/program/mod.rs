@@ -191,7 +191,9 @@ impl Program {
 
     /// The first unused default name: "p1", "p2", ….
     pub fn next_name(&self) -> String {
-        (1..).map(|k| format!("p{k}")).find(|n| self.points.iter().all(|p| &p.name != n)).unwrap_or_default()
+        // a set of the names: O(n) per call, where comparing each candidate with every name was O(n²)
+        let used: std::collections::HashSet<&str> = self.points.iter().map(|p| p.name.as_str()).collect();
+        (1..).map(|k| format!("p{k}")).find(|n| !used.contains(n.as_str())).unwrap_or_default()
     }
 
     /// The reference and the timing of every point (see the module docs).

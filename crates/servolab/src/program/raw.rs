@@ -245,6 +245,8 @@ pub(super) fn resolve(raw: RawProgram, text: &str, model: &Model) -> Result<Prog
     }
     let headers = header_lines(text);
     let mut points: Vec<Point> = Vec::with_capacity(raw_points.len());
+    // name → index, so that a long program is not compared name by name (O(n²) per parse)
+    let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     let last = raw_points.len() - 1;
     for (k, p) in raw_points.iter().enumerate() {
         let line = headers.get(k).copied();
@@ -263,7 +265,7 @@ pub(super) fn resolve(raw: RawProgram, text: &str, model: &Model) -> Result<Prog
                 None => e,
             }
         };
-        if let Some(other) = points.iter().position(|o| o.name == name) {
+        if let Some(&other) = seen.get(&name) {
             let e = format!("the name is already used by points[{other}]: names must be unique");
             return Err(match &p.name {
                 Some(s) => cx.at(&item("name"), e, s),
@@ -346,6 +348,7 @@ pub(super) fn resolve(raw: RawProgram, text: &str, model: &Model) -> Result<Prog
             }
             Some(d) => Some(positive(&cx, &item("duration"), d)?),
         };
+        seen.insert(name.clone(), k);
         points.push(Point { name, q, tool, dwell, speed, duration, line });
     }
     let program = Program {

@@ -109,9 +109,7 @@ impl Pendant {
         let mut p = Point::new(name, self.q.clone());
         p.tool = Some(self.tool_array());
         apply_timing(&mut p, timing, self.program.points.is_empty())?;
-        let mut new = self.program.clone();
-        new.points.push(p);
-        self.commit(new)?;
+        self.commit_appended(p)?;
         let k = self.program.points.len();
         let status = self.status();
         let text = format!("recorded point {k} '{}'{}\n{status}", self.program.points[k - 1].name, self.timing(k - 1));
@@ -240,6 +238,49 @@ impl Pendant {
         new.motion.tolerance = v;
         self.commit(new)?;
         Ok(Reply::changed(format!("tolerance {v} rad (or m): a point is reached when every joint is this close")))
+    }
+
+    /// [`commit`](Self::commit) of the program with `point` appended, in time that does not grow
+    /// with the program (a session of n records was O(n³): the whole program written, read back
+    /// and its names compared pairwise, per record): the file text of the point after the one
+    /// before it is read back as a program of those two points — every check of a point that
+    /// is not the first (its name, q within the limits, tool, timing) and, for point-to-point
+    /// motion, its segment's schedule, which depends on those two points alone; the names were
+    /// checked unique by the caller. A via path's blends reach further: its whole schedule is
+    /// built.
+    fn commit_appended(&mut self, point: Point) -> Result<(), String> {
+        let refused = |e: crate::error::InputError| format!("refused, the program would not play back: {e}");
+        let points = std::mem::take(&mut self.program.points);
+        let from = points.len().saturating_sub(1);
+        let mut excerpt = self.program.clone(); // the header alone
+        self.program.points = points;
+        excerpt.points = self.program.points[from..].to_vec();
+        if let Some(first) = excerpt.points.first_mut() {
+            // the segment into the point before is not the excerpt's (checked when recorded)
+            first.speed = 1.0;
+            first.duration = None;
+        }
+        excerpt.points.push(point.clone());
+        parse_program(&excerpt.to_toml(), &self.model).map_err(|mut e| {
+            e.line = None;
+            // the excerpt's points[i] is the program's points[from + i]
+            for i in 0..2 {
+                if let Some(rest) = e.item.strip_prefix(&format!("points[{i}]")) {
+                    e.item = format!("points[{}]{rest}", from + i);
+                    break;
+                }
+            }
+            refused(e)
+        })?;
+        self.program.points.push(point);
+        if self.program.motion.kind == MotionKind::Via {
+            if let Err(mut e) = self.program.schedule() {
+                self.program.points.pop();
+                e.line = None;
+                return Err(refused(e));
+            }
+        }
+        Ok(())
     }
 
     /// Replaces the program by `new` if its file would load (and schedule); else refuses.
