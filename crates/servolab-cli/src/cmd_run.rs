@@ -30,6 +30,9 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, rows: &[JointSum
 }
 
 pub fn run(a: Args) -> Result<()> {
+    // Ctrl-C or SIGTERM stops the run at its next control sample; what ran is written, as a
+    // divergence's trace is (see crate::interrupt)
+    let cancel = crate::interrupt::flag();
     let s = load_scenario(&a.scenario)?;
     crate::args::print_warnings(&s.model);
     for w in design_warnings(&s) {
@@ -37,7 +40,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(file_safe(&s.name)));
     crate::output::check_dir(&dir)?; // before the simulation, not after
-    let out = Simulator::new(&s).run();
+    let out = Simulator::new(&s).run_cancellable(cancel);
     let rows = summarize(&s, &out);
     write_outputs(&dir, &s, &out, &rows)?;
     if a.json {
@@ -53,6 +56,16 @@ pub fn run(a: Args) -> Result<()> {
         text += &summary_text(&rows);
         text += &format!("\nwrote {}/trace.csv, summary.json, plots and report.html\n", dir.display());
         print(&text);
+    }
+    if let Some(f) = out.failure.as_ref().filter(|f| f.is_interruption()) {
+        return Err(crate::interrupt::Interrupted(format!(
+            "interrupted at t = {} s of {} s: wrote the run up to then ({}/trace.csv, summary.json, plots and \
+             report.html)",
+            servolab::format::format_sig(f.time, 6),
+            servolab::format::format_sig(s.simulation.duration, 6),
+            dir.display()
+        ))
+        .into());
     }
     if let Some(f) = &out.failure {
         return Err(

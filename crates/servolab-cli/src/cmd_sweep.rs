@@ -152,9 +152,15 @@ pub fn write_joint_charts(
     joints.iter().map(|&j| Ok((j, write_figures(dir, &charts(j))?))).collect()
 }
 
-/// Writes `charts` (SVG and PNG) and returns them as report figures.
+/// Writes `charts` (SVG and PNG) and returns them as report figures; after Ctrl-C or
+/// SIGTERM ([`crate::interrupt::interrupted`]) no further chart is made (rendering a study's
+/// plots can take long), the report showing those written.
 pub fn write_figures(dir: &Path, charts: &[NamedChart]) -> Result<Vec<Figure>> {
-    charts.iter().map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? })).collect()
+    charts
+        .iter()
+        .take_while(|_| !crate::interrupt::interrupted())
+        .map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? }))
+        .collect()
 }
 
 /// Prints the design warnings of the variants, each distinct one once with its variants.
@@ -200,6 +206,14 @@ pub fn counts_text(results: &[VariantResult], dir: &Path, plots: &str) -> String
 pub fn finish(results: &[VariantResult], dir: &Path) -> Result<()> {
     let c = SweepCounts::of(results);
     let n = c.variants;
+    if !c.interrupted() && crate::interrupt::interrupted() {
+        return Err(Interrupted(format!(
+            "interrupted while plotting: all {n} variants finished; wrote {}/summary.json and report.html with \
+             the plots made by then",
+            dir.display()
+        ))
+        .into());
+    }
     if c.interrupted() {
         return Err(Interrupted(format!(
             "interrupted: wrote the {} of {n} variants that finished ({}/summary.json, report.html)",

@@ -1,7 +1,9 @@
-//! Ctrl-C (SIGINT) for the long commands (`sweep`, `compare`): the first press sets a flag
-//! that the runs check, so the finished results are written and the command ends with
-//! [`EXIT_CODE`]; a second press quits at once (the outputs being written atomically, it
-//! leaves no half-written file under a final name).
+//! Ctrl-C (SIGINT) and SIGTERM (and SIGHUP) for the long commands (`run`, `sweep`,
+//! `compare`): the first signal sets a flag that the runs check, so the finished results are
+//! written (a `run`'s trace up to the interruption, a sweep's finished variants; a sweep's
+//! plotting stops at the next plot) and the command ends with [`EXIT_CODE`]; a second quits at
+//! once (the outputs being written atomically, it leaves no half-written file under a final
+//! name).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -24,6 +26,11 @@ pub fn flag() -> &'static AtomicBool {
         });
     });
     &INTERRUPTED
+}
+
+/// Whether Ctrl-C or SIGTERM came (the handler installed by [`flag`]).
+pub fn interrupted() -> bool {
+    flag().load(Ordering::SeqCst)
 }
 
 /// A command that Ctrl-C cut short after writing what was finished: `main` prints the

@@ -13,11 +13,30 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     servolab::output::write_atomic(path, bytes).with_context(|| format!("{}: cannot write", path.display()))
 }
 
-/// Creates `dir` and writes each (file name, contents) of `files` into it atomically.
+/// Creates `dir` and writes `files` into it as one set ([`servolab::output::write_set`]:
+/// atomically each, under the directory's lock, the previous set's leftovers removed), and
+/// says so on stderr when it removed a previous run's files or the directory holds others.
 pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
-    for (name, bytes) in files {
-        write_atomic(&dir.join(name), bytes)?;
+    let report = servolab::output::write_set(dir, files)?;
+    let list = |names: &[String]| {
+        let shown: Vec<&str> = names.iter().take(5).map(String::as_str).collect();
+        format!("{}{}", shown.join(", "), if names.len() > 5 { ", …" } else { "" })
+    };
+    if !report.removed.is_empty() {
+        eprintln!(
+            "note: {}: removed {} file(s) of the previous run there that this run does not write ({})",
+            dir.display(),
+            report.removed.len(),
+            list(&report.removed)
+        );
+    }
+    if !report.foreign.is_empty() {
+        eprintln!(
+            "note: {}: also holds {} file(s) this run did not write ({})",
+            dir.display(),
+            report.foreign.len(),
+            list(&report.foreign)
+        );
     }
     Ok(())
 }

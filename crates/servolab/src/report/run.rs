@@ -74,6 +74,7 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
         "integrator": s.simulation.integrator.name(),
         "control_period": s.simulation.control_period,
         "completed": out.failure.is_none(),
+        "interrupted": out.failure.as_ref().is_some_and(|f| f.is_interruption()),
         "failure": out.failure,
         "stats": out.stats,
         "joints": joints,
