@@ -52,6 +52,8 @@ pub fn run(a: Args) -> Result<()> {
     let variants = mc::draw(&params, a.samples, a.seed)?;
     let n = variants.len();
     let plotted = sweep::thin(n, MAX_SERIES);
+    sweep::check_sweep_bytes(&study.base, n, plotted.len())
+        .map_err(|e| servolab::InputError::new("--samples", e.message.replace("sweep fewer values", "draw fewer")))?;
     let dir = a
         .out
         .clone()

@@ -56,6 +56,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let n = variants.len();
     let plotted = sweep::thin(n, MAX_SERIES);
+    sweep::check_sweep_bytes(&study.base, n, plotted.len())?; // before any variant runs
     let dir =
         a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sweep", file_safe(&study.base.name))));
     crate::output::check_dir(&dir)?; // before the variants run, not after

@@ -213,3 +213,39 @@ fn teach_scales_with_the_points() {
     assert!(large < 3.0 * small, "800 points {small:.2} s, 1600 points {large:.2} s");
     assert!(small < 10.0, "800 points took {small:.2} s");
 }
+
+/// A sweep kept every variant's resolved scenario whatever the model's size (1000 variants of
+/// a 200-joint chain: 1.65 GB), and a 10⁵-variant grid of one ran for hours. Now a sweep is
+/// bounded by bytes (`servolab::study::sweep::MAX_SWEEP_BYTES`, 2 GiB, estimated from the
+/// model's joints and the traces kept) and refused before any variant runs.
+#[test]
+fn a_sweep_past_its_memory_bound_is_refused_before_it_runs() {
+    let d = tmpdir("weak-sweep-bytes");
+    let mut urdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+    for k in 1..=200 {
+        urdf += &format!(
+            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\"/>\
+             <axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n<link name=\"l{k}\">\
+             <inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>\
+             </inertial></link>\n",
+            k - 1
+        );
+    }
+    urdf += "</robot>\n";
+    write(&d, "chain.urdf", &urdf);
+    let f = write(
+        &d,
+        "chain.toml",
+        "model = \"chain.urdf\"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = \"pd\"\nkp = 10.0\n\
+         kd = 1.0\n[reference]\ntarget = 0.0\n",
+    );
+    let out = d.join("out");
+    let o = servolab_bounded(
+        &["sweep", &f, "--param", "controller.kp", "--values", "1:10:100000", "--out", &s(&out)],
+        None,
+        HANG_LIMIT,
+    );
+    // 10⁵ × (2 KiB + 200 × 10 KiB) ≈ 191 GiB
+    assert_bad_input(&o, &["--values", "2 GiB", "100000 variants of 200 joints", "191 GiB"]);
+    assert!(!out.exists());
+}

@@ -42,6 +42,52 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// results are kept in memory.
 pub const MAX_VARIANTS: usize = 100_000;
 
+/// Most memory a sweep's results may take [bytes] (2 GiB), as [`sweep_bytes`] estimates it:
+/// a larger sweep is refused before any variant runs ([`check_sweep_bytes`]).
+pub const MAX_SWEEP_BYTES: f64 = 2147483648.0;
+
+/// What a finished variant keeps per joint of its model [bytes]: its resolved scenario (the
+/// model, the designs, the controller's settings) and its summary row. Measured: 9.2 KB per
+/// joint and variant on a 20-joint chain (peak RSS of `servolab sweep` over 100 and 300
+/// variants: 33.2 and 69.9 MB), 8.3 KB on a 200-joint chain (1000 variants: 1.65 GB).
+pub const VARIANT_BYTES_PER_JOINT: f64 = 10240.0;
+
+/// What a finished variant keeps besides its joints [bytes] (measured: 6.8 KB per variant in
+/// all on the one-joint `single-joint.toml`, 500 and 2000 variants: 13.8 and 24.1 MB).
+pub const VARIANT_BYTES_FIXED: f64 = 2048.0;
+
+/// The memory a sweep of `variants` variants of `base` keeps [bytes], `kept_traces` of them
+/// with their whole trace: variants × ([`VARIANT_BYTES_FIXED`] + n [`VARIANT_BYTES_PER_JOINT`])
+/// + kept_traces × the trace's size ([`SimulationSettings::work`](crate::sim::SimulationSettings::work)).
+pub fn sweep_bytes(base: &Setup, variants: usize, kept_traces: usize) -> f64 {
+    let n = base.model.nv();
+    let per_variant = VARIANT_BYTES_FIXED + n as f64 * VARIANT_BYTES_PER_JOINT;
+    variants as f64 * per_variant + kept_traces as f64 * base.simulation.work(n).trace_bytes
+}
+
+/// Whether a sweep of `variants` variants of `base` (`kept_traces` of them with their trace)
+/// fits in [`MAX_SWEEP_BYTES`] ([`sweep_bytes`]); main held every variant's results whatever
+/// the model's size (1000 variants of a 200-joint chain: 1.65 GB).
+///
+/// Errors: the estimate and the bound, naming `--values`.
+pub fn check_sweep_bytes(base: &Setup, variants: usize, kept_traces: usize) -> Result<(), InputError> {
+    let bytes = sweep_bytes(base, variants, kept_traces);
+    if bytes <= MAX_SWEEP_BYTES {
+        return Ok(());
+    }
+    let per = bytes / variants.max(1) as f64;
+    Err(InputError::new(
+        "--values",
+        format!(
+            "expected a sweep whose results fit in 2 GiB, found {variants} variants of {} joints ≈ {} GiB ({} MB \
+             per variant kept in memory); sweep fewer values",
+            base.model.nv(),
+            format_sig(bytes / MAX_SWEEP_BYTES * 2.0, 3),
+            format_sig(per / 1e6, 3)
+        ),
+    ))
+}
+
 /// Most points a `START:STOP:N` range may have.
 pub const MAX_POINTS: usize = 100_000;
 
