@@ -125,6 +125,9 @@ impl Study {
         let keep = |i: usize| plotted.binary_search(&i).is_ok();
         let cancel = crate::interrupt::flag();
         let results = sweep::run_sweep_cancellable(&self.text, &self.base_dir, variants, &keep, &|| bar.inc(1), cancel);
+        // the results say whether the runs were interrupted; from here a new signal stops the
+        // plotting ([`write_figures`])
+        crate::interrupt::rearm();
         let elapsed = start.elapsed().as_secs_f64();
         bar.finish_and_clear();
         (results, elapsed)
@@ -207,7 +210,7 @@ pub fn counts_text(results: &[VariantResult], dir: &Path, plots: &str) -> String
 pub fn finish(results: &[VariantResult], dir: &Path) -> Result<()> {
     let c = SweepCounts::of(results);
     let n = c.variants;
-    if !c.interrupted() && crate::interrupt::interrupted() {
+    if crate::interrupt::interrupted() && !c.interrupted() {
         return Err(Interrupted(format!(
             "interrupted while plotting: all {n} variants finished; wrote {}/summary.json and report.html with \
              the plots made by then",

@@ -33,6 +33,12 @@ pub fn interrupted() -> bool {
     flag().load(Ordering::SeqCst)
 }
 
+/// Clears the flag once the runs have stopped (their results record the interruption), so
+/// that the next signal stops what follows (a study's plotting) rather than quitting at once.
+pub fn rearm() {
+    INTERRUPTED.store(false, Ordering::SeqCst);
+}
+
 /// A command that Ctrl-C cut short after writing what was finished: `main` prints the
 /// message as it is (no `error:`) and exits with [`EXIT_CODE`].
 #[derive(Debug)]

@@ -78,6 +78,12 @@ fn finals(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 /// the summary's duration implies), SVG ends with `</svg>`, PNG with its IEND chunk, HTML
 /// with `</html>`, JSON lines end with a newline and each line parses.
 fn assert_whole(name: &str, bytes: &[u8], summary: Option<&Value>) {
+    if name == ".servolab-files" {
+        // the set's list (servolab::output::write_set): file names, one a line
+        let t = String::from_utf8(bytes.to_vec()).unwrap();
+        assert!(t.is_empty() || t.ends_with('\n'), "{name} is cut short");
+        return;
+    }
     let text = || std::str::from_utf8(bytes).unwrap_or_else(|_| panic!("{name} is not UTF-8"));
     match name.rsplit('.').next() {
         Some("json") => {

@@ -261,7 +261,15 @@ fn a_session_without_points_writes_no_file() {
     assert!(text(&o.stdout).contains("no points recorded"), "{}", text(&o.stdout));
     assert!(!out.exists());
     // undoing every point removes the file: an empty program is not a program
+    // (a script's lines read ahead are saved once, after them: here nothing was ever written)
     let o = teach(&["builtin:puma560", "--out", out.to_str().unwrap(), "--start", QN], "r a\nu\n");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("no points recorded"), "{}", text(&o.stdout));
+    assert!(!out.exists());
+    // a program written, then continued and emptied: the file goes
+    let o = teach(&["builtin:puma560", "--out", out.to_str().unwrap(), "--start", QN], "r a\n");
+    assert!(o.status.success() && out.exists(), "{}", text(&o.stderr));
+    let o = teach(&["builtin:puma560", "--out", out.to_str().unwrap()], "u\n");
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert!(text(&o.stdout).contains("no points left: removed"), "{}", text(&o.stdout));
     assert!(!out.exists());

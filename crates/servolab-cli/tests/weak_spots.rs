@@ -249,3 +249,30 @@ fn a_sweep_past_its_memory_bound_is_refused_before_it_runs() {
     assert_bad_input(&o, &["--values", "2 GiB", "100000 variants of 200 joints", "191 GiB"]);
     assert!(!out.exists());
 }
+
+/// Extreme numbers in text: a plant at ω = 10⁷ rad/s printed "rise 0.0000 s" and poles as
+/// "-7000000.00000-7141428.42854j"; values outside 1e-4 … 1e6 are now in scientific notation
+/// (`servolab::format::format_fixed`), the others as before.
+#[test]
+fn extreme_numbers_in_text_are_scientific() {
+    let o = servolab_bounded(
+        &["tune", "--inertia", "1e-7", "--damping", "1e-9", "--gain", "1e9", "--omega", "1e7", "--zeta", "0.7"],
+        None,
+        HANG_LIMIT,
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!out.contains("0.0000 s"), "{out}");
+    // rise time of ζ = 0.7 at ω = 1e7: 2.1e-7 s (the exact rule); the poles −ζω ± jω√(1−ζ²)
+    assert!(out.contains("rise 2.") && out.contains("e-7 s"), "{out}");
+    assert!(out.contains("poles: -7e6-7.14143e6j (ω_n 1e7, ζ 0.7000)"), "{out}");
+    assert!(out.lines().all(|l| l.len() < 400), "{out}");
+    // ordinary values keep their fixed decimals
+    let o = servolab_bounded(
+        &["tune", "--inertia", "1", "--damping", "1", "--gain", "1", "--omega", "10", "--zeta", "0.7"],
+        None,
+        HANG_LIMIT,
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("poles: -7.00000-7.14143j (ω_n 10.0000, ζ 0.7000)"), "{out}");
+}

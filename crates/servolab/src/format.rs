@@ -25,6 +25,21 @@ pub fn format_sig(v: f64, sig: usize) -> String {
     }
 }
 
+/// `v` with `decimals` decimals (`{:.N}`) when 1e-4 ≤ |v| < 1e6 or v = 0, the range where that
+/// shows it; outside, [`format_sig`] with `decimals + 1` significant digits in scientific
+/// notation (`1.4e-7`, `-7e6`), so that an extreme value is neither hundreds of digits nor
+/// `0.0000`. NaN and ±∞ as Rust prints them.
+pub fn format_fixed(v: f64, decimals: usize) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) {
+        return format!("{v:.decimals$}");
+    }
+    let s = format!("{v:.prec$e}", prec = decimals.clamp(1, 16));
+    match s.split_once('e') {
+        Some((m, x)) => format!("{}e{x}", trim_zeros(m)),
+        None => s,
+    }
+}
+
 /// `text` with every number written out in more than 21 characters (Rust prints 1e300 as
 /// 301 digits and 1e-300 as 302) rewritten in scientific notation (`1e300`, `1.5e-300`);
 /// shorter numbers, words and everything else kept as they are. Error messages pass through

@@ -227,8 +227,8 @@ pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), Error>
     Ok(())
 }
 
-/// The file in an output directory that records which files the last set written there
-/// holds (one name a line), and whose lock keeps two sets from being written at once.
+/// The file in an output directory that lists the files of the last set written there (one
+/// name a line).
 pub const SET_MANIFEST: &str = ".servolab-files";
 
 /// What [`write_set`] found in the directory besides the set it wrote.
@@ -243,37 +243,33 @@ pub struct SetReport {
 }
 
 /// Writes a run's output set (file name, contents) into `dir` (created when missing) as one:
-/// holding an exclusive lock on `dir/.servolab-files` (so a second run into the same
-/// directory waits for the first to finish writing: their files never interleave), each file
-/// with [`write_atomic`], then the files the previous set listed there and this one does not
-/// write are removed — only those, and only regular files: what a set of servolab's wrote —
-/// and the manifest is rewritten with this set's names. So the directory never holds files of
-/// two runs under the names of one set, and [`SetReport::foreign`] lists anything else there.
-/// The manifest is opened without following a symlink.
+/// holding an exclusive lock on the directory (`flock`; a second run into the same directory
+/// waits for the first to finish writing: their files never interleave), each file with
+/// [`write_atomic`], then the files that the previous set's list ([`SET_MANIFEST`]) names and
+/// this set does not write are removed — only those, and only regular files: what a set of
+/// servolab's wrote — and the list is replaced (atomically too) by this set's names. So the
+/// directory never holds files of two runs under the names of one set, and
+/// [`SetReport::foreign`] lists anything else there.
 ///
 /// Errors: an error naming the file (or the directory).
 pub fn write_set(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<SetReport, Error> {
     let io_at = |path: PathBuf| move |source| Error::Io { path, source };
     std::fs::create_dir_all(dir).map_err(io_at(dir.to_path_buf()))?;
-    let manifest_path = dir.join(SET_MANIFEST);
-    let mut o = OpenOptions::new();
-    o.read(true).write(true).create(true).truncate(false);
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::OpenOptionsExt;
-        o.custom_flags(libc::O_NOFOLLOW);
-    }
-    let mut manifest = o.open(&manifest_path).map_err(io_at(manifest_path.clone()))?;
-    manifest.lock().map_err(io_at(manifest_path.clone()))?;
-    let mut before = String::new();
-    std::io::Read::read_to_string(&mut manifest, &mut before).map_err(io_at(manifest_path.clone()))?;
+    let lock = File::open(dir).map_err(io_at(dir.to_path_buf()))?;
+    lock.lock().map_err(io_at(dir.to_path_buf()))?;
+    let manifest = dir.join(SET_MANIFEST);
+    // the previous list, if it is a regular file (never read through a symlink)
+    let before = match std::fs::symlink_metadata(&manifest) {
+        Ok(m) if m.is_file() => std::fs::read_to_string(&manifest).unwrap_or_default(),
+        _ => String::new(),
+    };
     for (name, bytes) in files {
         let path = dir.join(name);
         write_atomic(&path, bytes).map_err(|source| Error::Io { path, source })?;
     }
     let ours = |n: &str| files.iter().any(|(f, _)| f == n);
     let mut report = SetReport::default();
-    for old in before.lines().filter(|n| !n.is_empty() && !n.contains('/') && !ours(n)) {
+    for old in before.lines().filter(|n| !n.is_empty() && !n.contains('/') && !n.starts_with('.') && !ours(n)) {
         let path = dir.join(old);
         if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
             std::fs::remove_file(&path).map_err(io_at(path.clone()))?;
@@ -281,10 +277,7 @@ pub fn write_set(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<SetReport, E
         }
     }
     let listed: String = files.iter().map(|(f, _)| format!("{f}\n")).collect();
-    manifest.set_len(0).map_err(io_at(manifest_path.clone()))?;
-    std::io::Seek::seek(&mut manifest, std::io::SeekFrom::Start(0)).map_err(io_at(manifest_path.clone()))?;
-    manifest.write_all(listed.as_bytes()).map_err(io_at(manifest_path.clone()))?;
-    manifest.sync_all().map_err(io_at(manifest_path.clone()))?;
+    write_atomic(&manifest, listed.as_bytes()).map_err(io_at(manifest.clone()))?;
     if let Ok(entries) = std::fs::read_dir(dir) {
         for e in entries.flatten() {
             let name = e.file_name().to_string_lossy().into_owned();
@@ -296,6 +289,7 @@ pub fn write_set(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<SetReport, E
         }
     }
     report.foreign.sort();
+    drop(lock);
     Ok(report)
 }
 

@@ -191,9 +191,18 @@ impl Program {
 
     /// The first unused default name: "p1", "p2", ….
     pub fn next_name(&self) -> String {
-        // a set of the names: O(n) per call, where comparing each candidate with every name was O(n²)
-        let used: std::collections::HashSet<&str> = self.points.iter().map(|p| p.name.as_str()).collect();
-        (1..).map(|k| format!("p{k}")).find(|n| !used.contains(n.as_str())).unwrap_or_default()
+        // one pass marking the numbers of the names "pK" (K ≤ n + 1: the smallest free one is among
+        // them): O(n) per call, where comparing each candidate with every name was O(n²)
+        let n = self.points.len();
+        let mut used = vec![false; n + 2];
+        for p in &self.points {
+            let k = p.name.strip_prefix('p').filter(|d| !d.starts_with('0') && d.bytes().all(|b| b.is_ascii_digit()));
+            if let Some(k) = k.and_then(|d| d.parse::<usize>().ok()).filter(|&k| k <= n + 1) {
+                used[k] = true;
+            }
+        }
+        let k = (1..=n + 1).find(|&k| !used[k]).unwrap_or(n + 1);
+        format!("p{k}")
     }
 
     /// The reference and the timing of every point (see the module docs).

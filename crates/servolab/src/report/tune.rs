@@ -158,8 +158,8 @@ fn poles_text(l: &LoopReport) -> String {
         .iter()
         .map(|m| {
             let p = m.pole;
-            let z = if p.im.abs() > 0.0 { format!(" (ω_n {:.4}, ζ {:.4})", m.wn, m.zeta) } else { String::new() };
-            format!("{:.5}{:+.5}j{z}", p.re, p.im)
+            let z = if p.im.abs() > 0.0 { format!(" (ω_n {}, ζ {:.4})", ff(m.wn, 4), m.zeta) } else { String::new() };
+            format!("{}{}j{z}", ff(p.re, 5), signed(p.im, 5))
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -168,11 +168,11 @@ fn poles_text(l: &LoopReport) -> String {
 fn margins_text(l: &LoopReport) -> String {
     let m = &l.margins;
     let gm = match (m.gain_margin_db, m.phase_crossover) {
-        (Some(db), Some(w)) => format!("gain margin {db:.2} dB at {w:.4} rad/s"),
+        (Some(db), Some(w)) => format!("gain margin {db:.2} dB at {} rad/s", ff(w, 4)),
         _ => "gain margin ∞ (the phase never reaches −180°)".to_string(),
     };
     let pm = match (m.phase_margin, m.gain_crossover) {
-        (Some(p), Some(w)) => format!("phase margin {p:.2}° at {w:.4} rad/s"),
+        (Some(p), Some(w)) => format!("phase margin {p:.2}° at {} rad/s", ff(w, 4)),
         _ => "no gain crossover".to_string(),
     };
     format!("  loop gain C(s)·K/(Js² + Bs): {gm}, {pm}\n")
@@ -181,10 +181,10 @@ fn margins_text(l: &LoopReport) -> String {
 fn step_text(s: &Result<StepInfo, String>) -> String {
     match s {
         Ok(s) => {
-            let t = |x: Option<f64>, never: &str| x.map_or(never.to_string(), |v| format!("{v:.4} s"));
+            let t = |x: Option<f64>, never: &str| x.map_or(never.to_string(), |v| format!("{} s", ff(v, 4)));
             // without overshoot the largest sample is the horizon's, below the final value: not a peak
             let peak = if s.overshoot > 0.0 {
-                format!("peak {:.4} at {:.4} s", s.peak, s.peak_time)
+                format!("peak {} at {} s", ff(s.peak, 4), ff(s.peak_time, 4))
             } else {
                 "no peak (approaches the final value from below)".to_string()
             };
@@ -311,7 +311,7 @@ pub fn text(jd: &JointDesign) -> String {
         s += "  steady-state error: none (the loop is unstable: no steady state)\n";
     }
     if let Some(v) = d.pd.peak_voltage {
-        s += &format!("  peak voltage for a {} rad step: {:.4} {unit_v}\n", d.step, v);
+        s += &format!("  peak voltage for a {} rad step: {} {unit_v}\n", d.step, ff(v, 4));
     }
     if let (Some(w), Some(st)) = (d.omega_max, d.step_max) {
         s += &format!(
@@ -341,12 +341,16 @@ pub fn text(jd: &JointDesign) -> String {
     if !d.pid.zeros.is_empty() {
         s += &format!(
             "  zeros: {}\n",
-            d.pid.zeros.iter().map(|z| format!("{:.5}{:+.5}j", z.re, z.im)).collect::<Vec<_>>().join(", ")
+            d.pid.zeros.iter().map(|z| format!("{}{}j", ff(z.re, 5), signed(z.im, 5))).collect::<Vec<_>>().join(", ")
         );
     }
     s += &format!("  step: {}\n", step_text(&d.pid.step));
     if let Some(v) = d.pid.peak_voltage {
-        s += &format!("  peak voltage for a {} rad step (derivative on the measurement): {:.4} {unit_v}\n", d.step, v);
+        s += &format!(
+            "  peak voltage for a {} rad step (derivative on the measurement): {} {unit_v}\n",
+            d.step,
+            ff(v, 4)
+        );
     }
     if d.pid.stable {
         s += "  steady-state error to a step or a constant disturbance: 0 (integral action)\n";
@@ -620,4 +624,19 @@ pub fn inertia_range_text(c: &JointContext, d: &Design) -> String {
         );
     }
     s
+}
+
+/// [`crate::format::format_fixed`]: fixed decimals where they show the value, else scientific.
+fn ff(v: f64, decimals: usize) -> String {
+    crate::format::format_fixed(v, decimals)
+}
+
+/// [`ff`] with its sign always written (`+1.5`, `-2e-7`), for an imaginary part.
+fn signed(v: f64, decimals: usize) -> String {
+    let s = ff(v, decimals);
+    if s.starts_with('-') {
+        s
+    } else {
+        format!("+{s}")
+    }
 }

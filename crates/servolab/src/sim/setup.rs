@@ -79,7 +79,11 @@ impl Setup {
     }
 
     /// Whether the parts fit together: every per-joint vector has `model.nv()` entries, the
-    /// initial state and the settings are finite and in range. The scenario reader checks far
+    /// initial state is finite and within [`MAX_INITIAL_Q`] and [`MAX_INITIAL_QD`], the settings
+    /// are finite and in range (a control period no longer than the run), each motor's
+    /// constants within [`DRIVE_RANGES`](crate::actuator::DRIVE_RANGES), the times and rates
+    /// sensible ([`Setup::check_timing`]), the electrical time constants integrable
+    /// ([`Setup::check_electrical`]) and the work within its limits. The scenario reader checks far
     /// more (and names the file's keys); this is what a setup built in code must pass before
     /// it runs ([`Simulator::try_new`](super::Simulator::try_new)).
     ///

@@ -246,9 +246,14 @@ impl Pendant {
     /// before it is read back as a program of those two points — every check of a point that
     /// is not the first (its name, q within the limits, tool, timing) and, for point-to-point
     /// motion, its segment's schedule, which depends on those two points alone; the names were
-    /// checked unique by the caller. A via path's blends reach further: its whole schedule is
-    /// built.
+    /// checked unique by the caller. A via path's blends and its rule on interior dwells reach
+    /// further: it is checked whole ([`commit`](Self::commit)).
     fn commit_appended(&mut self, point: Point) -> Result<(), String> {
+        if self.program.motion.kind == MotionKind::Via {
+            let mut new = self.program.clone();
+            new.points.push(point);
+            return self.commit(new);
+        }
         let refused = |e: crate::error::InputError| format!("refused, the program would not play back: {e}");
         let points = std::mem::take(&mut self.program.points);
         let from = points.len().saturating_sub(1);
@@ -273,13 +278,6 @@ impl Pendant {
             refused(e)
         })?;
         self.program.points.push(point);
-        if self.program.motion.kind == MotionKind::Via {
-            if let Err(mut e) = self.program.schedule() {
-                self.program.points.pop();
-                e.line = None;
-                return Err(refused(e));
-            }
-        }
         Ok(())
     }
 
