@@ -15,8 +15,8 @@ fn puma_setup() -> Setup {
     let model = builtin::load("puma560").unwrap();
     let n = model.nv();
     let actuators = ActuatorSpec::of_model(&model).unwrap();
-    let start = [0.0, 0.785, -3.14, 0.0, 0.785, 0.0];
-    let target = [0.0, 1.0, -3.0, 0.0, 0.785, 0.0];
+    let start = [0.0, 0.785, -3.0, 0.0, 0.785, 0.0];
+    let target = [0.0, 1.0, -2.8, 0.0, 0.785, 0.0];
     let reference = ReferenceSettings::point_to_point(Profile::Quintic, &start, &target, 0.5).unwrap();
     let steps: Vec<f64> = (0..n).map(|k| reference.step(k)).collect();
     let controller =
