@@ -195,23 +195,27 @@ fn teach_script(dir: &Path, n: usize) -> (f64, usize) {
 /// read it back (its names compared pairwise: O(n²) per record) and saved it to disk. Now a
 /// record checks its own point and the program's timing, names are looked up in a map, and a
 /// script's buffered lines are saved once before the session waits: twice the points may take
-/// at most 3× the time (O(n²) would be 4×, main's was 6×), the best of two runs each,
+/// at most 3× the time (O(n²) would be 4×, main's was 6×), the best of three runs each,
 /// alternated.
 #[test]
 fn teach_scales_with_the_points() {
     let d = tmpdir("weak-teach");
+    // 800 points on main took 25 s; here they are a small part of a process's start-up, so
+    // the ratio is taken at 2000 and 4000 points, where the recording dominates
+    let (t, n) = teach_script(&d, 800);
+    assert_eq!(n, 800);
+    assert!(t < 10.0, "800 points took {t:.2} s");
     let (mut small, mut large) = (f64::INFINITY, f64::INFINITY);
-    for _ in 0..2 {
-        let (t, n) = teach_script(&d, 800);
-        assert_eq!(n, 800);
+    for _ in 0..3 {
+        let (t, n) = teach_script(&d, 2000);
+        assert_eq!(n, 2000);
         small = small.min(t);
-        let (t, n) = teach_script(&d, 1600);
-        assert_eq!(n, 1600);
+        let (t, n) = teach_script(&d, 4000);
+        assert_eq!(n, 4000);
         large = large.min(t);
     }
-    eprintln!("teach: 800 points {small:.2} s, 1600 points {large:.2} s ({:.2}×)", large / small);
-    assert!(large < 3.0 * small, "800 points {small:.2} s, 1600 points {large:.2} s");
-    assert!(small < 10.0, "800 points took {small:.2} s");
+    eprintln!("teach: 800 points {t:.2} s; 2000 points {small:.2} s, 4000 points {large:.2} s ({:.2}×)", large / small);
+    assert!(large < 3.0 * small, "2000 points {small:.2} s, 4000 points {large:.2} s");
 }
 
 /// A sweep kept every variant's resolved scenario whatever the model's size (1000 variants of

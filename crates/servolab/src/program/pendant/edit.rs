@@ -99,8 +99,20 @@ impl Pendant {
     // ---- recording ----
 
     pub(super) fn record(&mut self, name: Option<String>, timing: &Timing) -> Result<Reply, String> {
-        let name = name.unwrap_or_else(|| self.program.next_name());
-        if let Some(k) = self.program.points.iter().position(|p| p.name == name) {
+        let program = &self.program;
+        let (names, hint) =
+            self.names.get_or_insert_with(|| (program.points.iter().map(|p| p.name.clone()).collect(), 1));
+        let name = name.unwrap_or_else(|| {
+            // the smallest free default: names are only added between two other changes, so the
+            // search resumes where the last one stopped (Program::next_name's answer)
+            while names.contains(&format!("p{hint}")) {
+                *hint += 1;
+            }
+            format!("p{hint}")
+        });
+        if let Some(k) =
+            names.contains(&name).then(|| self.program.points.iter().position(|p| p.name == name)).flatten()
+        {
             return Err(format!(
                 "a point named '{name}' exists already (point {}): names must be unique (`touchup {name}` moves it here)",
                 k + 1
@@ -265,6 +277,7 @@ impl Pendant {
             first.speed = 1.0;
             first.duration = None;
         }
+        let name = point.name.clone();
         excerpt.points.push(point.clone());
         parse_program(&excerpt.to_toml(), &self.model).map_err(|mut e| {
             e.line = None;
@@ -278,6 +291,9 @@ impl Pendant {
             refused(e)
         })?;
         self.program.points.push(point);
+        if let Some((names, _)) = &mut self.names {
+            names.insert(name);
+        }
         Ok(())
     }
 
@@ -290,6 +306,7 @@ impl Pendant {
             })?;
         }
         self.program = new;
+        self.names = None; // made again at the next record
         Ok(())
     }
 }

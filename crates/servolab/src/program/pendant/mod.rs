@@ -93,6 +93,9 @@ pub struct Pendant {
     /// Rotation jog step [rad].
     rotation_step: f64,
     program: Program,
+    /// The program's point names and the smallest `pK` default that may be free, kept across
+    /// records (made again after any other change): a record costs O(1), not O(points).
+    names: Option<(std::collections::HashSet<String>, usize)>,
 }
 
 impl Pendant {
@@ -132,6 +135,7 @@ impl Pendant {
             tool_step: DEFAULT_TOOL_STEP,
             rotation_step: DEFAULT_ROTATION_STEP,
             program,
+            names: None,
         })
     }
 
