@@ -56,6 +56,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let n = variants.len();
     let plotted = sweep::thin(n, MAX_SERIES);
+    sweep::check_sweep_bytes(&study.base, n, plotted.len())?; // before any variant runs
     let dir =
         a.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sweep", file_safe(&study.base.name))));
     crate::output::check_dir(&dir)?; // before the variants run, not after
@@ -124,6 +125,9 @@ impl Study {
         let keep = |i: usize| plotted.binary_search(&i).is_ok();
         let cancel = crate::interrupt::flag();
         let results = sweep::run_sweep_cancellable(&self.text, &self.base_dir, variants, &keep, &|| bar.inc(1), cancel);
+        // the results say whether the runs were interrupted; from here a new signal stops the
+        // plotting ([`write_figures`])
+        crate::interrupt::rearm();
         let elapsed = start.elapsed().as_secs_f64();
         bar.finish_and_clear();
         (results, elapsed)
@@ -152,9 +156,15 @@ pub fn write_joint_charts(
     joints.iter().map(|&j| Ok((j, write_figures(dir, &charts(j))?))).collect()
 }
 
-/// Writes `charts` (SVG and PNG) and returns them as report figures.
+/// Writes `charts` (SVG and PNG) and returns them as report figures; after Ctrl-C or
+/// SIGTERM ([`crate::interrupt::interrupted`]) no further chart is made (rendering a study's
+/// plots can take long), the report showing those written.
 pub fn write_figures(dir: &Path, charts: &[NamedChart]) -> Result<Vec<Figure>> {
-    charts.iter().map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? })).collect()
+    charts
+        .iter()
+        .take_while(|_| !crate::interrupt::interrupted())
+        .map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? }))
+        .collect()
 }
 
 /// Prints the design warnings of the variants, each distinct one once with its variants.
@@ -200,6 +210,14 @@ pub fn counts_text(results: &[VariantResult], dir: &Path, plots: &str) -> String
 pub fn finish(results: &[VariantResult], dir: &Path) -> Result<()> {
     let c = SweepCounts::of(results);
     let n = c.variants;
+    if crate::interrupt::interrupted() && !c.interrupted() {
+        return Err(Interrupted(format!(
+            "interrupted while plotting: all {n} variants finished; wrote {}/summary.json and report.html with \
+             the plots made by then",
+            dir.display()
+        ))
+        .into());
+    }
     if c.interrupted() {
         return Err(Interrupted(format!(
             "interrupted: wrote the {} of {n} variants that finished ({}/summary.json, report.html)",

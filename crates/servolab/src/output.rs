@@ -227,6 +227,72 @@ pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), Error>
     Ok(())
 }
 
+/// The file in an output directory that lists the files of the last set written there (one
+/// name a line).
+pub const SET_MANIFEST: &str = ".servolab-files";
+
+/// What [`write_set`] found in the directory besides the set it wrote.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SetReport {
+    /// Files of the previous set written there (named in [`SET_MANIFEST`]) that this set
+    /// does not write: removed, so that the directory holds one run's files.
+    pub removed: Vec<String>,
+    /// Other files in the directory, which no set written with [`write_set`] made (left alone;
+    /// a front end says so): a user's own, or an older run's from before the manifest.
+    pub foreign: Vec<String>,
+}
+
+/// Writes a run's output set (file name, contents) into `dir` (created when missing) as one:
+/// holding an exclusive lock on the directory (`flock`; a second run into the same directory
+/// waits for the first to finish writing: their files never interleave), each file with
+/// [`write_atomic`], then the files that the previous set's list ([`SET_MANIFEST`]) names and
+/// this set does not write are removed — only those, and only regular files: what a set of
+/// servolab's wrote — and the list is replaced (atomically too) by this set's names. So the
+/// directory never holds files of two runs under the names of one set, and
+/// [`SetReport::foreign`] lists anything else there.
+///
+/// Errors: an error naming the file (or the directory).
+pub fn write_set(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<SetReport, Error> {
+    let io_at = |path: PathBuf| move |source| Error::Io { path, source };
+    std::fs::create_dir_all(dir).map_err(io_at(dir.to_path_buf()))?;
+    let lock = File::open(dir).map_err(io_at(dir.to_path_buf()))?;
+    lock.lock().map_err(io_at(dir.to_path_buf()))?;
+    let manifest = dir.join(SET_MANIFEST);
+    // the previous list, if it is a regular file (never read through a symlink)
+    let before = match std::fs::symlink_metadata(&manifest) {
+        Ok(m) if m.is_file() => std::fs::read_to_string(&manifest).unwrap_or_default(),
+        _ => String::new(),
+    };
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        write_atomic(&path, bytes).map_err(|source| Error::Io { path, source })?;
+    }
+    let ours = |n: &str| files.iter().any(|(f, _)| f == n);
+    let mut report = SetReport::default();
+    for old in before.lines().filter(|n| !n.is_empty() && !n.contains('/') && !n.starts_with('.') && !ours(n)) {
+        let path = dir.join(old);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
+            std::fs::remove_file(&path).map_err(io_at(path.clone()))?;
+            report.removed.push(old.to_string());
+        }
+    }
+    let listed: String = files.iter().map(|(f, _)| format!("{f}\n")).collect();
+    write_atomic(&manifest, listed.as_bytes()).map_err(io_at(manifest.clone()))?;
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            // the temporaries of a write in progress (`.NAME.….tmp`) are not a set's files
+            let temporary = name.starts_with('.') && name.ends_with(".tmp");
+            if name != SET_MANIFEST && !temporary && !ours(&name) && e.file_type().is_ok_and(|t| t.is_file()) {
+                report.foreign.push(name);
+            }
+        }
+    }
+    report.foreign.sort();
+    drop(lock);
+    Ok(report)
+}
+
 #[cfg(all(test, target_os = "linux"))]
 mod tests {
     use super::*;
