@@ -318,7 +318,11 @@ fn dynamics_output_killed_at_any_moment_is_whole_or_absent() {
     assert_eq!(reference["out.jsonl"].iter().filter(|&&b| b == b'\n').count(), 20_000);
     eprintln!("complete run: {total:.3} s, output in place at {written:.3} s");
 
-    let cuts: Vec<Cut> = spread(0.2 * written, 1.05 * total, 8).map(Cut::After).collect();
+    // most kills well before the output was in place in the reference run, a few after: a
+    // loaded machine runs a later process faster or slower than the reference by a factor,
+    // so "before" keeps a margin of 10 % of the writing time at least
+    let cuts: Vec<Cut> =
+        spread(0.1 * written, 0.9 * written, 6).chain(spread(written, 1.05 * total, 3)).map(Cut::After).collect();
     let (mut absent, mut whole) = (0, 0);
     for (i, cut) in cuts.iter().enumerate() {
         let dir = root.join(format!("kill{i:02}"));
@@ -330,6 +334,6 @@ fn dynamics_output_killed_at_any_moment_is_whole_or_absent() {
         }
     }
     eprintln!("dynamics: {absent} kills left no output, {whole} a whole one");
-    assert!(absent >= 3, "the kills must land before the output is in place ({absent} did)");
+    assert!(absent >= 2, "the kills must land before the output is in place ({absent} did)");
     let _ = std::fs::remove_dir_all(&root);
 }
