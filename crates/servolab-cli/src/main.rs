@@ -19,7 +19,7 @@ mod cmd_teach;
 mod cmd_tune;
 // the test binary's global allocator counts, for the allocation-free tests
 #[cfg(test)]
-#[path = "../tests/common/counting_alloc.rs"]
+#[path = "../../servolab/tests/common/counting_alloc.rs"]
 mod counting_alloc;
 mod interrupt;
 mod output;
