@@ -220,9 +220,21 @@ pub fn data_frame<'py>(py: Python<'py>, columns: Bound<'py, PyAny>) -> PyResult<
     pandas.getattr("DataFrame")?.call1((columns,))
 }
 
-/// Writes `files` into `dir`; returns the paths written.
-pub fn write_into(dir: &Path, files: &[(String, Vec<u8>)]) -> PyResult<Vec<PathBuf>> {
-    servolab::output::write_files(dir, files).map_err(input)?;
+/// Writes `files` into `dir` as one set, as the CLI does (`servolab::output::write_set`:
+/// each file atomically, under the directory's lock, with the set's list `.servolab-files`;
+/// the previous set's files this one does not write are removed, said by `warnings.warn`);
+/// returns the paths written.
+pub fn write_into(py: Python<'_>, dir: &Path, files: &[(String, Vec<u8>)]) -> PyResult<Vec<PathBuf>> {
+    let report = py.detach(|| servolab::output::write_set(dir, files)).map_err(input)?;
+    if !report.removed.is_empty() {
+        let msg = format!(
+            "{}: removed {} file(s) of the previous run there that this run does not write ({})",
+            dir.display(),
+            report.removed.len(),
+            report.removed.join(", ")
+        );
+        PyErr::warn(py, &py.get_type::<PyUserWarning>(), &std::ffi::CString::new(msg).unwrap_or_default(), 1)?;
+    }
     Ok(files.iter().map(|(n, _)| dir.join(n)).collect())
 }
 
@@ -280,7 +292,7 @@ impl Run {
     /// PNG) and report.html — into ``dir``; returns the paths.
     fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<PathBuf>> {
         let files = py.detach(|| report::run::files(&self.setup.inner, &self.out, &self.rows)).map_err(input)?;
-        write_into(&dir, &files)
+        write_into(py, &dir, &files)
     }
 
     fn __repr__(&self) -> String {
@@ -357,7 +369,7 @@ impl Comparison {
     /// Writes what ``servolab compare`` writes into ``dir``; returns the paths.
     fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<PathBuf>> {
         let files = py.detach(|| report::compare::files(&self.inner)).map_err(input)?;
-        write_into(&dir, &files)
+        write_into(py, &dir, &files)
     }
 }
 
@@ -443,7 +455,7 @@ impl Playback {
     /// Writes what ``servolab playback`` writes into ``dir``; returns the paths.
     fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<PathBuf>> {
         let files = py.detach(|| report::playback::files(&self.program, &self.out)).map_err(input)?;
-        write_into(&dir, &files)
+        write_into(py, &dir, &files)
     }
 }
 
