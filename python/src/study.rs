@@ -49,10 +49,12 @@ fn sweep_variants<'py>(
     if params.is_empty() {
         return Err(input("grid: expected at least one key with its values"));
     }
-    match sweep::grid_size(&params) {
-        Some(n) if n <= sweep::MAX_VARIANTS => {}
+    let n = match sweep::grid_size(&params) {
+        Some(n) if n <= sweep::MAX_VARIANTS => n,
         _ => return Err(input(format!("grid: more than {} variants", sweep::MAX_VARIANTS))),
-    }
+    };
+    // the CLI's bound on the memory the variants' results take, before any runs
+    sweep::check_sweep_bytes(&setup.inner, n, 0).map_err(|e| input(format!("grid: {}", e.message)))?;
     sweep::check_params_in(&setup.text, &setup.base_dir, &params).map_err(input)?;
     let variants: Vec<Bound<'py, PyTuple>> =
         sweep::grid(&params).iter().map(|v| variant_py(py, v)).collect::<PyResult<_>>()?;
@@ -113,6 +115,7 @@ fn monte_carlo_variants<'py>(
         "--param" => input(format!("distributions: {}", e.message)),
         _ => input(e),
     })?;
+    sweep::check_sweep_bytes(&setup.inner, n, 0).map_err(|e| input(format!("n: {}", e.message)))?;
     sweep::check_params_in(&setup.text, &setup.base_dir, &drawn_values(&params, &variants)).map_err(input)?;
     let items: Vec<Bound<'py, PyTuple>> = variants.iter().map(|v| variant_py(py, v)).collect::<PyResult<_>>()?;
     PyList::new(py, items)
