@@ -1,6 +1,7 @@
-//! Small dense eigenvalue kernels for companion matrices: LAPACK's balancing (`dgebal`),
-//! its standardised 2×2 Schur step (`dlanv2`), and EISPACK's Francis double-shift QR
-//! (`hqr`) for the eigenvalues of an upper Hessenberg matrix.
+//! Small dense eigenvalue kernels: LAPACK's balancing (`dgebal`), its standardised 2×2 Schur
+//! step (`dlanv2`), and EISPACK's Francis double-shift QR (`hqr`) for the eigenvalues of an
+//! upper Hessenberg matrix — for companion matrices, and [`eigenvalues`] of any real square
+//! matrix (the linearized loops, the LQR's closed loop).
 //!
 //! `gebal` and `dlanv2` are line-by-line ports of LAPACK 3.12 (the routines numpy/scipy call
 //! through OpenBLAS), so that the time grid of [`super::default_time_grid`] sees the same
@@ -8,6 +9,33 @@
 
 use super::Complex;
 use nalgebra::DMatrix;
+
+/// The eigenvalues of a square real matrix, sorted by (real part, imaginary part): LAPACK's
+/// balancing, a Hessenberg reduction and EISPACK's Francis QR (`hqr`). NaN entries (and a QR
+/// that does not converge) give NaN eigenvalues.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Vec<Complex> {
+    let n = a.nrows();
+    assert_eq!(n, a.ncols(), "eigenvalues: a square matrix");
+    if n == 0 {
+        return Vec::new();
+    }
+    if !a.iter().all(|x| x.is_finite()) {
+        return vec![Complex::new(f64::NAN, f64::NAN); n];
+    }
+    let bal = gebal(a, true);
+    let h = nalgebra::linalg::Hessenberg::new(bal.b).h();
+    // hqr reads the matrix row-major
+    let mut buf: Vec<f64> = (0..n * n).map(|k| h[(k / n, k % n)]).collect();
+    let mut ev = hqr(&mut buf, n)
+        .or_else(|| {
+            // rare: 60 iterations were not enough; nalgebra's Schur form with a larger budget
+            nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 100_000)
+                .map(|s| s.complex_eigenvalues().as_slice().to_vec())
+        })
+        .unwrap_or_else(|| vec![Complex::new(f64::NAN, f64::NAN); n]);
+    super::poly::sort_roots(&mut ev);
+    ev
+}
 
 /// A balanced matrix b = D⁻¹ Pᵀ A P D (LAPACK `dgebal`, job 'B' or 'S').
 #[derive(Clone, Debug)]

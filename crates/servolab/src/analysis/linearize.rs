@@ -239,32 +239,7 @@ pub fn damping_ratio(l: Complex) -> f64 {
     }
 }
 
-/// The eigenvalues of a square real matrix, sorted by (real part, imaginary part): LAPACK's
-/// balancing, a Hessenberg reduction and EISPACK's Francis QR (`hqr`). NaN entries (and a QR
-/// that does not converge) give NaN eigenvalues.
-pub fn eigenvalues(a: &DMatrix<f64>) -> Vec<Complex> {
-    let n = a.nrows();
-    assert_eq!(n, a.ncols(), "eigenvalues: a square matrix");
-    if n == 0 {
-        return Vec::new();
-    }
-    if !a.iter().all(|x| x.is_finite()) {
-        return vec![Complex::new(f64::NAN, f64::NAN); n];
-    }
-    let bal = super::eig::gebal(a, true);
-    let h = nalgebra::linalg::Hessenberg::new(bal.b).h();
-    // hqr reads the matrix row-major
-    let mut buf: Vec<f64> = (0..n * n).map(|k| h[(k / n, k % n)]).collect();
-    let mut ev = super::eig::hqr(&mut buf, n)
-        .or_else(|| {
-            // rare: 60 iterations were not enough; nalgebra's Schur form with a larger budget
-            nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 100_000)
-                .map(|s| s.complex_eigenvalues().as_slice().to_vec())
-        })
-        .unwrap_or_else(|| vec![Complex::new(f64::NAN, f64::NAN); n]);
-    super::poly::sort_roots(&mut ev);
-    ev
-}
+pub use super::eig::eigenvalues;
 
 /// The independent-joint plant of joint `k` a closed-loop comparison uses: the design's
 /// when there is one, else the plant with J_eff at `q`.

@@ -36,6 +36,7 @@ pub mod sampled;
 pub mod step;
 pub mod tf;
 
+pub use eig::eigenvalues;
 pub use margins::{margins, Margins};
 pub use poly::Poly;
 pub use routh::{routh_table, RouthTable};

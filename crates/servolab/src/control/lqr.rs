@@ -239,29 +239,11 @@ fn min_sym_eigenvalue(m: &DMatrix<f64>) -> f64 {
     m.clone().symmetric_eigenvalues().iter().copied().fold(f64::INFINITY, f64::min)
 }
 
-/// The eigenvalues of a real square matrix: balanced (LAPACK `dgebal`), reduced to upper
-/// Hessenberg form, then the Francis double-shift QR (EISPACK `hqr`,
-/// [`crate::analysis`]'s kernels); nalgebra's real Schur form if that does not converge.
-pub fn eigenvalues(m: &DMatrix<f64>) -> Vec<Complex> {
-    let n = m.nrows();
-    if n == 0 {
-        return Vec::new();
-    }
-    let bal = crate::analysis::eig::gebal(m, true);
-    let h = bal.b.clone().hessenberg().h();
-    let mut rows: Vec<f64> = (0..n * n).map(|i| h[(i / n, i % n)]).collect();
-    // below the subdiagonal is zero by construction; clear round-off there
-    for i in 0..n {
-        for j in 0..i.saturating_sub(1) {
-            rows[i * n + j] = 0.0;
-        }
-    }
-    crate::analysis::eig::hqr(&mut rows, n).unwrap_or_else(|| m.complex_eigenvalues().iter().copied().collect())
-}
+pub use crate::analysis::eigenvalues;
 
 /// `v` sorted by real part, then imaginary part.
 pub fn sorted(mut v: Vec<Complex>) -> Vec<Complex> {
-    v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    crate::analysis::poly::sort_roots(&mut v);
     v
 }
 
