@@ -260,3 +260,19 @@ fn a_given_gain_ki_sweep_marks_the_routh_bound_too() {
     assert_eq!(k.series[0].x, vec![0.0, 100.0, 2000.0, 3000.0]);
     assert!(!k.log_x, "K_i = 0 cannot sit on a log axis");
 }
+
+/// A complex plane's outermost poles are glyphs that would sit on the frame if the x axis ended
+/// at them: the pole chart leaves 5 % of its span free at both ends. Poles from −100 to −12
+/// (span 88): unpadded, the axis would end near −10.9 with no tick at −10; padded it reaches
+/// about −6.4, so −10 is labelled.
+#[test]
+fn pole_chart_leaves_room_around_the_outermost_poles() {
+    use servolab::analysis::Complex;
+    let designed = [Complex::new(-50.0, 5.0), Complex::new(-50.0, -5.0)];
+    let coupled = [Complex::new(-100.0, 0.0), Complex::new(-12.0, 0.0)];
+    let c = servolab::report::couple::pole_chart("poles", &designed, &coupled);
+    assert!(c.pad_x);
+    let texts = svg_texts(&c.svg().unwrap());
+    assert!(texts.iter().any(|t| t.parse::<f64>() == Ok(-10.0)), "no tick at -10: {texts:?}");
+    std::fs::write(std::env::temp_dir().join("servolab-pole-chart.png"), c.png(900, 500).unwrap()).unwrap();
+}

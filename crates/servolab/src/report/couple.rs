@@ -321,6 +321,7 @@ pub fn pole_chart(title: &str, designed: &[Complex], coupled: &[Complex]) -> Cha
             glyphs("coupled (linearized robot)", coupled, size, true, false),
         ],
         hlines: vec![HLine { y: 0.0, label: String::new() }],
+        pad_x: true,
         ..Chart::default()
     }
 }

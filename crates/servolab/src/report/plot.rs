@@ -85,6 +85,9 @@ pub struct Chart {
     pub log_x: bool,
     /// Logarithmic y axis, likewise.
     pub log_y: bool,
+    /// Leave 5 % of the x span free at both ends, as charts with markers do: for series drawn
+    /// as glyphs (a complex plane's poles) whose outermost points would sit on the frame.
+    pub pad_x: bool,
 }
 
 /// A chart as a report builder gives it: the file stem it is written under (`STEM.svg`,

@@ -435,7 +435,7 @@ pub(super) fn draw_chart<DB: DrawingBackend>(
     let points = || segments.iter().flatten().flatten().copied().chain(markers.iter().map(|p| (p.x, p.y)));
     let (x_lo, x_hi) = finite_range(points().map(|p| p.0).chain(vlines.iter().map(|l| l.x)));
     let (y_lo, y_hi) = finite_range(points().map(|p| p.1).chain(hlines.iter().map(|l| l.y)));
-    let pad_x = if markers.is_empty() { 0.0 } else { 0.05 };
+    let pad_x = if markers.is_empty() && !chart.pad_x { 0.0 } else { 0.05 };
     let (x_lo, x_hi) = if points().next().is_some() { padded(x_lo, x_hi, pad_x) } else { (0.0, 1.0) };
     let (y_lo, y_hi) = padded(y_lo, y_hi, 0.05);
 
