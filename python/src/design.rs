@@ -4,7 +4,10 @@
 use crate::convert::to_py;
 use crate::errors::input;
 use crate::models::Model;
+use numpy::{AllowTypeChange, Complex64, PyArray1, PyArray2, PyArrayLike2};
 use pyo3::prelude::*;
+use servolab::control::lqr::care;
+use servolab::nalgebra::DMatrix;
 use servolab::study::tune::{design_joint, TuneQuery};
 use servolab::{joint, report, DesignField, InputError};
 use std::path::PathBuf;
@@ -148,7 +151,44 @@ fn joints<'py>(py: Python<'py>, model: &Model, samples: usize, seed: u64) -> PyR
     to_py(py, &report::joints::json(&survey)["joints"])
 }
 
+/// A 2-D argument as a matrix (row-major in numpy, column-major in nalgebra).
+fn matrix(a: &PyArrayLike2<'_, f64, AllowTypeChange>) -> DMatrix<f64> {
+    let view = a.as_array();
+    DMatrix::from_fn(view.nrows(), view.ncols(), |i, j| view[[i, j]])
+}
+
+fn ndarray<'py>(py: Python<'py>, m: &DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
+    let rows: Vec<Vec<f64>> = m.row_iter().map(|r| r.iter().copied().collect()).collect();
+    PyArray2::from_vec2(py, &rows).expect("rows of equal length")
+}
+
+/// The continuous-time linear-quadratic regulator of ẋ = A x + B u minimizing
+/// ∫ xᵀQx + uᵀRu dt, as python-control's ``lqr(A, B, Q, R)``: returns ``(K, X, E)``, the gain
+/// K = R⁻¹BᵀX (u = −K x), the stabilizing solution X of the algebraic Riccati equation
+/// AᵀX + XA − XBR⁻¹BᵀX + Q = 0, and the closed-loop eigenvalues E of A − BK (complex,
+/// sorted). Solved by the matrix sign function of the Hamiltonian, refined by a
+/// Newton–Kleinman step (``servolab tune --lqr`` and ``controller.type = "lqr"`` use the same
+/// solver). Raises ``InputError`` naming the matrix for wrong shapes, NaN, an asymmetric Q or
+/// R, Q not positive semidefinite, R not positive definite, or a mode of A that is not
+/// stabilizable or not detectable.
+#[pyfunction]
+#[pyo3(signature = (a, b, q, r))]
+#[allow(clippy::type_complexity)]
+fn lqr<'py>(
+    py: Python<'py>,
+    a: PyArrayLike2<'py, f64, AllowTypeChange>,
+    b: PyArrayLike2<'py, f64, AllowTypeChange>,
+    q: PyArrayLike2<'py, f64, AllowTypeChange>,
+    r: PyArrayLike2<'py, f64, AllowTypeChange>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<Complex64>>)> {
+    let (a, b, q, r) = (matrix(&a), matrix(&b), matrix(&q), matrix(&r));
+    let s = py.detach(|| care(&a, &b, &q, &r)).map_err(input)?;
+    let poles: Vec<Complex64> = s.poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+    Ok((ndarray(py, &s.k), ndarray(py, &s.x), PyArray1::from_vec(py, poles)))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(lqr, m)?)?;
     m.add_function(wrap_pyfunction!(tune, m)?)?;
     m.add_function(wrap_pyfunction!(joints, m)?)?;
     Ok(())

@@ -9,7 +9,8 @@ A thin layer over the Rust library (the same numbers, messages and files as the
   ``rnea_derivatives``, ``aba_derivatives``, ``fk``,
   ``jacobian``, ``ik`` and the batches ``rnea_batch``, ``aba_batch``, ``crba_batch``,
   ``gravity_batch`` over (N, nv) arrays on every core;
-- design: ``tune`` (the dict of ``servolab tune --json``), ``joints``;
+- design: ``tune`` (the dict of ``servolab tune --json``), ``joints``, ``lqr`` (python-control's
+  ``lqr(A, B, Q, R)``);
 - coupled vs independent: ``linearize`` (``servolab linearize --json``), ``couple``;
 - simulation: ``Setup``, ``run`` -> ``Run``, ``compare``, ``playback``;
 - studies: ``sweep`` and ``monte_carlo`` -> ``Study``, on this machine (``engine="local"``)
@@ -45,6 +46,7 @@ from ._servolab import (
     gravity_batch,
     tune,
     joints,
+    lqr,
     linearize,
     couple,
     run,
@@ -81,6 +83,7 @@ __all__ = [
     "gravity_batch",
     "tune",
     "joints",
+    "lqr",
     "linearize",
     "couple",
     "run",
