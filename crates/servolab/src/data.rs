@@ -43,6 +43,8 @@ pub struct Data {
     pub(crate) ycrb: Vec<Inertia>,
     // articulated-body algorithm
     pub(crate) ia: Vec<Matrix6<f64>>,
+    /// the ABA's articulated inertias, lower triangles packed row by row
+    pub(crate) ia_sym: Vec<[f64; 21]>,
     pub(crate) pa: Vec<Vector6<f64>>,
     pub(crate) u: Vec<Vector6<f64>>,
     pub(crate) dinv: Vec<f64>,
@@ -95,6 +97,7 @@ impl Data {
             a_body: vec![Motion::zero(); n],
             ycrb: vec![Inertia::zero(); n],
             ia: vec![Matrix6::zeros(); n],
+            ia_sym: vec![[0.0; 21]; n],
             pa: vec![Vector6::zeros(); n],
             u: vec![Vector6::zeros(); n],
             dinv: vec![0.0; n],

@@ -2,7 +2,7 @@
 
 use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, DerivativeData};
 use crate::model::{Model, NO_PARENT};
-use crate::spatial::{Motion, Vec3};
+use crate::spatial::{BodyInertia, Inertia, Mat3, Motion, Transform, Vec3};
 use crate::Data;
 use nalgebra::{Matrix6, Vector6};
 
@@ -59,7 +59,7 @@ fn aba_impl<'a>(
     let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     let n = model.nv();
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
-    // and bias forces, all in world coordinates
+    // (packed lower triangles) and bias forces, all in world coordinates
     for i in 0..n {
         body_pose_and_axis(model, data, i, q[i]);
         let vj = data.s[i].scaled(qd[i]);
@@ -67,12 +67,52 @@ fn aba_impl<'a>(
         let vp = if p == NO_PARENT { Motion::zero() } else { data.v[p] };
         let v = vp + vj;
         data.c[i] = v.cross(&vj);
-        let y = model.body_inertias[i].transformed(&data.body_pose[i]);
-        data.ia[i] = y.to_matrix();
+        let y = world_inertia(&model.body_inertias[i], &data.body_pose[i]);
+        data.ia_sym[i] = packed(&y);
         data.pa[i] = v.cross_force(&y.apply(&v)).to_vector();
         data.v[i] = v;
     }
-    backward_sweep(model, data, qd, tau, drives, locked, |_, _, _, _, _| {});
+    // backward: the articulated inertias, each body's handed to its parent (Featherstone,
+    // Table 7.1), on the packed lower triangles
+    for i in (0..n).rev() {
+        let s = data.s[i].to_vector();
+        let u = packed_mul(&data.ia_sym[i], &s);
+        let mut d = s.dot(&u);
+        let mut taui = tau[i];
+        if drives {
+            d += model.armature[i];
+            taui -= drive_friction(model, i, qd[i]);
+        }
+        let dinv = 1.0 / d;
+        let uu = taui - s.dot(&data.pa[i]);
+        data.u[i] = u;
+        data.dinv[i] = dinv;
+        data.uu[i] = uu;
+        let p = model.parents[i];
+        if p == NO_PARENT {
+            continue;
+        }
+        let c = data.c[i].to_vector();
+        let mut ia = data.ia_sym[i];
+        let pa = if is_locked(i) {
+            // welded: the parent carries the whole articulated body, accelerating with it
+            data.pa[i] + packed_mul(&ia, &c)
+        } else {
+            // Ia = IA − U D⁻¹ Uᵀ (symmetric rank-1 update)
+            for col in 0..6 {
+                let k = u[col] * dinv;
+                for row in col..6 {
+                    ia[at(row, col)] -= u[row] * k;
+                }
+            }
+            data.pa[i] + packed_mul(&ia, &c) + u * (uu * dinv)
+        };
+        let iap = &mut data.ia_sym[p];
+        for (a, b) in iap.iter_mut().zip(&ia) {
+            *a += b;
+        }
+        data.pa[p] += pa;
+    }
     // forward: accelerations from the root out
     let a0 = base_acceleration(model).to_vector();
     for i in 0..n {
@@ -94,6 +134,68 @@ fn aba_impl<'a>(
         data.a[i] = motion(&a) + data.s[i].scaled(qddi);
     }
     data.qdd.as_slice()
+}
+
+/// Index of entry (row, col), col ≤ row, of a symmetric 6 × 6 matrix stored as its lower
+/// triangle row by row ([`Data`]'s `ia_sym`: 21 numbers where a `Matrix6` holds 36).
+#[inline(always)]
+const fn at(row: usize, col: usize) -> usize {
+    row * (row + 1) / 2 + col
+}
+
+/// M x for a symmetric 6 × 6 M stored as its lower triangle ([`at`]); the same products in
+/// the same order as [`sym_mul`], so the same numbers.
+#[inline(always)]
+fn packed_mul(m: &[f64; 21], x: &Vector6<f64>) -> Vector6<f64> {
+    let mut y = Vector6::zeros();
+    for col in 0..6 {
+        y[col] += m[at(col, col)] * x[col];
+        for row in col + 1..6 {
+            let a = m[at(row, col)];
+            y[row] += a * x[col];
+            y[col] += a * x[row];
+        }
+    }
+    y
+}
+
+/// The lower triangle of a rigid-body inertia's 6 × 6 matrix in `[lin; ang]` order
+/// ([`Inertia::to_matrix`]): m 1 | [h]× | I_O.
+#[inline(always)]
+fn packed(y: &Inertia) -> [f64; 21] {
+    let mut m = [0.0; 21];
+    let h = &y.h;
+    m[at(0, 0)] = y.mass;
+    m[at(1, 1)] = y.mass;
+    m[at(2, 2)] = y.mass;
+    // [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]] in rows 3‥5, columns 0‥2
+    m[at(3, 1)] = -h.z;
+    m[at(3, 2)] = h.y;
+    m[at(4, 0)] = h.z;
+    m[at(4, 2)] = -h.x;
+    m[at(5, 0)] = -h.y;
+    m[at(5, 1)] = h.x;
+    for r in 0..3 {
+        for c in 0..=r {
+            m[at(3 + r, 3 + c)] = y.rot[(r, c)];
+        }
+    }
+    m
+}
+
+/// [`BodyInertia::transformed`] inline, the same arithmetic: c' = R c + p,
+/// I_O' = R I_C Rᵀ + m (|c'|² 1 − c' c'ᵀ), h' = m c'.
+#[inline(always)]
+fn world_inertia(b: &BodyInertia, x: &Transform) -> Inertia {
+    let r = &x.rot;
+    let c = r * b.com + x.trans;
+    let h = b.mass * c;
+    let a = r * b.icom;
+    let cc = h.dot(&c);
+    let e = |i: usize, j: usize| a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)] - h[i] * c[j];
+    let (xx, yy, zz) = (e(0, 0) + cc, e(1, 1) + cc, e(2, 2) + cc);
+    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+    Inertia { mass: b.mass, h, rot: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
 }
 
 /// A `[lin; ang]` 6-vector as a motion.
@@ -181,4 +283,82 @@ fn sym_mul(m: &Matrix6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
         }
     }
     y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{load, LoadOptions};
+
+    /// The ABA as it was before the packed storage (world coordinates, `Matrix6` inertias,
+    /// the sweep [`backward_sweep`] that `aba_derivatives` still runs): the reference the
+    /// packed one must give bit for bit.
+    fn aba_matrix6(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], locked: Option<&[bool]>) {
+        let n = model.nv();
+        for i in 0..n {
+            body_pose_and_axis(model, data, i, q[i]);
+            let vj = data.s[i].scaled(qd[i]);
+            let p = model.parents[i];
+            let vp = if p == NO_PARENT { Motion::zero() } else { data.v[p] };
+            let v = vp + vj;
+            data.c[i] = v.cross(&vj);
+            let y = model.body_inertias[i].transformed(&data.body_pose[i]);
+            data.ia[i] = y.to_matrix();
+            data.pa[i] = v.cross_force(&y.apply(&v)).to_vector();
+            data.v[i] = v;
+        }
+        backward_sweep(model, data, qd, tau, true, locked, |_, _, _, _, _| {});
+        let a0 = base_acceleration(model).to_vector();
+        for i in 0..n {
+            let p = model.parents[i];
+            let ap = if p == NO_PARENT { a0 } else { data.a[p].to_vector() };
+            let a = ap + data.c[i].to_vector();
+            if locked.is_some_and(|l| l[i]) {
+                data.lock_torque[i] = data.uu[i] - data.u[i].dot(&a);
+                data.qdd[i] = 0.0;
+                data.a[i] = motion(&a);
+                continue;
+            }
+            if locked.is_some() {
+                data.lock_torque[i] = 0.0;
+            }
+            let qddi = data.dinv[i] * (data.uu[i] - data.u[i].dot(&a));
+            data.qdd[i] = qddi;
+            data.a[i] = motion(&a) + data.s[i].scaled(qddi);
+        }
+    }
+
+    /// Packed lower triangles, the inline inertia transform and the fused hand-over to the
+    /// parent change where the numbers are kept, not how they are computed: q̈ and the lock
+    /// torques are the `Matrix6` sweep's bit for bit, on a chain, a tree (the Panda's
+    /// fingers), with drives, with locked joints.
+    #[test]
+    fn packed_aba_is_the_matrix6_aba_bit_for_bit() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/");
+        for name in ["ur5_robot.urdf", "panda.urdf"] {
+            let model = load(&format!("{dir}{name}"), &LoadOptions::default()).unwrap();
+            let n = model.nv();
+            let (mut d1, mut d2) = (Data::new(&model), Data::new(&model));
+            let mut rng = crate::rng::SplitMix64::new(3);
+            for trial in 0..50 {
+                let mut v = || (0..n).map(|_| rng.range(-2.0, 2.0)).collect::<Vec<f64>>();
+                let (q, qd, tau) = (v(), v(), v());
+                let locked: Vec<bool> = (0..n).map(|k| (trial + k) % 3 == 0).collect();
+                for lock in [None, Some(&locked[..])] {
+                    match lock {
+                        None => drop(aba_with_drives(&model, &mut d1, &q, &qd, &tau)),
+                        Some(l) => drop(aba_locked_with_drives(&model, &mut d1, &q, &qd, &tau, l)),
+                    }
+                    aba_matrix6(&model, &mut d2, &q, &qd, &tau, lock);
+                    for k in 0..n {
+                        assert_eq!(d1.qdd[k].to_bits(), d2.qdd[k].to_bits(), "{name} q̈_{k}");
+                        if lock.is_some() {
+                            assert_eq!(d1.lock_torque[k].to_bits(), d2.lock_torque[k].to_bits(), "{name} λ_{k}");
+                        }
+                        assert_eq!(d1.dinv[k].to_bits(), d2.dinv[k].to_bits(), "{name} D⁻¹_{k}");
+                    }
+                }
+            }
+        }
+    }
 }

@@ -147,6 +147,11 @@ pub struct RobotPlant<'m> {
     lambda: Vec<f64>,
     any_stuck: bool,
     modes_changed: bool,
+    /// No joint has Coulomb friction and no motor a current limit: the modes never change
+    /// the dynamics, so deciding them is setting the direction of each joint's motion.
+    plain: bool,
+    /// The disturbance is zero at all times.
+    quiet: bool,
     /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
     fault: Option<PlantFault>,
     n: usize,
@@ -159,7 +164,7 @@ impl<'m> RobotPlant<'m> {
         let n = model.nv();
         assert_eq!(actuators.len(), n, "one actuator per joint");
         let mut dim = 2 * n;
-        let current_index = actuators
+        let current_index: Vec<Option<usize>> = actuators
             .iter()
             .map(|a| match a {
                 ActuatorSpec::Motor(m) if m.inductance > 0.0 => {
@@ -177,7 +182,13 @@ impl<'m> RobotPlant<'m> {
                     .as_ref()
                     .map_or((0.0, 0.0), |d| (d.gear_ratio.abs() * d.coulomb_pos, d.gear_ratio.abs() * d.coulomb_neg))
             })
-            .collect();
+            .collect::<Vec<(f64, f64)>>();
+        let plain = coulomb.iter().all(|&c| c == (0.0, 0.0))
+            && actuators.iter().zip(&current_index).all(|(a, ix)| match (a, ix) {
+                (ActuatorSpec::Motor(m), Some(_)) => m.current_limit.is_none(),
+                _ => true,
+            });
+        let quiet = disturbance.is_zero();
         Self {
             model,
             data: Data::new(model),
@@ -198,6 +209,8 @@ impl<'m> RobotPlant<'m> {
             lambda: vec![0.0; n],
             any_stuck: false,
             modes_changed: true,
+            plain,
+            quiet,
             fault: None,
             n,
             dim,
@@ -333,14 +346,17 @@ impl<'m> RobotPlant<'m> {
         for k in 0..n {
             let (_, _, tau) = self.actuator_output(k, x);
             let qd = x[n + k];
-            let coulomb_by_sign = if qd > 0.0 {
+            let coulomb_by_sign = if self.plain {
+                0.0
+            } else if qd > 0.0 {
                 self.coulomb[k].0
             } else if qd < 0.0 {
                 self.coulomb[k].1
             } else {
                 0.0
             };
-            self.tau[k] = tau - self.disturbance.at(t, k) + coulomb_by_sign;
+            let d = if self.quiet { 0.0 } else { self.disturbance.at(t, k) };
+            self.tau[k] = tau - d + coulomb_by_sign;
             if let Some(dx) = dx.as_deref_mut() {
                 if let Some(ix) = self.current_index[k] {
                     dx[ix] = match self.current_modes[k] {
@@ -369,10 +385,13 @@ impl<'m> RobotPlant<'m> {
     /// λ of the stuck joints included, into `self.friction`.
     fn accelerations(&mut self, x: &[f64]) {
         let n = self.n;
-        for k in 0..n {
-            let f = self.kinetic(k, self.modes[k]);
-            self.friction[k] = f;
-            self.tau[k] -= f;
+        if !self.plain {
+            // (plain: no Coulomb friction, `friction` stays 0)
+            for k in 0..n {
+                let f = self.kinetic(k, self.modes[k]);
+                self.friction[k] = f;
+                self.tau[k] -= f;
+            }
         }
         let (q, qd) = (&x[..n], &x[n..2 * n]);
         if self.any_stuck {
@@ -479,6 +498,15 @@ impl<'m> RobotPlant<'m> {
     /// the commanded voltage would drive it back inside. Sets `modes_changed`.
     fn decide_modes(&mut self, t: f64, x: &mut [f64]) {
         let n = self.n;
+        if self.plain {
+            // no friction, no current limit: no joint comes to rest, no mode changes anything
+            for k in 0..n {
+                self.modes[k] = if x[n + k] < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
+            }
+            self.any_stuck = false;
+            self.modes_changed = false;
+            return;
+        }
         let mut changed = self.decide_current_modes(x);
         let mut any_rest = false;
         for k in 0..n {
@@ -561,10 +589,12 @@ impl OdeSystem for RobotPlant<'_> {
         self.accelerations(x);
         dx[..n].copy_from_slice(&x[n..2 * n]);
         dx[n..2 * n].copy_from_slice(&self.accel);
-        for k in 0..n {
-            if self.modes[k] == FrictionMode::Stuck {
-                dx[n + k] = 0.0;
-                dx[k] = 0.0;
+        if self.any_stuck {
+            for k in 0..n {
+                if self.modes[k] == FrictionMode::Stuck {
+                    dx[n + k] = 0.0;
+                    dx[k] = 0.0;
+                }
             }
         }
         // (x finite, dx not) => the fault, for the simulator to name
