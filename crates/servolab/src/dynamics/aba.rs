@@ -66,7 +66,8 @@ fn aba_impl<'a>(
         let p = model.parents[i];
         let vp = if p == NO_PARENT { Motion::zero() } else { data.v[p] };
         let v = vp + vj;
-        data.c[i] = v.cross(&vj);
+        // at a root, v = v_J and v × v_J = 0 (each product cancels its twin exactly)
+        data.c[i] = if p == NO_PARENT { Motion::zero() } else { v.cross(&vj) };
         let y = world_inertia(&model.body_inertias[i], &data.body_pose[i]);
         data.ia_sym[i] = packed(&y);
         data.pa[i] = v.cross_force(&y.apply(&v)).to_vector();
@@ -163,24 +164,18 @@ fn packed_mul(m: &[f64; 21], x: &Vector6<f64>) -> Vector6<f64> {
 /// ([`Inertia::to_matrix`]): m 1 | [h]× | I_O.
 #[inline(always)]
 fn packed(y: &Inertia) -> [f64; 21] {
-    let mut m = [0.0; 21];
-    let h = &y.h;
-    m[at(0, 0)] = y.mass;
-    m[at(1, 1)] = y.mass;
-    m[at(2, 2)] = y.mass;
-    // [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]] in rows 3‥5, columns 0‥2
-    m[at(3, 1)] = -h.z;
-    m[at(3, 2)] = h.y;
-    m[at(4, 0)] = h.z;
-    m[at(4, 2)] = -h.x;
-    m[at(5, 0)] = -h.y;
-    m[at(5, 1)] = h.x;
-    for r in 0..3 {
-        for c in 0..=r {
-            m[at(3 + r, 3 + c)] = y.rot[(r, c)];
-        }
-    }
-    m
+    let (m, h, i) = (y.mass, &y.h, &y.rot);
+    // rows 3‥5, columns 0‥2: [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]]
+    #[rustfmt::skip]
+    let packed = [
+        m,
+        0.0, m,
+        0.0, 0.0, m,
+        0.0, -h.z, h.y, i[(0, 0)],
+        h.z, 0.0, -h.x, i[(1, 0)], i[(1, 1)],
+        -h.y, h.x, 0.0, i[(2, 0)], i[(2, 1)], i[(2, 2)],
+    ];
+    packed
 }
 
 /// [`BodyInertia::transformed`] inline, the same arithmetic: c' = R c + p,

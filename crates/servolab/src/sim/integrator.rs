@@ -267,6 +267,22 @@ fn check_call(dim: usize, sys: &dyn OdeSystem, t: f64, x: &[f64], span: f64, dt:
 /// 1e-9 relative of a whole number counts as that number (span = 3 · 0.001 is 3 substeps, not 4).
 fn substeps(span: f64, dt: f64) -> f64 {
     let r = span / dt;
+    if !(0.0..=4.0e15).contains(&r) {
+        return substeps_libm(r);
+    }
+    // r.round() and r.ceil() without a call into libm (no SSE4.1 rounding in the default
+    // target): truncation is one instruction; r + 0.5 truncated differs from r.round() only
+    // where r is within an ulp of a half, and there neither is within 1e-9 of r
+    let whole = (r + 0.5) as u64 as f64;
+    if (r - whole).abs() <= 1e-9 * whole.max(1.0) {
+        return whole.max(1.0);
+    }
+    let t = r as u64 as f64;
+    (if t < r { t + 1.0 } else { t }).max(1.0)
+}
+
+/// [`substeps`] for a ratio r = span / dt past 4·10¹⁵ (or NaN), with libm's rounding.
+fn substeps_libm(r: f64) -> f64 {
     let whole = r.round();
     if (r - whole).abs() <= 1e-9 * whole.max(1.0) {
         whole.max(1.0)

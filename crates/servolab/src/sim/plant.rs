@@ -270,6 +270,7 @@ impl<'m> RobotPlant<'m> {
 
     /// Command after saturation (the applied voltage of a motor), armature current (NaN for
     /// a torque source) and joint torque of joint `k` at state `x`.
+    #[inline]
     pub fn actuator_output(&self, k: usize, x: &[f64]) -> (f64, f64, f64) {
         let qd = x[self.n + k];
         match &self.actuators[k] {
@@ -598,7 +599,7 @@ impl OdeSystem for RobotPlant<'_> {
             }
         }
         // (x finite, dx not) => the fault, for the simulator to name
-        if all_finite(x) {
+        if !all_finite(&dx[n..]) && all_finite(x) {
             if let Some(f) = self.classify(dx) {
                 self.fault = Some(f);
             }
