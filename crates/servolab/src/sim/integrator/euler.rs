@@ -45,11 +45,13 @@ impl Integrator for SemiImplicitEuler {
                 return;
             }
             // (p, v, z) → (v_new, z_new) from the one evaluation, then p from v_new
-            for i in np..x.len() {
-                out[i] = x[i] + h * dx[i];
+            let (xp, xv) = x.split_at(np);
+            let (op, ov) = out.split_at_mut(np);
+            for ((o, &xi), &di) in ov.iter_mut().zip(xv).zip(&dx[np..]) {
+                *o = xi + h * di;
             }
-            for i in 0..np {
-                out[i] = x[i] + h * out[np + i];
+            for ((o, &xi), &vi) in op.iter_mut().zip(xp).zip(ov.iter()) {
+                *o = xi + h * vi;
             }
         })
     }
