@@ -330,3 +330,27 @@ fn advance_fixed(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The substep count without libm's rounding is the one with it: at whole ratios and
+    /// within 1e-9 of them, at halves and an ulp either side, at random ratios, past 4·10¹⁵.
+    #[test]
+    fn substeps_without_libm_are_the_libm_ones() {
+        let mut rs = vec![0.0, 1e-300, 0.3, 0.5, 1.0, 4.0e15, 5.0e15, 1e300];
+        for k in 0..2000u32 {
+            let w = f64::from(k);
+            for r in [w, w + 0.5, w + 1e-9 * w.max(1.0), w - 1e-9 * w.max(1.0), w + 2e-9 * w.max(1.0), w - 3e-9 * w] {
+                rs.extend([r, r.next_up(), r.next_down()]);
+            }
+        }
+        let mut rng = crate::rng::SplitMix64::new(5);
+        rs.extend((0..20_000).map(|_| 10f64.powf(rng.range(-6.0, 15.0))));
+        for r in rs.into_iter().filter(|r| *r >= 0.0) {
+            // span / dt with dt = 1 is r itself
+            assert_eq!(substeps(r, 1.0).to_bits(), substeps_libm(r).to_bits(), "r = {r:e}");
+        }
+    }
+}

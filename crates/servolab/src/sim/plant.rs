@@ -656,3 +656,61 @@ impl OdeSystem for RobotPlant<'_> {
 fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|a| a.is_finite())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{load, LoadOptions};
+
+    /// The fast path of a plant without friction, current limits or disturbance (`plain`,
+    /// `quiet`: no mode bookkeeping, no Coulomb or disturbance terms) gives the general path's
+    /// numbers bit for bit: the UR5 on ideal torque sources under a PD law, 2000 semi-implicit
+    /// Euler steps of 1 ms with the commands and the modes decided as the simulator does.
+    #[test]
+    fn the_plain_path_is_the_general_path_bit_for_bit() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf");
+        let model = load(path, &LoadOptions::default()).unwrap();
+        let n = model.nv();
+        let actuators = ActuatorSpec::of_model(&model).unwrap();
+        let mut fast = RobotPlant::new(&model, actuators.clone(), DisturbanceSettings::zero(n));
+        let mut general = RobotPlant::new(&model, actuators, DisturbanceSettings::zero(n));
+        assert!(fast.plain && fast.quiet, "the UR5 without drives is a plain plant");
+        (general.plain, general.quiet) = (false, false);
+        let q0: Vec<f64> = (0..n).map(|k| 0.2 * k as f64 - 0.4).collect();
+        let qd0: Vec<f64> = (0..n).map(|k| 0.3 - 0.1 * k as f64).collect();
+        let dim = fast.dim();
+        let (mut x1, mut x2) = (vec![0.0; dim], vec![0.0; dim]);
+        fast.initial_state(&q0, &qd0, &mut x1);
+        general.initial_state(&q0, &qd0, &mut x2);
+        let (mut dx1, mut dx2) = (vec![0.0; dim], vec![0.0; dim]);
+        let h = 1e-3;
+        for step in 0..2000 {
+            let t = step as f64 * h;
+            for (p, x) in [(&mut fast, &mut x1), (&mut general, &mut x2)] {
+                for k in 0..n {
+                    let target = if (step / 500) % 2 == 0 { 0.3 } else { -0.3 };
+                    p.u[k] = 400.0 * (target - x[k]) - 40.0 * x[n + k];
+                }
+                p.on_command(t, x);
+            }
+            fast.rhs(t, &x1, &mut dx1);
+            general.rhs(t, &x2, &mut dx2);
+            for (p, x, dx) in [(&mut fast, &mut x1, &dx1), (&mut general, &mut x2, &dx2)] {
+                for k in n..dim {
+                    x[k] += h * dx[k];
+                }
+                for k in 0..n {
+                    x[k] += h * x[n + k];
+                }
+                p.on_step(t + h, x, None);
+            }
+            let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&x1), bits(&x2), "state after step {step}");
+            assert_eq!(bits(&dx1), bits(&dx2), "derivative at step {step}");
+            assert_eq!(fast.modes(), general.modes(), "modes after step {step}");
+            assert_eq!(fast.friction_torques(), general.friction_torques());
+            assert_eq!(fast.rhs_changed_on_step(), general.rhs_changed_on_step());
+        }
+        assert!(x1.iter().all(|v| v.is_finite()));
+    }
+}
