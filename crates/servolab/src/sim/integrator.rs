@@ -267,6 +267,22 @@ fn check_call(dim: usize, sys: &dyn OdeSystem, t: f64, x: &[f64], span: f64, dt:
 /// 1e-9 relative of a whole number counts as that number (span = 3 · 0.001 is 3 substeps, not 4).
 fn substeps(span: f64, dt: f64) -> f64 {
     let r = span / dt;
+    if !(0.0..=4.0e15).contains(&r) {
+        return substeps_libm(r);
+    }
+    // r.round() and r.ceil() without a call into libm (no SSE4.1 rounding in the default
+    // target): truncation is one instruction; r + 0.5 truncated differs from r.round() only
+    // where r is within an ulp of a half, and there neither is within 1e-9 of r
+    let whole = (r + 0.5) as u64 as f64;
+    if (r - whole).abs() <= 1e-9 * whole.max(1.0) {
+        return whole.max(1.0);
+    }
+    let t = r as u64 as f64;
+    (if t < r { t + 1.0 } else { t }).max(1.0)
+}
+
+/// [`substeps`] for a ratio r = span / dt past 4·10¹⁵ (or NaN), with libm's rounding.
+fn substeps_libm(r: f64) -> f64 {
     let whole = r.round();
     if (r - whole).abs() <= 1e-9 * whole.max(1.0) {
         whole.max(1.0)
@@ -313,4 +329,28 @@ fn advance_fixed(
         sys.on_step(t, x, None);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The substep count without libm's rounding is the one with it: at whole ratios and
+    /// within 1e-9 of them, at halves and an ulp either side, at random ratios, past 4·10¹⁵.
+    #[test]
+    fn substeps_without_libm_are_the_libm_ones() {
+        let mut rs = vec![0.0, 1e-300, 0.3, 0.5, 1.0, 4.0e15, 5.0e15, 1e300];
+        for k in 0..2000u32 {
+            let w = f64::from(k);
+            for r in [w, w + 0.5, w + 1e-9 * w.max(1.0), w - 1e-9 * w.max(1.0), w + 2e-9 * w.max(1.0), w - 3e-9 * w] {
+                rs.extend([r, r.next_up(), r.next_down()]);
+            }
+        }
+        let mut rng = crate::rng::SplitMix64::new(5);
+        rs.extend((0..20_000).map(|_| 10f64.powf(rng.range(-6.0, 15.0))));
+        for r in rs.into_iter().filter(|r| *r >= 0.0) {
+            // span / dt with dt = 1 is r itself
+            assert_eq!(substeps(r, 1.0).to_bits(), substeps_libm(r).to_bits(), "r = {r:e}");
+        }
+    }
 }

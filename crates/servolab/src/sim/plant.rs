@@ -147,6 +147,11 @@ pub struct RobotPlant<'m> {
     lambda: Vec<f64>,
     any_stuck: bool,
     modes_changed: bool,
+    /// No joint has Coulomb friction and no motor a current limit: the modes never change
+    /// the dynamics, so deciding them is setting the direction of each joint's motion.
+    plain: bool,
+    /// The disturbance is zero at all times.
+    quiet: bool,
     /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
     fault: Option<PlantFault>,
     n: usize,
@@ -159,7 +164,7 @@ impl<'m> RobotPlant<'m> {
         let n = model.nv();
         assert_eq!(actuators.len(), n, "one actuator per joint");
         let mut dim = 2 * n;
-        let current_index = actuators
+        let current_index: Vec<Option<usize>> = actuators
             .iter()
             .map(|a| match a {
                 ActuatorSpec::Motor(m) if m.inductance > 0.0 => {
@@ -177,7 +182,13 @@ impl<'m> RobotPlant<'m> {
                     .as_ref()
                     .map_or((0.0, 0.0), |d| (d.gear_ratio.abs() * d.coulomb_pos, d.gear_ratio.abs() * d.coulomb_neg))
             })
-            .collect();
+            .collect::<Vec<(f64, f64)>>();
+        let plain = coulomb.iter().all(|&c| c == (0.0, 0.0))
+            && actuators.iter().zip(&current_index).all(|(a, ix)| match (a, ix) {
+                (ActuatorSpec::Motor(m), Some(_)) => m.current_limit.is_none(),
+                _ => true,
+            });
+        let quiet = disturbance.is_zero();
         Self {
             model,
             data: Data::new(model),
@@ -198,6 +209,8 @@ impl<'m> RobotPlant<'m> {
             lambda: vec![0.0; n],
             any_stuck: false,
             modes_changed: true,
+            plain,
+            quiet,
             fault: None,
             n,
             dim,
@@ -257,6 +270,7 @@ impl<'m> RobotPlant<'m> {
 
     /// Command after saturation (the applied voltage of a motor), armature current (NaN for
     /// a torque source) and joint torque of joint `k` at state `x`.
+    #[inline]
     pub fn actuator_output(&self, k: usize, x: &[f64]) -> (f64, f64, f64) {
         let qd = x[self.n + k];
         match &self.actuators[k] {
@@ -333,14 +347,17 @@ impl<'m> RobotPlant<'m> {
         for k in 0..n {
             let (_, _, tau) = self.actuator_output(k, x);
             let qd = x[n + k];
-            let coulomb_by_sign = if qd > 0.0 {
+            let coulomb_by_sign = if self.plain {
+                0.0
+            } else if qd > 0.0 {
                 self.coulomb[k].0
             } else if qd < 0.0 {
                 self.coulomb[k].1
             } else {
                 0.0
             };
-            self.tau[k] = tau - self.disturbance.at(t, k) + coulomb_by_sign;
+            let d = if self.quiet { 0.0 } else { self.disturbance.at(t, k) };
+            self.tau[k] = tau - d + coulomb_by_sign;
             if let Some(dx) = dx.as_deref_mut() {
                 if let Some(ix) = self.current_index[k] {
                     dx[ix] = match self.current_modes[k] {
@@ -369,10 +386,13 @@ impl<'m> RobotPlant<'m> {
     /// λ of the stuck joints included, into `self.friction`.
     fn accelerations(&mut self, x: &[f64]) {
         let n = self.n;
-        for k in 0..n {
-            let f = self.kinetic(k, self.modes[k]);
-            self.friction[k] = f;
-            self.tau[k] -= f;
+        if !self.plain {
+            // (plain: no Coulomb friction, `friction` stays 0)
+            for k in 0..n {
+                let f = self.kinetic(k, self.modes[k]);
+                self.friction[k] = f;
+                self.tau[k] -= f;
+            }
         }
         let (q, qd) = (&x[..n], &x[n..2 * n]);
         if self.any_stuck {
@@ -479,6 +499,15 @@ impl<'m> RobotPlant<'m> {
     /// the commanded voltage would drive it back inside. Sets `modes_changed`.
     fn decide_modes(&mut self, t: f64, x: &mut [f64]) {
         let n = self.n;
+        if self.plain {
+            // no friction, no current limit: no joint comes to rest, no mode changes anything
+            for k in 0..n {
+                self.modes[k] = if x[n + k] < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
+            }
+            self.any_stuck = false;
+            self.modes_changed = false;
+            return;
+        }
         let mut changed = self.decide_current_modes(x);
         let mut any_rest = false;
         for k in 0..n {
@@ -561,14 +590,16 @@ impl OdeSystem for RobotPlant<'_> {
         self.accelerations(x);
         dx[..n].copy_from_slice(&x[n..2 * n]);
         dx[n..2 * n].copy_from_slice(&self.accel);
-        for k in 0..n {
-            if self.modes[k] == FrictionMode::Stuck {
-                dx[n + k] = 0.0;
-                dx[k] = 0.0;
+        if self.any_stuck {
+            for k in 0..n {
+                if self.modes[k] == FrictionMode::Stuck {
+                    dx[n + k] = 0.0;
+                    dx[k] = 0.0;
+                }
             }
         }
         // (x finite, dx not) => the fault, for the simulator to name
-        if all_finite(x) {
+        if !all_finite(&dx[n..]) && all_finite(x) {
             if let Some(f) = self.classify(dx) {
                 self.fault = Some(f);
             }
@@ -624,4 +655,62 @@ impl OdeSystem for RobotPlant<'_> {
 /// Whether every entry of `v` is finite.
 fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|a| a.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{load, LoadOptions};
+
+    /// The fast path of a plant without friction, current limits or disturbance (`plain`,
+    /// `quiet`: no mode bookkeeping, no Coulomb or disturbance terms) gives the general path's
+    /// numbers bit for bit: the UR5 on ideal torque sources under a PD law, 2000 semi-implicit
+    /// Euler steps of 1 ms with the commands and the modes decided as the simulator does.
+    #[test]
+    fn the_plain_path_is_the_general_path_bit_for_bit() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/ur5_robot.urdf");
+        let model = load(path, &LoadOptions::default()).unwrap();
+        let n = model.nv();
+        let actuators = ActuatorSpec::of_model(&model).unwrap();
+        let mut fast = RobotPlant::new(&model, actuators.clone(), DisturbanceSettings::zero(n));
+        let mut general = RobotPlant::new(&model, actuators, DisturbanceSettings::zero(n));
+        assert!(fast.plain && fast.quiet, "the UR5 without drives is a plain plant");
+        (general.plain, general.quiet) = (false, false);
+        let q0: Vec<f64> = (0..n).map(|k| 0.2 * k as f64 - 0.4).collect();
+        let qd0: Vec<f64> = (0..n).map(|k| 0.3 - 0.1 * k as f64).collect();
+        let dim = fast.dim();
+        let (mut x1, mut x2) = (vec![0.0; dim], vec![0.0; dim]);
+        fast.initial_state(&q0, &qd0, &mut x1);
+        general.initial_state(&q0, &qd0, &mut x2);
+        let (mut dx1, mut dx2) = (vec![0.0; dim], vec![0.0; dim]);
+        let h = 1e-3;
+        for step in 0..2000 {
+            let t = step as f64 * h;
+            for (p, x) in [(&mut fast, &mut x1), (&mut general, &mut x2)] {
+                for k in 0..n {
+                    let target = if (step / 500) % 2 == 0 { 0.3 } else { -0.3 };
+                    p.u[k] = 400.0 * (target - x[k]) - 40.0 * x[n + k];
+                }
+                p.on_command(t, x);
+            }
+            fast.rhs(t, &x1, &mut dx1);
+            general.rhs(t, &x2, &mut dx2);
+            for (p, x, dx) in [(&mut fast, &mut x1, &dx1), (&mut general, &mut x2, &dx2)] {
+                for k in n..dim {
+                    x[k] += h * dx[k];
+                }
+                for k in 0..n {
+                    x[k] += h * x[n + k];
+                }
+                p.on_step(t + h, x, None);
+            }
+            let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&x1), bits(&x2), "state after step {step}");
+            assert_eq!(bits(&dx1), bits(&dx2), "derivative at step {step}");
+            assert_eq!(fast.modes(), general.modes(), "modes after step {step}");
+            assert_eq!(fast.friction_torques(), general.friction_torques());
+            assert_eq!(fast.rhs_changed_on_step(), general.rhs_changed_on_step());
+        }
+        assert!(x1.iter().all(|v| v.is_finite()));
+    }
 }
