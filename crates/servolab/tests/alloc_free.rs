@@ -20,6 +20,11 @@ fn exercise(model: &Model) {
     let qdd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64).sin()).collect();
     let tool = model.frames().len().checked_sub(1);
     let locked: Vec<bool> = (0..n).map(|i| i % 3 == 1).collect();
+    // a batch of 7 rows: one group of four lanes and three single calls
+    let mut batch = BatchData::new(model);
+    let rows = |x: &[f64]| x.iter().cycle().take(7 * n).copied().collect::<Vec<f64>>();
+    let (bq, bqd, bqdd) = (rows(&q), rows(&qd), rows(&qdd));
+    let mut btau = vec![0.0; 7 * n];
     let count = allocations(|| {
         for _ in 0..3 {
             rnea(model, &mut data, &q, &qd, &qdd);
@@ -43,6 +48,8 @@ fn exercise(model: &Model) {
                 frame_jacobian(model, &mut data, &q, tool);
             }
             joint_jacobians(model, &mut data, &q);
+            rnea_batch(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
+            rnea_batch_with_drives(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             // the independent-joint model's per-state pieces
             std::hint::black_box(servolab::joint::disturbance(model, &mut data, n - 1, &q, &qd, &qdd));
             std::hint::black_box(servolab::joint::effective_inertia(model, &mut data, 0, &q));

@@ -15,16 +15,19 @@
 //! N² B_m q̇ + |N| T_c± (counted once).
 
 mod aba;
+mod batch;
 mod coriolis;
 mod crba;
 mod derivatives;
 mod energy;
 mod gravity;
+mod lanes;
 mod rnea;
 mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
+pub use batch::{rnea_batch, rnea_batch_with_drives, BatchData};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_diagonal, crba_in, crba_with_drives, Convention};
 pub use derivatives::{

@@ -12,8 +12,19 @@
 // fdlibm's constants as it prints them (each rounds to the double fdlibm uses)
 #![allow(clippy::excessive_precision)]
 
+use super::lanes::{F64x4, Real};
+
 /// Past this |x| the three-part reduction loses accuracy: the C library's `sin_cos` instead.
 const MEDIUM: f64 = 1_048_576.0; // 2²⁰
+
+// 2/π and fdlibm's π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33 + 33 + 53 bits)
+const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
+const PIO2_1: f64 = 1.57079632673412561417e+00;
+const PIO2_2: f64 = 6.07710050630396597660e-11;
+const PIO2_3: f64 = 2.02226624871116645580e-21;
+// k = x 2/π rounded to nearest: adding and taking away 1.5 · 2⁵² rounds in the FPU
+// (|x 2/π| < 2²⁰), where `f64::round` is a call into libm
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
 
 /// (sin x, cos x).
 #[inline(always)]
@@ -24,14 +35,6 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= MEDIUM {
         return x.sin_cos();
     }
-    // 2/π and fdlibm's π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33 + 33 + 53 bits)
-    const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
-    const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_3: f64 = 2.02226624871116645580e-21;
-    // k = x 2/π rounded to nearest: adding and taking away 1.5 · 2⁵² rounds in the FPU
-    // (|x 2/π| < 2²⁰), where `f64::round` is a call into libm
-    const ROUNDER: f64 = 6_755_399_441_055_744.0;
     let k = (x * INV_PIO2 + ROUNDER) - ROUNDER;
     // k < 2²⁰ and 33-bit constants: k PIO2_1 and k PIO2_2 are exact, and so is x − k PIO2_1
     // (Sterbenz: the two are within a factor 2)
@@ -45,37 +48,79 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
-/// sin r for |r| ≤ π/4 (fdlibm's `__kernel_sin` with no tail).
+/// sin r for |r| ≤ π/4 (fdlibm's `__kernel_sin` with no tail), in every lane.
 #[inline(always)]
-fn kernel_sin(x: f64) -> f64 {
+fn kernel_sin<T: Real>(x: T) -> T {
     const S1: f64 = -1.66666666666666324348e-01;
     const S2: f64 = 8.33333333332248946124e-03;
     const S3: f64 = -1.98412698298579493134e-04;
     const S4: f64 = 2.75573137070700676789e-06;
     const S5: f64 = -2.50507602534068634195e-08;
     const S6: f64 = 1.58969099521155010221e-10;
+    let k = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let r = k(S2) + z * (k(S3) + z * k(S4)) + z * w * (k(S5) + z * k(S6));
     let v = z * x;
-    x + v * (S1 + z * r)
+    x + v * (k(S1) + z * r)
 }
 
-/// cos r for |r| ≤ π/4 (fdlibm's `__kernel_cos` with no tail).
+/// cos r for |r| ≤ π/4 (fdlibm's `__kernel_cos` with no tail), in every lane.
 #[inline(always)]
-fn kernel_cos(x: f64) -> f64 {
+fn kernel_cos<T: Real>(x: T) -> T {
     const C1: f64 = 4.16666666666666019037e-02;
     const C2: f64 = -1.38888888888741095749e-03;
     const C3: f64 = 2.48015872894767294178e-05;
     const C4: f64 = -2.75573143513906633035e-07;
     const C5: f64 = 2.08757232129817482790e-09;
     const C6: f64 = -1.13596475577881948265e-11;
+    let k = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + z * r)
+    let r = z * (k(C1) + z * (k(C2) + z * k(C3))) + w * w * (k(C4) + z * (k(C5) + z * k(C6)));
+    let hz = k(0.5) * z;
+    let w = k(1.0) - hz;
+    w + (((k(1.0) - w) - hz) + z * r)
+}
+
+/// [`sin_cos`] in each of four lanes, bit for bit: its branches become per-lane selects (a
+/// lane with |x| ≤ π/4 takes r = x and quadrant 0, as the scalar's first branch), and when a
+/// lane needs the C library (NaN, |x| ≥ 2²⁰) all four take the scalar path.
+#[inline(always)]
+pub(crate) fn sin_cos_x4(x: F64x4) -> (F64x4, F64x4) {
+    let xs = x.0;
+    if xs.iter().any(|x| x.is_nan() || x.abs() >= MEDIUM) {
+        let mut s = [0.0; 4];
+        let mut c = [0.0; 4];
+        for l in 0..4 {
+            (s[l], c[l]) = sin_cos(xs[l]);
+        }
+        return (F64x4(s), F64x4(c));
+    }
+    let mut k = [0.0; 4];
+    let mut r = [0.0; 4];
+    let mut quadrant = [0i64; 4];
+    for l in 0..4 {
+        let x = xs[l];
+        let kl = (x * INV_PIO2 + ROUNDER) - ROUNDER;
+        let rl = ((x - kl * PIO2_1) - kl * PIO2_2) - kl * PIO2_3;
+        let small = x.abs() <= std::f64::consts::FRAC_PI_4;
+        k[l] = kl;
+        r[l] = if small { x } else { rl };
+        quadrant[l] = if small { 0 } else { (kl as i64) & 3 };
+    }
+    let r = F64x4(r);
+    let (s, c) = (kernel_sin(r).0, kernel_cos(r).0);
+    let mut so = [0.0; 4];
+    let mut co = [0.0; 4];
+    for l in 0..4 {
+        // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s), as the scalar's match
+        let q = quadrant[l];
+        let (a, b) = if q & 1 == 1 { (c[l], s[l]) } else { (s[l], c[l]) };
+        so[l] = if q & 2 == 2 { -a } else { a };
+        co[l] = if q == 1 || q == 2 { -b } else { b };
+    }
+    (F64x4(so), F64x4(co))
 }
 
 #[cfg(test)]

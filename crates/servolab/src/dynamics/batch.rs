@@ -1,0 +1,157 @@
+//! Batches: one algorithm over the rows of (N × nv) state arrays, four rows at a time.
+//!
+//! The kernel is the single call's own source ([`super::rnea`] is generic over
+//! [`Real`](super::lanes::Real)), instantiated for four lanes of `f64`: each row's result is
+//! bit for bit the single call's on that row (README, Speed). On x86-64 the lanes compile to
+//! AVX2 when the CPU has it (detected at run time), to SSE2 otherwise; the rows past the
+//! last multiple of four take the single call. Single-threaded: a front end splits a large
+//! batch into blocks of rows, one [`BatchData`] per worker.
+
+use super::lanes::{F64x4, Sv, Xf};
+use super::rnea::{rnea_kernel, RneaScratch};
+use super::{drive_friction, rnea};
+use crate::model::Model;
+use crate::Data;
+
+/// Rows per kernel call.
+const LANES: usize = 4;
+
+/// Scratch for the batch functions on one [`Model`]: the lanes' body quantities and a
+/// [`Data`] for the rows past the last multiple of four. Build once, reuse for every call.
+#[derive(Clone, Debug)]
+pub struct BatchData {
+    data: Data,
+    lanes: Lanes,
+}
+
+impl BatchData {
+    /// Buffers sized for `model` (O(nv) memory: no n × n matrices).
+    pub fn new(model: &Model) -> Self {
+        let n = model.nv();
+        let (z, x) = (Sv::zero(), Xf { cols: [[F64x4([0.0; 4]); 3]; 3], trans: [F64x4([0.0; 4]); 3] });
+        Self {
+            data: Data::without_matrices(model),
+            lanes: Lanes { v: vec![z; n], a: vec![z; n], f: vec![z; n], x: vec![x; n], tau: vec![F64x4([0.0; 4]); n] },
+        }
+    }
+}
+
+/// Four states' body velocities, accelerations, forces and poses, and their τ.
+#[derive(Clone, Debug)]
+struct Lanes {
+    v: Vec<Sv<F64x4>>,
+    a: Vec<Sv<F64x4>>,
+    f: Vec<Sv<F64x4>>,
+    x: Vec<Xf<F64x4>>,
+    tau: Vec<F64x4>,
+}
+
+impl RneaScratch<F64x4> for Lanes {
+    #[inline(always)]
+    fn motion(&self, i: usize) -> (Sv<F64x4>, Sv<F64x4>) {
+        (self.v[i], self.a[i])
+    }
+    #[inline(always)]
+    fn set_body(&mut self, i: usize, v: Sv<F64x4>, a: Sv<F64x4>, f: Sv<F64x4>, x: Xf<F64x4>) {
+        (self.v[i], self.a[i], self.f[i], self.x[i]) = (v, a, f, x);
+    }
+    #[inline(always)]
+    fn force_and_pose(&self, i: usize) -> (Sv<F64x4>, Xf<F64x4>) {
+        (self.f[i], self.x[i])
+    }
+    #[inline(always)]
+    fn add_force(&mut self, i: usize, f: Sv<F64x4>) {
+        self.f[i] = self.f[i].plus(&f);
+    }
+    #[inline(always)]
+    fn set_tau(&mut self, i: usize, tau: F64x4) {
+        self.tau[i] = tau;
+    }
+}
+
+/// The number of rows of a batch, checking the arrays' lengths.
+fn rows(model: &Model, arrays: &[(&str, usize)]) -> usize {
+    let n = model.nv();
+    let len = arrays[0].1;
+    for &(name, l) in arrays {
+        assert!(l == len && (n == 0 || l % n == 0), "{name}: wrong length: expected {len}, a multiple of {n}, got {l}");
+    }
+    if n == 0 {
+        0
+    } else {
+        len / n
+    }
+}
+
+/// [`rnea`] over the rows of `q`, `qd`, `qdd` (each N × nv, row-major: len N · nv): row r of
+/// `tau` (N × nv) is τ of row r, bit for bit the single call's. Allocation-free.
+pub fn rnea_batch(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+    let rows = rows(model, &[("q", q.len()), ("qd", qd.len()), ("qdd", qdd.len()), ("tau", tau.len())]);
+    let n = model.nv();
+    let full = rows / LANES * LANES;
+    rnea_lanes(model, &mut data.lanes, &q[..full * n], &qd[..full * n], &qdd[..full * n], &mut tau[..full * n]);
+    for r in full..rows {
+        let row = r * n..(r + 1) * n;
+        let t = rnea(model, &mut data.data, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
+        tau[row].copy_from_slice(t);
+    }
+}
+
+/// [`super::rnea_with_drives`] over the rows, as [`rnea_batch`]: each row bit for bit the
+/// single call's. Allocation-free.
+pub fn rnea_batch_with_drives(
+    model: &Model,
+    data: &mut BatchData,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    tau: &mut [f64],
+) {
+    rnea_batch(model, data, q, qd, qdd, tau);
+    let n = model.nv();
+    for (r, t) in tau.chunks_exact_mut(n.max(1)).enumerate() {
+        // the single call's sum, in its order
+        for i in 0..n {
+            let k = r * n + i;
+            t[i] += model.armature[i] * qdd[k] + drive_friction(model, i, qd[k]);
+        }
+    }
+}
+
+/// The kernel over rows in groups of four (`q.len()` a multiple of 4 nv), AVX2 when the CPU
+/// has it.
+fn rnea_lanes(model: &Model, lanes: &mut Lanes, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above
+        return unsafe { rnea_lanes_avx2(model, lanes, q, qd, qdd, tau) };
+    }
+    rnea_groups(model, lanes, q, qd, qdd, tau)
+}
+
+/// [`rnea_groups`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn rnea_lanes_avx2(model: &Model, lanes: &mut Lanes, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+    rnea_groups(model, lanes, q, qd, qdd, tau)
+}
+
+#[inline(always)]
+fn rnea_groups(model: &Model, lanes: &mut Lanes, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+    let n = model.nv();
+    if n == 0 {
+        return;
+    }
+    for (g, out) in tau.chunks_exact_mut(LANES * n).enumerate() {
+        let at = g * LANES * n;
+        // joint i of the four rows
+        let (q, qd, qdd) = (&q[at..at + LANES * n], &qd[at..at + LANES * n], &qdd[at..at + LANES * n]);
+        let gather = |x: &[f64], i: usize| F64x4([x[i], x[n + i], x[2 * n + i], x[3 * n + i]]);
+        rnea_kernel(model, lanes, |i| gather(q, i), |i| gather(qd, i), |i| gather(qdd, i));
+        for (i, t) in lanes.tau.iter().enumerate() {
+            for (l, x) in t.0.iter().enumerate() {
+                out[l * n + i] = *x;
+            }
+        }
+    }
+}
