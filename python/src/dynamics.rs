@@ -278,23 +278,21 @@ fn ik<'py>(
     to_py(py, &report::ik::json(&m, &answer))
 }
 
-/// One row of a batch: the model, a worker's `Data`, the row's inputs, the row's output.
-type RowFn<'a> = dyn Fn(&servolab::model::Model, &mut servolab::Data, &[&[f64]], &mut [f64]) + Sync + 'a;
-
-/// Runs `f(model, data, row_inputs, out_row)` over the rows on every core, with one `Data`
-/// per worker, the GIL released; the same algorithm as the single call, so bit for bit equal.
-/// Each row's inputs are checked finite in the same parallel pass (a row with a NaN or an
-/// infinity is skipped); when one was not, the error names the first such entry, scanning
+/// Runs `f(model, worker, block_inputs, block_out)` over blocks of rows on every core, with
+/// one `worker` (from `init`) per rayon task, the GIL released. Each block's inputs are
+/// checked finite in the same parallel pass (the block's numbers are still computed: a NaN
+/// stays in its row); when one was not, the error names the first such entry, scanning
 /// `inputs` in order as `names` name them.
-fn batch(
+fn batch<W>(
     py: Python<'_>,
     model: &Model,
     (names, inputs): (&[&str], &[&[f64]]),
     rows: usize,
     out_len: usize,
-    f: &RowFn<'_>,
+    init: &(dyn Fn(&servolab::model::Model) -> W + Sync),
+    f: &(dyn Fn(&servolab::model::Model, &mut W, &[&[f64]], &mut [f64]) + Sync),
 ) -> PyResult<Vec<f64>> {
-    // rows per rayon task: enough work per task that the split and the per-task `Data`
+    // rows per rayon task: enough work per task that the split and the per-task scratch
     // cost nothing next to the dynamics (a UR5 rnea is a few hundred ns)
     const BLOCK: usize = 512;
     let n = model.inner.nv();
@@ -302,35 +300,28 @@ fn batch(
     let mut out = vec![0.0; rows * out_len];
     let width = out_len.max(1);
     let non_finite = AtomicBool::new(false);
-    let one_row = |data: &mut servolab::Data, (i, o): (usize, &mut [f64])| {
-        // at most three inputs (q, v, a): no allocation per row
-        let mut row: [&[f64]; 3] = [&[]; 3];
+    let one_block = |w: &mut W, (b, o): (usize, &mut [f64])| {
+        // at most three inputs (q, v, a): no allocation per block
+        let block = b * BLOCK..b * BLOCK + o.len() / width;
+        let mut x: [&[f64]; 3] = [&[]; 3];
         let mut finite = true;
-        for (r, x) in row.iter_mut().zip(inputs) {
-            *r = &x[i * n..(i + 1) * n];
+        for (r, input) in x.iter_mut().zip(inputs) {
+            *r = &input[block.start * n..block.end * n];
             finite &= r.iter().all(|x| x.is_finite());
         }
-        if finite {
-            f(m, data, &row[..inputs.len()], o);
-        } else {
+        if !finite {
             non_finite.store(true, Ordering::Relaxed);
         }
+        f(m, w, &x[..inputs.len()], o);
     };
     py.detach(|| match servolab::study::parallel::pool() {
         // the library's pool: fewer threads when all cannot start, none (this thread) at worst
         Some(pool) => pool.install(|| {
-            out.par_chunks_mut(width * BLOCK).enumerate().for_each_init(
-                || servolab::Data::new(m),
-                |data, (b, block)| {
-                    for (k, o) in block.chunks_mut(width).enumerate() {
-                        one_row(data, (b * BLOCK + k, o));
-                    }
-                },
-            )
+            out.par_chunks_mut(width * BLOCK).enumerate().for_each_init(|| init(m), one_block);
         }),
         None => {
-            let mut data = servolab::Data::new(m);
-            out.chunks_mut(width).enumerate().for_each(|r| one_row(&mut data, r));
+            let mut w = init(m);
+            out.chunks_mut(width * BLOCK).enumerate().for_each(|b| one_block(&mut w, b));
         }
     });
     if non_finite.into_inner() {
@@ -339,6 +330,34 @@ fn batch(
         }
     }
     Ok(out)
+}
+
+/// A [`batch`] of one single call per row: `f(model, data, row_inputs, out_row)`, the same
+/// algorithm as the single call, so bit for bit equal; rows that are not finite are skipped.
+fn batch_rows(
+    py: Python<'_>,
+    model: &Model,
+    inputs: (&[&str], &[&[f64]]),
+    rows: usize,
+    out_len: usize,
+    f: &(dyn Fn(&servolab::model::Model, &mut servolab::Data, &[&[f64]], &mut [f64]) + Sync),
+) -> PyResult<Vec<f64>> {
+    let n = model.inner.nv();
+    let width = out_len.max(1);
+    batch(py, model, inputs, rows, out_len, &servolab::Data::new, &|m, data, x, o| {
+        for (r, out_row) in o.chunks_mut(width).enumerate() {
+            let mut row: [&[f64]; 3] = [&[]; 3];
+            let mut finite = true;
+            for (ri, xi) in row.iter_mut().zip(x) {
+                *ri = &xi[r * n..(r + 1) * n];
+                finite &= ri.iter().all(|x| x.is_finite());
+            }
+            // a row with a NaN or an infinity is skipped ([`batch`] reports it)
+            if finite {
+                f(m, data, &row[..x.len()], out_row);
+            }
+        }
+    })
 }
 
 /// Checks that every batch input has the same number of rows.
@@ -364,10 +383,12 @@ fn rnea_batch<'py>(
     let n = model.inner.nv();
     let ((nq, q), (nv_, v), (na, a)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("A", &a, n)?);
     let rows = same_rows(&["Q", "V", "A"], &[nq, nv_, na])?;
-    let out = batch(py, model, (&["Q", "V", "A"], &[&q, &v, &a]), rows, n, &|m, d, x, o| {
-        let tau =
-            if drives { dyn_::rnea_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::rnea(m, d, x[0], x[1], x[2]) };
-        o.copy_from_slice(tau);
+    let out = batch(py, model, (&["Q", "V", "A"], &[&q, &v, &a]), rows, n, &dyn_::BatchData::new, &|m, bd, x, o| {
+        if drives {
+            dyn_::rnea_batch_with_drives(m, bd, x[0], x[1], x[2], o)
+        } else {
+            dyn_::rnea_batch(m, bd, x[0], x[1], x[2], o)
+        }
     })?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
@@ -386,7 +407,7 @@ fn aba_batch<'py>(
     let n = model.inner.nv();
     let ((nq, q), (nv_, v), (nt, t)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("TAU", &tau, n)?);
     let rows = same_rows(&["Q", "V", "TAU"], &[nq, nv_, nt])?;
-    let out = batch(py, model, (&["Q", "V", "TAU"], &[&q, &v, &t]), rows, n, &|m, d, x, o| {
+    let out = batch_rows(py, model, (&["Q", "V", "TAU"], &[&q, &v, &t]), rows, n, &|m, d, x, o| {
         let qdd =
             if drives { dyn_::aba_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::aba(m, d, x[0], x[1], x[2]) };
         o.copy_from_slice(qdd);
@@ -405,7 +426,7 @@ fn crba_batch<'py>(
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch(py, model, (&["Q"], &[&q]), rows, n * n, &|m, d, x, o| {
+    let out = batch_rows(py, model, (&["Q"], &[&q]), rows, n * n, &|m, d, x, o| {
         let mm = if drives { dyn_::crba_with_drives(m, d, x[0]) } else { dyn_::crba(m, d, x[0]) };
         for i in 0..n {
             for j in 0..n {
@@ -421,7 +442,7 @@ fn crba_batch<'py>(
 fn gravity_batch<'py>(py: Python<'py>, model: &Model, q: Matrix<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch(py, model, (&["Q"], &[&q]), rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])))?;
+    let out = batch_rows(py, model, (&["Q"], &[&q]), rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])))?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 

@@ -116,6 +116,31 @@ def test_batches_equal_the_single_calls_bit_for_bit(urdf):
     assert servolab.rnea_batch(m, Q[:0], V[:0], A[:0]).shape == (0, m.nv)
 
 
+@pytest.mark.parametrize("source", ["builtin:planar2", "builtin:puma560", str(UR5), str(PANDA)],
+                         ids=["planar2", "puma560", "ur5", "panda"])
+def test_rnea_batch_on_four_lanes_is_the_single_call_bit_for_bit(source):
+    # the batch runs four rows at a time (the library's rnea_batch): every row count modulo
+    # 4, rows past a block of 512, angles in every branch of the inline sin/cos (|q| <= pi/4,
+    # the reduced range, multiples of pi/4, past 2**20), with and without drives
+    m = servolab.load(source)
+    d = servolab.Data(m)
+    rng = np.random.default_rng(15)
+    for N in [1, 2, 3, 4, 5, 7, 513, 1030]:
+        Q = rng.uniform(-7, 7, size=(N, m.nv))
+        pick = rng.integers(0, 4, size=Q.shape)
+        Q[pick == 1] = np.pi / 4 * rng.integers(-8, 9, size=int((pick == 1).sum()))
+        Q[pick == 2] = rng.uniform(-3e6, 3e6, size=int((pick == 2).sum()))
+        V, A = rng.normal(size=(N, m.nv)) * 3, rng.normal(size=(N, m.nv)) * 10
+        for drives in [False, True]:
+            T = servolab.rnea_batch(m, Q, V, A, drives=drives)
+            for i in range(N):
+                one = servolab.rnea(m, d, Q[i], V[i], A[i], drives=drives)
+                assert T[i].tobytes() == one.tobytes(), (source, N, i, drives)
+    # a strided (non-contiguous) batch is the same
+    Q2 = np.repeat(Q, 2, axis=0)[::2]
+    assert servolab.rnea_batch(m, Q2, V, A).tobytes() == servolab.rnea_batch(m, Q, V, A).tobytes()
+
+
 def test_wrong_lengths_and_nan_name_the_argument():
     m = servolab.load("builtin:puma560")
     d = servolab.Data(m)

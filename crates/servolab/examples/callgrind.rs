@@ -9,7 +9,8 @@
 //! ```
 //!
 //! ALGO: rnea, crba (crba_local, crba_world: either convention), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
-//! sim_step (the closed-loop step of `servolab bench`).
+//! sim_step (the closed-loop step of `servolab bench`), rnea_batch (one `rnea_batch` over
+//! CALLS rows: the difference of the two runs over CALLS is the cost of a row).
 
 use servolab::dynamics::*;
 use servolab::model::InertiaCheck;
@@ -42,6 +43,15 @@ fn main() {
     let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
     let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
     let qdd: Vec<f64> = (0..n).map(|i| -0.2 + 0.07 * i as f64).collect();
+    if algo == "rnea_batch" {
+        let rows = |x: &[f64]| x.iter().cycle().take(calls * n).copied().collect::<Vec<f64>>();
+        let (q, qd, qdd) = (rows(&q), rows(&qd), rows(&qdd));
+        let mut tau = vec![0.0; calls * n];
+        let mut batch = BatchData::new(&model);
+        rnea_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut tau);
+        black_box(&tau);
+        return;
+    }
     let d = &mut data;
     for _ in 0..calls {
         let (q, qd, qdd) = (black_box(&q[..]), black_box(&qd[..]), black_box(&qdd[..]));
