@@ -307,7 +307,8 @@ fn batch<W>(
         let mut finite = true;
         for (r, input) in x.iter_mut().zip(inputs) {
             *r = &input[block.start * n..block.end * n];
-            finite &= r.iter().all(|x| x.is_finite());
+            // no early exit: the scan vectorizes
+            finite &= r.iter().fold(true, |ok, x| ok & x.is_finite());
         }
         if !finite {
             non_finite.store(true, Ordering::Relaxed);
@@ -368,8 +369,8 @@ fn same_rows(names: &[&str], rows: &[usize]) -> PyResult<usize> {
     }
 }
 
-/// ``rnea`` over the rows of Q, V, A (each N × nv) on every core, the GIL released: an
-/// N × nv array, each row bit for bit the single call's.
+/// ``rnea`` over the rows of Q, V, A (each N × nv) on every core, four rows at a time, the GIL
+/// released: an N × nv array, each row bit for bit the single call's.
 #[pyfunction]
 #[pyo3(signature = (model, q, v, a, drives=false))]
 fn rnea_batch<'py>(
@@ -437,12 +438,15 @@ fn crba_batch<'py>(
     PyArray1::from_vec(py, out).reshape([rows, n, n])
 }
 
-/// ``gravity`` over the rows of Q (N × nv): an N × nv array.
+/// ``gravity`` over the rows of Q (N × nv) on every core, four rows at a time: an N × nv
+/// array, each row bit for bit the single call's.
 #[pyfunction]
 fn gravity_batch<'py>(py: Python<'py>, model: &Model, q: Matrix<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch_rows(py, model, (&["Q"], &[&q]), rows, n, &|m, d, x, o| o.copy_from_slice(dyn_::gravity(m, d, x[0])))?;
+    let out = batch(py, model, (&["Q"], &[&q]), rows, n, &dyn_::BatchData::new, &|m, bd, x, o| {
+        dyn_::gravity_batch(m, bd, x[0], o)
+    })?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 

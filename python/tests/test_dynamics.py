@@ -118,7 +118,7 @@ def test_batches_equal_the_single_calls_bit_for_bit(urdf):
 
 @pytest.mark.parametrize("source", ["builtin:planar2", "builtin:puma560", str(UR5), str(PANDA)],
                          ids=["planar2", "puma560", "ur5", "panda"])
-def test_rnea_batch_on_four_lanes_is_the_single_call_bit_for_bit(source):
+def test_rnea_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_bit(source):
     # the batch runs four rows at a time (the library's rnea_batch): every row count modulo
     # 4, rows past a block of 512, angles in every branch of the inline sin/cos (|q| <= pi/4,
     # the reduced range, multiples of pi/4, past 2**20), with and without drives
@@ -136,6 +136,8 @@ def test_rnea_batch_on_four_lanes_is_the_single_call_bit_for_bit(source):
             for i in range(N):
                 one = servolab.rnea(m, d, Q[i], V[i], A[i], drives=drives)
                 assert T[i].tobytes() == one.tobytes(), (source, N, i, drives)
+        G = servolab.gravity_batch(m, Q)
+        assert all(G[i].tobytes() == servolab.gravity(m, d, Q[i]).tobytes() for i in range(N)), (source, N)
     # a strided (non-contiguous) batch is the same
     Q2 = np.repeat(Q, 2, axis=0)[::2]
     assert servolab.rnea_batch(m, Q2, V, A).tobytes() == servolab.rnea_batch(m, Q, V, A).tobytes()

@@ -50,6 +50,7 @@ fn exercise(model: &Model) {
             joint_jacobians(model, &mut data, &q);
             rnea_batch(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             rnea_batch_with_drives(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
+            gravity_batch(model, &mut batch, &bq, &mut btau);
             // the independent-joint model's per-state pieces
             std::hint::black_box(servolab::joint::disturbance(model, &mut data, n - 1, &q, &qd, &qdd));
             std::hint::black_box(servolab::joint::effective_inertia(model, &mut data, 0, &q));

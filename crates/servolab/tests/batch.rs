@@ -9,7 +9,9 @@ mod common;
 use common::{random_model, Rng};
 use proptest::prelude::*;
 use servolab::actuator::Drive;
-use servolab::dynamics::{rnea, rnea_batch, rnea_batch_with_drives, rnea_with_drives, BatchData};
+use servolab::dynamics::{
+    gravity, gravity_batch, rnea, rnea_batch, rnea_batch_with_drives, rnea_with_drives, BatchData,
+};
 use servolab::model::urdf::{load_urdf, UrdfOptions};
 use servolab::{Data, Model};
 
@@ -75,13 +77,20 @@ fn check(model: &Model, rows: usize, seed: u64) {
             assert_eq!(bits(&tau[row]), bits(one), "{}: row {r} of {rows}, drives {drives}", model.name());
         }
     }
+    let mut g = vec![f64::NAN; rows * n];
+    gravity_batch(model, &mut batch, &q, &mut g);
+    for r in 0..rows {
+        let row = r * n..(r + 1) * n;
+        let one = gravity(model, &mut data, &q[row.clone()]);
+        assert_eq!(bits(&g[row]), bits(one), "{}: gravity row {r} of {rows}", model.name());
+    }
 }
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     #[test]
-    fn rnea_batch_rows_are_the_single_calls_to_the_bit(
+    fn rnea_and_gravity_batch_rows_are_the_single_calls_to_the_bit(
         seed in any::<u64>(), n in 1usize..=20, rows in 0usize..=23, tree in any::<bool>(), drives in any::<bool>()
     ) {
         let model = random_model(seed, n.max(if tree { 2 } else { 1 }), tree);
@@ -91,7 +100,7 @@ proptest! {
 }
 
 #[test]
-fn rnea_batch_on_the_ur5_and_the_panda_is_the_single_calls() {
+fn the_batches_on_the_ur5_and_the_panda_are_the_single_calls() {
     let urdf_dir = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf"));
     for (i, file) in ["ur5_robot.urdf", "panda.urdf"].into_iter().enumerate() {
         let model = load_urdf(&urdf_dir.join(file), &UrdfOptions::default()).unwrap();

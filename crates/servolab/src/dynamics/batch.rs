@@ -7,9 +7,10 @@
 //! last multiple of four take the single call. Single-threaded: a front end splits a large
 //! batch into blocks of rows, one [`BatchData`] per worker.
 
-use super::lanes::{F64x4, Sv, Xf};
+use super::gravity::{gravity_kernel, GravityScratch};
+use super::lanes::{F64x4, Sv, Xf, V3};
 use super::rnea::{rnea_kernel, RneaScratch};
-use super::{drive_friction, rnea};
+use super::{drive_friction, gravity, rnea};
 use crate::model::Model;
 use crate::Data;
 
@@ -31,12 +32,21 @@ impl BatchData {
         let (z, x) = (Sv::zero(), Xf { cols: [[F64x4([0.0; 4]); 3]; 3], trans: [F64x4([0.0; 4]); 3] });
         Self {
             data: Data::without_matrices(model),
-            lanes: Lanes { v: vec![z; n], a: vec![z; n], f: vec![z; n], x: vec![x; n], tau: vec![F64x4([0.0; 4]); n] },
+            lanes: Lanes {
+                v: vec![z; n],
+                a: vec![z; n],
+                f: vec![z; n],
+                x: vec![x; n],
+                tau: vec![F64x4([0.0; 4]); n],
+                m: vec![F64x4([0.0; 4]); n],
+                h: vec![[F64x4([0.0; 4]); 3]; n],
+            },
         }
     }
 }
 
-/// Four states' body velocities, accelerations, forces and poses, and their τ.
+/// Four states' body velocities, accelerations, forces and poses, and their τ (the RNEA);
+/// world poses in `x`, joint axes in `v`, composite (m, h) and g in `tau` (gravity).
 #[derive(Clone, Debug)]
 struct Lanes {
     v: Vec<Sv<F64x4>>,
@@ -44,6 +54,8 @@ struct Lanes {
     f: Vec<Sv<F64x4>>,
     x: Vec<Xf<F64x4>>,
     tau: Vec<F64x4>,
+    m: Vec<F64x4>,
+    h: Vec<V3<F64x4>>,
 }
 
 impl RneaScratch<F64x4> for Lanes {
@@ -66,6 +78,33 @@ impl RneaScratch<F64x4> for Lanes {
     #[inline(always)]
     fn set_tau(&mut self, i: usize, tau: F64x4) {
         self.tau[i] = tau;
+    }
+}
+
+impl GravityScratch<F64x4> for Lanes {
+    #[inline(always)]
+    fn pose(&self, i: usize) -> Xf<F64x4> {
+        self.x[i]
+    }
+    #[inline(always)]
+    fn set_pose(&mut self, i: usize, pose: Xf<F64x4>, s: Sv<F64x4>) {
+        (self.x[i], self.v[i]) = (pose, s);
+    }
+    #[inline(always)]
+    fn axis(&self, i: usize) -> Sv<F64x4> {
+        self.v[i]
+    }
+    #[inline(always)]
+    fn composite(&self, i: usize) -> (F64x4, V3<F64x4>) {
+        (self.m[i], self.h[i])
+    }
+    #[inline(always)]
+    fn set_composite(&mut self, i: usize, m: F64x4, h: V3<F64x4>) {
+        (self.m[i], self.h[i]) = (m, h);
+    }
+    #[inline(always)]
+    fn set_gravity(&mut self, i: usize, g: F64x4) {
+        self.tau[i] = g;
     }
 }
 
@@ -144,13 +183,104 @@ fn rnea_groups(model: &Model, lanes: &mut Lanes, q: &[f64], qd: &[f64], qdd: &[f
     }
     for (g, out) in tau.chunks_exact_mut(LANES * n).enumerate() {
         let at = g * LANES * n;
-        // joint i of the four rows
         let (q, qd, qdd) = (&q[at..at + LANES * n], &qd[at..at + LANES * n], &qdd[at..at + LANES * n]);
-        let gather = |x: &[f64], i: usize| F64x4([x[i], x[n + i], x[2 * n + i], x[3 * n + i]]);
-        rnea_kernel(model, lanes, |i| gather(q, i), |i| gather(qd, i), |i| gather(qdd, i));
-        for (i, t) in lanes.tau.iter().enumerate() {
-            for (l, x) in t.0.iter().enumerate() {
-                out[l * n + i] = *x;
+        rnea_kernel(model, lanes, |i| gather(q, n, i), |i| gather(qd, n, i), |i| gather(qdd, n, i));
+        scatter(&lanes.tau, n, out);
+    }
+}
+
+/// [`gravity`] over the rows of `q` (N × nv, row-major): row r of `g` (N × nv) is g(q) of
+/// row r, bit for bit the single call's. Allocation-free.
+pub fn gravity_batch(model: &Model, data: &mut BatchData, q: &[f64], g: &mut [f64]) {
+    let rows = rows(model, &[("q", q.len()), ("g", g.len())]);
+    let n = model.nv();
+    let full = rows / LANES * LANES;
+    gravity_lanes(model, &mut data.lanes, &q[..full * n], &mut g[..full * n]);
+    for r in full..rows {
+        let row = r * n..(r + 1) * n;
+        g[row.clone()].copy_from_slice(gravity(model, &mut data.data, &q[row]));
+    }
+}
+
+/// The gravity kernel over rows in groups of four, AVX2 when the CPU has it.
+fn gravity_lanes(model: &Model, lanes: &mut Lanes, q: &[f64], g: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above
+        return unsafe { gravity_lanes_avx2(model, lanes, q, g) };
+    }
+    gravity_groups(model, lanes, q, g)
+}
+
+/// [`gravity_groups`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn gravity_lanes_avx2(model: &Model, lanes: &mut Lanes, q: &[f64], g: &mut [f64]) {
+    gravity_groups(model, lanes, q, g)
+}
+
+#[inline(always)]
+fn gravity_groups(model: &Model, lanes: &mut Lanes, q: &[f64], g: &mut [f64]) {
+    let n = model.nv();
+    if n == 0 {
+        return;
+    }
+    for (k, out) in g.chunks_exact_mut(LANES * n).enumerate() {
+        let q = &q[k * LANES * n..(k + 1) * LANES * n];
+        gravity_kernel(model, lanes, |i| gather(q, n, i));
+        scatter(&lanes.tau, n, out);
+    }
+}
+
+/// Joint i of the four rows of `x` (4 × n).
+#[inline(always)]
+fn gather(x: &[f64], n: usize, i: usize) -> F64x4 {
+    F64x4([x[i], x[n + i], x[2 * n + i], x[3 * n + i]])
+}
+
+/// The lanes' per-joint results into the four rows of `out` (4 × n).
+#[inline(always)]
+fn scatter(lanes: &[F64x4], n: usize, out: &mut [f64]) {
+    for (i, t) in lanes.iter().enumerate() {
+        for (l, x) in t.0.iter().enumerate() {
+            out[l * n + i] = *x;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::rnea::tests::random_tree;
+    use crate::rng::SplitMix64;
+
+    /// The portable build of the lanes (what a CPU without AVX2 runs) is the single call to
+    /// the bit as well; tests/batch.rs covers the path the CPU detects.
+    #[test]
+    fn the_portable_lanes_are_the_single_calls_to_the_bit() {
+        let mut rng = SplitMix64::new(4);
+        for n in [1, 3, 6, 7] {
+            let model = random_tree(&mut rng, n);
+            let rows = 8;
+            let mut x = || (0..rows * n).map(|k| rng.range(-10.0, 10.0) * [1.0, 1e6][k % 2]).collect::<Vec<f64>>();
+            let (q, qd, qdd) = (x(), x(), x());
+            let mut lanes = BatchData::new(&model).lanes;
+            let (mut tau, mut g) = (vec![0.0; rows * n], vec![0.0; rows * n]);
+            rnea_groups(&model, &mut lanes, &q, &qd, &qdd, &mut tau);
+            gravity_groups(&model, &mut lanes, &q, &mut g);
+            let mut data = Data::new(&model);
+            for r in 0..rows {
+                let row = r * n..(r + 1) * n;
+                let one = rnea(&model, &mut data, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]).to_vec();
+                assert_eq!(
+                    tau[row.clone()].iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    one.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+                );
+                let one = gravity(&model, &mut data, &q[row.clone()]).to_vec();
+                assert_eq!(
+                    g[row].iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    one.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+                );
             }
         }
     }

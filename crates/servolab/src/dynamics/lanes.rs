@@ -128,6 +128,12 @@ pub(crate) fn cross<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
+/// a · b, in `nalgebra`'s order for 3-vectors: (a₀b₀ + a₁b₁) + a₂b₂.
+#[inline(always)]
+pub(crate) fn dot<T: Real>(a: V3<T>, b: V3<T>) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
 /// M x for M by columns, in `nalgebra`'s order (its `gemv`: column 0 times x₀, then each
 /// further column added).
 #[inline(always)]
@@ -144,6 +150,14 @@ pub(crate) fn mat_t_vec<T: Real>(m: &[V3<T>; 3], x: V3<T>) -> V3<T> {
 }
 
 impl<T: Real> Xf<T> {
+    /// `Transform::compose`: self ∘ other, the rotation's columns R₁ r₂ⱼ as `nalgebra`'s
+    /// `gemm` (one `gemv` per column).
+    #[inline(always)]
+    pub fn compose(&self, o: &Xf<T>) -> Xf<T> {
+        let cols = [mat_vec(&self.cols, o.cols[0]), mat_vec(&self.cols, o.cols[1]), mat_vec(&self.cols, o.cols[2])];
+        Xf { cols, trans: add(mat_vec(&self.cols, o.trans), self.trans) }
+    }
+
     /// `Transform::inv_act_motion`: a motion in the parent's coordinates in the child's.
     #[inline(always)]
     pub fn inv_act_motion(&self, m: &Sv<T>) -> Sv<T> {

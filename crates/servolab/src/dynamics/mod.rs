@@ -27,7 +27,7 @@ mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
-pub use batch::{rnea_batch, rnea_batch_with_drives, BatchData};
+pub use batch::{gravity_batch, rnea_batch, rnea_batch_with_drives, BatchData};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_diagonal, crba_in, crba_with_drives, Convention};
 pub use derivatives::{

@@ -119,7 +119,7 @@ pub(crate) fn rnea_kernel<T: Real>(
 /// [`super::joint_transform`] in the kernel's numbers: X = P · Rz(q) mixes the first two
 /// columns of P's rotation; a prismatic joint moves along P's third column.
 #[inline(always)]
-fn joint_transform_of<T: Real>(model: &Model, i: usize, qi: T) -> Xf<T> {
+pub(crate) fn joint_transform_of<T: Real>(model: &Model, i: usize, qi: T) -> Xf<T> {
     let x = &model.placements[i];
     let (c0, c1, c2) = (col3::<T>(&x.rot, 0), col3::<T>(&x.rot, 1), col3::<T>(&x.rot, 2));
     let trans = v3::<T>(&x.trans);
@@ -172,7 +172,7 @@ impl RneaScratch<f64> for Data {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::super::{axis_component, base_acceleration, joint_transform};
     use super::*;
     use crate::model::{JointSpec, ModelBuilder};
@@ -222,7 +222,7 @@ mod tests {
     }
 
     /// A random tree of `n` joints, a fifth of them prismatic, arbitrary axes and placements.
-    fn random_tree(rng: &mut SplitMix64, n: usize) -> Model {
+    pub(crate) fn random_tree(rng: &mut SplitMix64, n: usize) -> Model {
         let mut b = ModelBuilder::new("tree");
         b.gravity(Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), -9.81));
         let mut r3 = |lo: f64, hi: f64| Vec3::new(rng.range(lo, hi), rng.range(lo, hi), rng.range(lo, hi));

@@ -97,28 +97,31 @@ pub(crate) fn sin_cos_x4(x: F64x4) -> (F64x4, F64x4) {
         }
         return (F64x4(s), F64x4(c));
     }
-    let mut k = [0.0; 4];
     let mut r = [0.0; 4];
-    let mut quadrant = [0i64; 4];
+    let mut quadrant = [0u64; 4];
     for l in 0..4 {
         let x = xs[l];
-        let kl = (x * INV_PIO2 + ROUNDER) - ROUNDER;
-        let rl = ((x - kl * PIO2_1) - kl * PIO2_2) - kl * PIO2_3;
+        // t = k + 1.5 · 2⁵² has ulp 1: its low mantissa bits are those of k + 2⁵¹, so
+        // t's bits & 3 = k mod 4 = the scalar's `(k as i64) & 3`, without a conversion
+        let t = x * INV_PIO2 + ROUNDER;
+        let k = t - ROUNDER;
+        let rl = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
         let small = x.abs() <= std::f64::consts::FRAC_PI_4;
-        k[l] = kl;
         r[l] = if small { x } else { rl };
-        quadrant[l] = if small { 0 } else { (kl as i64) & 3 };
+        quadrant[l] = if small { 0 } else { t.to_bits() & 3 };
     }
     let r = F64x4(r);
     let (s, c) = (kernel_sin(r).0, kernel_cos(r).0);
     let mut so = [0.0; 4];
     let mut co = [0.0; 4];
     for l in 0..4 {
-        // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s), as the scalar's match
+        // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s), as the scalar's match:
+        // odd quadrants swap, sin is negated in 2 and 3, cos in 1 and 2 (the sign bit flipped,
+        // which is what `-x` does)
         let q = quadrant[l];
         let (a, b) = if q & 1 == 1 { (c[l], s[l]) } else { (s[l], c[l]) };
-        so[l] = if q & 2 == 2 { -a } else { a };
-        co[l] = if q == 1 || q == 2 { -b } else { b };
+        so[l] = f64::from_bits(a.to_bits() ^ ((q & 2) << 62));
+        co[l] = f64::from_bits(b.to_bits() ^ (((q + 1) & 2) << 62));
     }
     (F64x4(so), F64x4(co))
 }
