@@ -278,6 +278,9 @@ fn ik<'py>(
     to_py(py, &report::ik::json(&m, &answer))
 }
 
+/// A block (or a row) of a batch: the model, a worker's scratch, the inputs, the output.
+type BlockFn<'a, W> = dyn Fn(&servolab::model::Model, &mut W, &[&[f64]], &mut [f64]) + Sync + 'a;
+
 /// Runs `f(model, worker, block_inputs, block_out)` over blocks of rows on every core, with
 /// one `worker` (from `init`) per rayon task, the GIL released. Each block's inputs are
 /// checked finite in the same parallel pass (the block's numbers are still computed: a NaN
@@ -290,7 +293,7 @@ fn batch<W>(
     rows: usize,
     out_len: usize,
     init: &(dyn Fn(&servolab::model::Model) -> W + Sync),
-    f: &(dyn Fn(&servolab::model::Model, &mut W, &[&[f64]], &mut [f64]) + Sync),
+    f: &BlockFn<'_, W>,
 ) -> PyResult<Vec<f64>> {
     // rows per rayon task: enough work per task that the split and the per-task scratch
     // cost nothing next to the dynamics (a UR5 rnea is a few hundred ns)
@@ -341,7 +344,7 @@ fn batch_rows(
     inputs: (&[&str], &[&[f64]]),
     rows: usize,
     out_len: usize,
-    f: &(dyn Fn(&servolab::model::Model, &mut servolab::Data, &[&[f64]], &mut [f64]) + Sync),
+    f: &BlockFn<'_, servolab::Data>,
 ) -> PyResult<Vec<f64>> {
     let n = model.inner.nv();
     let width = out_len.max(1);

@@ -9,6 +9,10 @@
 //! the body frames on trees with few ancestors per joint and the world on deeper ones.
 //! All of them are allocation-free.
 //!
+//! [`rnea_batch`] and [`gravity_batch`] run the kernels of [`rnea`] and [`gravity`] (written
+//! once, generic over the number type) on four states at a time, each row bit for bit the
+//! single call's.
+//!
 //! The rigid-body functions ([`rnea`], [`crba`], [`aba`], [`coriolis`], [`gravity`]) leave
 //! out the drives and the URDF joint friction, as Pinocchio does; the `*_with_drives`
 //! variants add the reflected rotor inertia N² J_m and the drive friction
