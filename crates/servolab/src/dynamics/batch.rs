@@ -115,11 +115,7 @@ fn rows(model: &Model, arrays: &[(&str, usize)]) -> usize {
     for &(name, l) in arrays {
         assert!(l == len && (n == 0 || l % n == 0), "{name}: wrong length: expected {len}, a multiple of {n}, got {l}");
     }
-    if n == 0 {
-        0
-    } else {
-        len / n
-    }
+    len.checked_div(n).unwrap_or(0)
 }
 
 /// [`rnea`] over the rows of `q`, `qd`, `qdd` (each N × nv, row-major: len N · nv): row r of
