@@ -9,22 +9,29 @@
 //! the body frames on trees with few ancestors per joint and the world on deeper ones.
 //! All of them are allocation-free.
 //!
+//! [`rnea_batch`] and [`gravity_batch`] run the kernels of [`rnea`] and [`gravity`] (written
+//! once, generic over the number type) on four states at a time, each row bit for bit the
+//! single call's.
+//!
 //! The rigid-body functions ([`rnea`], [`crba`], [`aba`], [`coriolis`], [`gravity`]) leave
 //! out the drives and the URDF joint friction, as Pinocchio does; the `*_with_drives`
 //! variants add the reflected rotor inertia N² J_m and the drive friction
 //! N² B_m q̇ + |N| T_c± (counted once).
 
 mod aba;
+mod batch;
 mod coriolis;
 mod crba;
 mod derivatives;
 mod energy;
 mod gravity;
+mod lanes;
 mod rnea;
 mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
+pub use batch::{gravity_batch, rnea_batch, rnea_batch_with_drives, BatchData};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_diagonal, crba_in, crba_with_drives, Convention};
 pub use derivatives::{
