@@ -8,7 +8,8 @@
 //!   target/release/examples/callgrind examples/urdf/ur5_robot.urdf crba $c 2>&1 | grep refs; done
 //! ```
 //!
-//! ALGO: rnea, crba (crba_local, crba_world: either convention), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
+//! ALGO: rnea, crba (crba_local, crba_world: either convention; crba_diagonal: the composites
+//! without the carries up the ancestors), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
 //! sim_step (the closed-loop step of `servolab bench`).
 
 use servolab::dynamics::*;
@@ -42,6 +43,7 @@ fn main() {
     let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
     let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
     let qdd: Vec<f64> = (0..n).map(|i| -0.2 + 0.07 * i as f64).collect();
+    let mut diagonal = vec![0.0; n];
     let d = &mut data;
     for _ in 0..calls {
         let (q, qd, qdd) = (black_box(&q[..]), black_box(&qd[..]), black_box(&qdd[..]));
@@ -50,6 +52,7 @@ fn main() {
             "crba" => drop(black_box(crba(&model, d, q))),
             "crba_local" => drop(black_box(crba_in(&model, d, q, Convention::Local))),
             "crba_world" => drop(black_box(crba_in(&model, d, q, Convention::World))),
+            "crba_diagonal" => black_box(crba_diagonal(&model, d, q, &mut diagonal)),
             "aba" => drop(black_box(aba(&model, d, q, qd, qdd))),
             "aba_drives" => drop(black_box(aba_with_drives(&model, d, q, qd, qdd))),
             "coriolis" => drop(black_box(coriolis(&model, d, q, qd))),

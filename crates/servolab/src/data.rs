@@ -41,6 +41,8 @@ pub struct Data {
     pub(crate) v_body: Vec<Motion>,
     pub(crate) a_body: Vec<Motion>,
     pub(crate) ycrb: Vec<Inertia>,
+    /// crba in world coordinates on chains: S_i's six components (ω, v), row k at k nv + i
+    pub(crate) s_rows: Vec<f64>,
     // articulated-body algorithm
     pub(crate) ia: Vec<Matrix6<f64>>,
     pub(crate) pa: Vec<Vector6<f64>>,
@@ -94,6 +96,7 @@ impl Data {
             v_body: vec![Motion::zero(); n],
             a_body: vec![Motion::zero(); n],
             ycrb: vec![Inertia::zero(); n],
+            s_rows: vec![0.0; 6 * n],
             ia: vec![Matrix6::zeros(); n],
             pa: vec![Vector6::zeros(); n],
             u: vec![Vector6::zeros(); n],

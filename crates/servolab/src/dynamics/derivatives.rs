@@ -35,7 +35,7 @@
 //! All functions are allocation-free after `Data::new`.
 
 use super::aba::backward_sweep;
-use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction};
+use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, has_avx2};
 use crate::model::{Model, NO_PARENT};
 use crate::spatial::{skew, Force, Inertia, Mat3, Motion, Vec3};
 use crate::Data;
@@ -84,8 +84,12 @@ pub struct DerivativeData {
     // D⁻¹ (the articulated-body algorithm's own buffers are those of [`Data`])
     /// per column c of D⁻¹: the articulated bias force of the backward pass
     fcol: Vector6s,
-    /// (i n + c): the acceleration of body i for a unit torque at joint c (c ≥ i)
+    /// (r n + c), r = `slot[i]`: the acceleration of body i for a unit torque at joint c
+    /// (c ≥ i), one row of n per open branch, not per body (a chain needs one row)
     acol: Vector6s,
+    /// the row of `acol` body i writes: its parent's when it is the parent's last child (the
+    /// parent's row is not read again), else the next one
+    slot: Vec<usize>,
 }
 
 type Vector6s = Vec<Vector6<f64>>;
@@ -122,6 +126,7 @@ impl DerivativeData {
             dfdv: vec![Force::zero(); n],
             fcol: vec![Vector6::zeros(); n],
             acol: vec![Vector6::zeros(); m * m],
+            slot: vec![0; n],
         }
     }
 }
@@ -221,19 +226,36 @@ fn rnea_derivatives_impl<'a>(
     qdd: &[f64],
     drives: bool,
 ) -> RneaDerivatives<'a> {
-    check_len(model, "q", q);
-    check_len(model, "qd", qd);
-    check_len(model, "qdd", qdd);
+    if has_avx2() {
+        // SAFETY: the CPU has AVX2, the one feature the function is compiled for
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            rnea_derivatives_avx2(model, data, q, qd, qdd, drives)
+        };
+    } else {
+        rnea_derivatives_run(model, data, q, qd, qdd, drives);
+    }
+    let d = &data.derivatives;
+    RneaDerivatives { dtau_dq: &d.dtau_dq, dtau_dqd: &d.dtau_dqd, dtau_dqdd: &d.dtau_dqdd }
+}
+
+/// [`rnea_derivatives_run`] built for AVX2 ([`super::has_avx2`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn rnea_derivatives_avx2(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], drives: bool) {
+    rnea_derivatives_run(model, data, q, qd, qdd, drives)
+}
+
+/// [`rnea_derivatives_impl`]'s work: the derivatives into `data.derivatives`, τ into `data.tau`.
+#[inline(always)]
+fn rnea_derivatives_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], drives: bool) {
     let n = model.nv();
     // forward: (q, q̇, q̈) => poses, S, v, Ṡ, a, f, Y and B of each body, and δa of each column
     let a0 = base_acceleration(model);
-    for i in 0..n {
-        kinematics(model, data, i, q[i], qd[i]);
-        let d = &mut data.derivatives;
-        let ap = parent_acceleration(model, d, i, a0);
-        let a = ap + d.sdot[i].scaled(qd[i]) + data.s[i].scaled(qdd[i]);
-        body_forces(model, d, &data.s[i], i, &ap, a);
-    }
+    forward_pass(model, data, q, qd, ("qdd", qdd), |data, i| {
+        let s = data.s[i];
+        body_acceleration(model, &mut data.derivatives, &s, i, a0, qd[i], |_| qdd[i]);
+    });
     backward(model, data, true);
     let d = &mut data.derivatives;
     for i in 0..n {
@@ -248,7 +270,43 @@ fn rnea_derivatives_impl<'a>(
             d.dtau_dqd[(i, i)] += viscous(model, i);
         }
     }
-    RneaDerivatives { dtau_dq: &d.dtau_dq, dtau_dqd: &d.dtau_dqd, dtau_dqdd: &d.dtau_dqdd }
+}
+
+/// The forward pass both derivatives start with: checks the lengths of q, q̇ and the third
+/// input (`name`, `x`), then from the root out each body's [`kinematics`] and `each(data, i)`.
+#[inline(always)]
+fn forward_pass(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    qd: &[f64],
+    (name, x): (&str, &[f64]),
+    mut each: impl FnMut(&mut Data, usize),
+) {
+    check_len(model, "q", q);
+    check_len(model, "qd", qd);
+    check_len(model, name, x);
+    for i in 0..model.nv() {
+        kinematics(model, data, i, q[i], qd[i]);
+        each(data, i);
+    }
+}
+
+/// The articulated-body algorithm's start at body i (its per-joint forward step, as in
+/// `aba.rs`): the articulated inertia and bias force begin as the body's own, Y_i and
+/// v_i ×* h_i, and c_i = v_i × S_i q̇_i is the velocity-product acceleration.
+#[inline(always)]
+fn articulated_body(data: &mut Data, i: usize, y: &Inertia, bias: &Force, c: Motion) {
+    data.ia[i] = y.to_matrix();
+    data.pa[i] = bias.to_vector();
+    data.c[i] = c;
+}
+
+/// The articulated-body algorithm's q̈_i = D_i⁻¹ (u_i − U_iᵀ a) from the acceleration a =
+/// a_λ(i) + c_i (as in `aba.rs`'s forward pass).
+#[inline(always)]
+fn joint_acceleration(dinv: f64, uu: f64, u: &Vector6<f64>, a: &Motion) -> f64 {
+    dinv * (uu - u.dot(&a.to_vector()))
 }
 
 /// Body i's pose and S_i (into `data.body_pose`, `data.s`), v_i, Ṡ_i, Y_i, v_i ×* h_i and
@@ -286,6 +344,25 @@ fn parent_acceleration(model: &Model, d: &DerivativeData, i: usize, a0: Motion) 
     }
 }
 
+/// Body i's acceleration in both forward passes: a = a_λ(i) + Ṡ_i q̇_i, q̈_i = `qdd(&a)` (the
+/// given q̈_i, or the ABA's), a_i = a + S_i q̈_i, then [`body_forces`]. Returns q̈_i.
+#[inline(always)]
+fn body_acceleration(
+    model: &Model,
+    d: &mut DerivativeData,
+    s: &Motion,
+    i: usize,
+    a0: Motion,
+    qdi: f64,
+    qdd: impl FnOnce(&Motion) -> f64,
+) -> f64 {
+    let ap = parent_acceleration(model, d, i, a0);
+    let a = ap + d.sdot[i].scaled(qdi);
+    let qddi = qdd(&a);
+    body_forces(model, d, s, i, &ap, a + s.scaled(qddi));
+    qddi
+}
+
 /// Body i's acceleration a_i, its force f_i = Y_i a_i + v_i ×* h_i and δa of ∂/∂q_i,
 /// a_λ(i) × S_i + v_λ(i) × Ṡ_i, from its parent's acceleration `ap` (the forward passes of
 /// both derivatives).
@@ -306,6 +383,7 @@ fn b_apply(p: &Vec3, aa: &Mat3, m: &Motion) -> Force {
 
 /// The backward pass of the RNEA derivatives over the bodies' a, f, Y, B, δa (set by the
 /// forward pass): ∂τ/∂q, ∂τ/∂q̇ and (with `mass`) the upper triangle of D.
+#[inline(always)]
 fn backward(model: &Model, data: &mut Data, mass: bool) {
     let n = model.nv();
     let d = &mut data.derivatives;
@@ -364,11 +442,23 @@ fn backward(model: &Model, data: &mut Data, mass: bool) {
 }
 
 /// Copies the upper triangle of a square matrix onto the lower.
+#[inline(always)]
 fn mirror_upper(m: &mut DMatrix<f64>) {
     let n = m.nrows();
     for c in 0..n {
         for r in c + 1..n {
             m[(r, c)] = m[(c, r)];
+        }
+    }
+}
+
+/// Copies the lower triangle of a square matrix onto the upper.
+#[inline(always)]
+fn mirror_lower(m: &mut DMatrix<f64>) {
+    let n = m.nrows();
+    for c in 0..n {
+        for r in c + 1..n {
+            m[(c, r)] = m[(r, c)];
         }
     }
 }
@@ -507,33 +597,52 @@ fn aba_derivatives_impl<'a>(
     tau: &[f64],
     drives: bool,
 ) -> AbaDerivatives<'a> {
-    check_len(model, "q", q);
-    check_len(model, "qd", qd);
-    check_len(model, "tau", tau);
+    if has_avx2() {
+        // SAFETY: the CPU has AVX2, the one feature the function is compiled for
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            aba_derivatives_avx2(model, data, q, qd, tau, drives)
+        };
+    } else {
+        aba_derivatives_run(model, data, q, qd, tau, drives);
+    }
+    let d = &mut data.derivatives;
+    // ∂q̈/∂u = −D⁻¹ ∂τ/∂u
+    neg_products(&d.dqdd_dtau, &d.dtau_dq, &d.dtau_dqd, &mut d.dqdd_dq, &mut d.dqdd_dqd);
+    AbaDerivatives { dqdd_dq: &d.dqdd_dq, dqdd_dqd: &d.dqdd_dqd, dqdd_dtau: &d.dqdd_dtau }
+}
+
+/// [`aba_derivatives_run`] built for AVX2 ([`super::has_avx2`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn aba_derivatives_avx2(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], drives: bool) {
+    aba_derivatives_run(model, data, q, qd, tau, drives)
+}
+
+/// [`aba_derivatives_impl`] up to the products with D⁻¹.
+#[inline(always)]
+fn aba_derivatives_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], drives: bool) {
     let n = model.nv();
     // forward: (q, q̇) => poses, S, v, Ṡ, Y, B; articulated inertias start as Y
-    for i in 0..n {
-        kinematics(model, data, i, q[i], qd[i]);
+    forward_pass(model, data, q, qd, ("tau", tau), |data, i| {
         let d = &data.derivatives;
-        data.ia[i] = d.yc[i].to_matrix();
-        data.pa[i] = d.bias[i].to_vector();
-        data.c[i] = d.sdot[i].scaled(qd[i]);
-    }
+        let (y, bias, c) = (d.yc[i], d.bias[i], d.sdot[i].scaled(qd[i]));
+        articulated_body(data, i, &y, &bias, c);
+    });
     // backward: the ABA's sweep; with it the upper triangle of D⁻¹ up to the terms from the
     // ancestors' accelerations (D⁻¹_ij, j in i's subtree: the unit torque at j seen at i)
     backward_sweep(model, data, qd, tau, drives, None, |d, i, s, u, dinv| {
         let end = model.subtree_end[i];
-        let minv = &mut d.dqdd_dtau;
-        minv[(i, i)] = dinv;
+        // the lower triangle (column i contiguous), mirrored at the end
+        let minv = &mut d.dqdd_dtau.as_mut_slice()[i * n..(i + 1) * n];
+        minv[i] = dinv;
         d.fcol[i] = u * dinv;
         for j in i + 1..end {
             let m = -dinv * s.dot(&d.fcol[j]);
-            minv[(i, j)] = m;
+            minv[j] = m;
             d.fcol[j] += u * m;
         }
-        for j in end..n {
-            minv[(i, j)] = 0.0;
-        }
+        minv[end..].fill(0.0);
     });
     // forward: q̈, a, f and δa; the rest of D⁻¹ (the ancestors' accelerations per column)
     let a0 = base_acceleration(model);
@@ -542,32 +651,36 @@ fn aba_derivatives_impl<'a>(
         for i in 0..n {
             let s = data.s[i];
             let p = model.parents[i];
-            let ap = parent_acceleration(model, d, i, a0);
-            let a = ap + data.c[i];
-            let (u, dinv) = (data.u[i], data.dinv[i]);
-            let qddi = dinv * (data.uu[i] - u.dot(&a.to_vector()));
+            let (u, dinv, uu) = (data.u[i], data.dinv[i], data.uu[i]);
+            let qddi = body_acceleration(model, d, &s, i, a0, qd[i], |a| joint_acceleration(dinv, uu, &u, a));
             data.qdd[i] = qddi;
-            body_forces(model, d, &s, i, &ap, a + s.scaled(qddi));
-            // D⁻¹_ic −= D_i⁻¹ U_iᵀ a_λ(i)(c), then a_i(c) = a_λ(i)(c) + S_i D⁻¹_ic, for c ≥ i
+            // D⁻¹_ci −= D_i⁻¹ U_iᵀ a_λ(i)(c), then a_i(c) = a_λ(i)(c) + S_i D⁻¹_ci, for c ≥ i
             let s6 = s.to_vector();
             let has_children = model.subtree_end[i] > i + 1;
-            let minv = &mut d.dqdd_dtau;
+            let minv = &mut d.dqdd_dtau.as_mut_slice()[i * n..(i + 1) * n];
+            let row = match p {
+                NO_PARENT => 0,
+                p if model.subtree_end[i] == model.subtree_end[p] => d.slot[p],
+                p => d.slot[p] + 1,
+            };
+            d.slot[i] = row;
             if p != NO_PARENT {
+                let from = d.slot[p] * n;
                 for c in i..n {
-                    let ap_c = d.acol[p * n + c];
-                    let m = minv[(i, c)] - dinv * u.dot(&ap_c);
-                    minv[(i, c)] = m;
+                    let ap_c = d.acol[from + c];
+                    let m = minv[c] - dinv * u.dot(&ap_c);
+                    minv[c] = m;
                     if has_children {
-                        d.acol[i * n + c] = ap_c + s6 * m;
+                        d.acol[row * n + c] = ap_c + s6 * m;
                     }
                 }
             } else if has_children {
                 for c in i..n {
-                    d.acol[i * n + c] = s6 * minv[(i, c)];
+                    d.acol[row * n + c] = s6 * minv[c];
                 }
             }
         }
-        mirror_upper(&mut d.dqdd_dtau);
+        mirror_lower(&mut d.dqdd_dtau);
     }
     // backward: ∂τ/∂q and ∂τ/∂q̇ at q̈
     backward(model, data, false);
@@ -577,9 +690,6 @@ fn aba_derivatives_impl<'a>(
             d.dtau_dqd[(i, i)] += viscous(model, i);
         }
     }
-    // ∂q̈/∂u = −D⁻¹ ∂τ/∂u
-    neg_products(&d.dqdd_dtau, &d.dtau_dq, &d.dtau_dqd, &mut d.dqdd_dq, &mut d.dqdd_dqd);
-    AbaDerivatives { dqdd_dq: &d.dqdd_dq, dqdd_dqd: &d.dqdd_dqd, dqdd_dtau: &d.dqdd_dtau }
 }
 
 #[cfg(test)]
@@ -618,6 +728,65 @@ mod tests {
             assert_eq!(o1, p1, "n = {n}");
             assert_eq!(o2, p2, "n = {n}");
             assert!((&o1 + &a * &b1).norm() < 1e-12 * n as f64, "n = {n}");
+        }
+    }
+
+    /// The D⁻¹ pass keeps the ancestors' accelerations in one row of n per open branch, not
+    /// one per body: one row for the 30-joint chain (main kept 30, 43 KB), two for the Panda
+    /// (its two fingers branch); D⁻¹ D = 1 to 1e-10 either way (D from the CRBA).
+    #[test]
+    fn inverse_pass_rows_per_open_branch() {
+        let dir = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+        let opts = crate::model::urdf::UrdfOptions::default();
+        for (file, rows) in [("crates/servolab/tests/data/random/chain30.urdf", 1), ("examples/urdf/panda.urdf", 2)] {
+            let model = crate::model::urdf::load_urdf(&dir.join(file), &opts).unwrap();
+            let n = model.nv();
+            let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
+            let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
+            let tau: Vec<f64> = (0..n).map(|i| 0.2 - 0.07 * i as f64).collect();
+            let mut data = Data::new(&model);
+            let minv = aba_derivatives(&model, &mut data, &q, &qd, &tau).dqdd_dtau.clone();
+            let used = data.derivatives.slot.iter().max().unwrap() + 1;
+            assert_eq!(used, rows, "{file}");
+            let d = crate::dynamics::crba(&model, &mut data, &q).clone();
+            let err = (&minv * &d - DMatrix::<f64>::identity(n, n)).norm();
+            assert!(err < 1e-10, "{file}: |D⁻¹ D − 1| = {err}");
+        }
+    }
+
+    /// The AVX2 builds of both derivatives give the plain builds' matrices bit for bit.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_builds_are_bit_for_bit_the_plain_ones() {
+        if !super::super::has_avx2() {
+            return;
+        }
+        let root = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+        let opts = crate::model::urdf::UrdfOptions::default();
+        for file in ["examples/urdf/panda.urdf", "crates/servolab/tests/data/random/chain12.urdf"] {
+            let model = crate::model::urdf::load_urdf(&root.join(file), &opts).unwrap();
+            let n = model.nv();
+            let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
+            let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
+            let x: Vec<f64> = (0..n).map(|i| 0.2 - 0.07 * i as f64).collect();
+            let mut data = Data::new(&model);
+            let all = |d: &DerivativeData| {
+                [&d.dtau_dq, &d.dtau_dqd, &d.dtau_dqdd, &d.dqdd_dtau]
+                    .iter()
+                    .flat_map(|m| m.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+                    .collect::<Vec<_>>()
+            };
+            for drives in [false, true] {
+                rnea_derivatives_run(&model, &mut data, &q, &qd, &x, drives);
+                aba_derivatives_run(&model, &mut data, &q, &qd, &x, drives);
+                let plain = all(&data.derivatives);
+                // SAFETY: the CPU has AVX2 (checked above)
+                unsafe {
+                    rnea_derivatives_avx2(&model, &mut data, &q, &qd, &x, drives);
+                    aba_derivatives_avx2(&model, &mut data, &q, &qd, &x, drives);
+                }
+                assert!(plain == all(&data.derivatives), "{file}, drives {drives}");
+            }
         }
     }
 

@@ -74,6 +74,18 @@ pub(crate) fn body_pose_and_axis(model: &Model, data: &mut Data, i: usize, qi: f
     data.body_pose[i] = pose;
 }
 
+/// Whether to run the AVX2 builds of the hot loops (`#[target_feature(enable = "avx2")]`
+/// twins of the plain functions, chosen at run time as the build targets plain x86-64): the
+/// same operations in the same order, so the same results bit for bit (no fused
+/// multiply-adds), in fewer instructions (four-wide vectors, three-operand forms).
+#[inline(always)]
+pub(crate) fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
 /// S_jᵀ f for a force f in joint j's body frame (S = e_z, angular or linear).
 #[inline(always)]
 pub(crate) fn axis_component(model: &Model, j: usize, f: &Force) -> f64 {
