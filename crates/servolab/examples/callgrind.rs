@@ -52,7 +52,10 @@ fn main() {
             "crba" => drop(black_box(crba(&model, d, q))),
             "crba_local" => drop(black_box(crba_in(&model, d, q, Convention::Local))),
             "crba_world" => drop(black_box(crba_in(&model, d, q, Convention::World))),
-            "crba_diagonal" => black_box(crba_diagonal(&model, d, q, &mut diagonal)),
+            "crba_diagonal" => {
+                crba_diagonal(&model, d, q, &mut diagonal);
+                black_box(&diagonal);
+            }
             "aba" => drop(black_box(aba(&model, d, q, qd, qdd))),
             "aba_drives" => drop(black_box(aba_with_drives(&model, d, q, qd, qdd))),
             "coriolis" => drop(black_box(coriolis(&model, d, q, qd))),

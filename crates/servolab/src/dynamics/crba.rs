@@ -323,7 +323,9 @@ mod tests {
             Vec3::new(0.1, -0.05, 0.2),
             Mat3::new(0.3, 0.01, -0.02, 0.01, 0.25, 0.03, -0.02, 0.03, 0.2),
         );
-        for (xyz, rpy) in [([0.3, -0.2, 0.5], [0.4, -1.1, 2.3]), ([0.0, 0.1, 0.0], [1.5707963267948966, 0.0, 0.0])] {
+        for (xyz, rpy) in
+            [([0.3, -0.2, 0.5], [0.4, -1.1, 2.3]), ([0.0, 0.1, 0.0], [std::f64::consts::FRAC_PI_2, 0.0, 0.0])]
+        {
             let x = Transform::from_xyz_rpy(xyz, rpy);
             let (want, got) = (x.act_inertia(&y), carry_inertia(&x, &y));
             assert!((want.to_matrix() - got.to_matrix()).norm() < 1e-14, "{want:?} vs {got:?}");
