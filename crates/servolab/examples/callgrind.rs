@@ -8,7 +8,8 @@
 //!   target/release/examples/callgrind examples/urdf/ur5_robot.urdf crba $c 2>&1 | grep refs; done
 //! ```
 //!
-//! ALGO: rnea, crba (crba_local, crba_world: either convention), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
+//! ALGO: rnea, crba (crba_local, crba_world: either convention; crba_diagonal: the composites
+//! without the carries up the ancestors), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
 //! sim_step (the closed-loop step of `servolab bench`), rnea_batch (one `rnea_batch` over
 //! CALLS rows: the difference of the two runs over CALLS is the cost of a row).
 
@@ -52,6 +53,7 @@ fn main() {
         black_box(&tau);
         return;
     }
+    let mut diagonal = vec![0.0; n];
     let d = &mut data;
     for _ in 0..calls {
         let (q, qd, qdd) = (black_box(&q[..]), black_box(&qd[..]), black_box(&qdd[..]));
@@ -60,6 +62,10 @@ fn main() {
             "crba" => drop(black_box(crba(&model, d, q))),
             "crba_local" => drop(black_box(crba_in(&model, d, q, Convention::Local))),
             "crba_world" => drop(black_box(crba_in(&model, d, q, Convention::World))),
+            "crba_diagonal" => {
+                crba_diagonal(&model, d, q, &mut diagonal);
+                black_box(&diagonal);
+            }
             "aba" => drop(black_box(aba(&model, d, q, qd, qdd))),
             "aba_drives" => drop(black_box(aba_with_drives(&model, d, q, qd, qdd))),
             "coriolis" => drop(black_box(coriolis(&model, d, q, qd))),
