@@ -95,6 +95,11 @@ pub async fn sweep(State(lab): State<Arc<Lab>>, body: Result<Bytes, BytesRejecti
         let params = grid(grid_spec)?;
         let src = lab2.root.scenario("scenario", &scenario)?;
         sweep::check_params_in(&src.text, &src.base_dir, &params).map_err(ApiError::bad)?;
+        // the CLI's bound on the results' bytes, before any variant runs: each variant's
+        // results are kept, and a trace lives while its variant streams (one per thread)
+        let n = sweep::grid_size(&params).unwrap_or(usize::MAX);
+        sweep::check_sweep_bytes(&src.scenario, n, sweep::threads().min(n))
+            .map_err(|e| ApiError::bad(format!("grid: {}", e.message)))?;
         let joints = sweep::joints_of_interest(&src.scenario, joint)
             .map_err(|e| ApiError::bad(format!("joint: {}", e.message)))?;
         Ok((src, params, joints))

@@ -470,3 +470,44 @@ fn latency_of_a_design_and_of_a_one_second_puma_pid_run() {
     );
     println!("server time: design (Puma joint 2) {design:.2} ms, design (bare plant) {bare:.2} ms, 1 s Puma PID run {run:.1} ms");
 }
+
+/// The lab's sweep had only its 2000-variant cap: 2000 variants of a large model were run
+/// whatever their results' size (the CLI refuses past 2 GiB). It now applies the CLI's bound
+/// (`servolab::study::sweep::check_sweep_bytes`) before any variant runs: 400, the CLI's one
+/// line naming `grid`, and the server keeps serving.
+#[test]
+fn a_lab_sweep_past_the_clis_memory_bound_is_refused_before_it_runs() {
+    use servolab::study::sweep::{MAX_SWEEP_BYTES, VARIANT_BYTES_FIXED, VARIANT_BYTES_PER_JOINT};
+    // the fewest joints whose 2000 variants pass the bound (the library's own estimate)
+    let n = ((MAX_SWEEP_BYTES / 2000.0 - VARIANT_BYTES_FIXED) / VARIANT_BYTES_PER_JOINT).ceil() as usize + 1;
+    let mut urdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+    for k in 1..=n {
+        urdf += &format!(
+            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\"/>\
+             <axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n<link name=\"l{k}\">\
+             <inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>\
+             </inertial></link>\n",
+            k - 1
+        );
+    }
+    urdf += "</robot>\n";
+    let name = format!("servolab-lab-test-chain-{}.urdf", std::process::id());
+    let file = repo().join("target").join(&name);
+    std::fs::create_dir_all(file.parent().unwrap()).unwrap();
+    std::fs::write(&file, urdf).unwrap();
+    let scenario = format!(
+        "model = \"target/{name}\"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = \"pd\"\nkp = 10.0\n\
+         kd = 1.0\n[reference]\ntarget = 0.0\n"
+    );
+    let (addr, stats) = start();
+    let t0 = Instant::now();
+    let r = post(addr, "/api/sweep", &json!({"scenario": scenario, "grid": {"controller.kp": "1:10:2000"}}));
+    let _ = std::fs::remove_file(&file);
+    assert_eq!(r.status, 400, "{}", String::from_utf8_lossy(&r.body));
+    let e = r.error();
+    assert!(e.starts_with("grid: expected a sweep whose results fit in 2 GiB"), "{e}");
+    assert!(e.contains(&format!("found 2000 variants of {n} joints")) && !e.contains('\n'), "{e}");
+    assert_eq!(stats.sweep_variants_run.load(std::sync::atomic::Ordering::SeqCst), 0, "a variant ran");
+    assert!(t0.elapsed() < Duration::from_secs(120));
+    assert_eq!(ok(post(addr, "/api/tune", &json!({"inertia": 1.0, "gain": 1.0, "omega": 1.0})))["kp"], 1.0);
+}
