@@ -79,7 +79,7 @@ fn finals(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 /// with `</html>`, JSON lines end with a newline and each line parses.
 fn assert_whole(name: &str, bytes: &[u8], summary: Option<&Value>) {
     if name == ".servolab-files" {
-        // the set's list (servolab::output::write_set): file names, one a line
+        // the set's list (servolab::output::write_set): one file a line
         let t = String::from_utf8(bytes.to_vec()).unwrap();
         assert!(t.is_empty() || t.ends_with('\n'), "{name} is cut short");
         return;
@@ -126,6 +126,14 @@ fn check(dir: &Path, reference: &BTreeMap<String, Vec<u8>>, what: &str) -> (usiz
     for (name, bytes) in &files {
         assert_whole(name, bytes, summary.as_ref());
         let want = reference.get(name).unwrap_or_else(|| panic!("{what}: unexpected file {name}"));
+        if name == ".servolab-files" {
+            // the same names; each line's device, inode and change time are those of its run
+            let listed = |b: &[u8]| -> Vec<String> {
+                String::from_utf8_lossy(b).lines().filter_map(|l| l.splitn(6, ' ').nth(5)).map(String::from).collect()
+            };
+            assert_eq!(listed(bytes), listed(want), "{what}: {name} lists other files");
+            continue;
+        }
         assert!(
             bytes == want,
             "{what}: {name} differs from the complete run's ({} vs {} bytes)",

@@ -227,8 +227,11 @@ pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), Error>
     Ok(())
 }
 
-/// The file in an output directory that lists the files of the last set written there (one
-/// name a line).
+/// The file in an output directory that lists the files of the last set written there: one
+/// line per file, `HASH SIZE DEV INODE CTIME NAME` (HASH the 64-bit FNV-1a of the bytes
+/// written, in hex; SIZE in bytes; DEV, INODE and CTIME — the status change time in ns —
+/// those of the file as written), so that a later set removes a file only when it is still
+/// exactly the one written ([`OutputSet::finish`]).
 pub const SET_MANIFEST: &str = ".servolab-files";
 
 /// What [`write_set`] found in the directory besides the set it wrote.
@@ -238,59 +241,230 @@ pub struct SetReport {
     /// does not write: removed, so that the directory holds one run's files.
     pub removed: Vec<String>,
     /// Other files in the directory, which no set written with [`write_set`] made (left alone;
-    /// a front end says so): a user's own, or an older run's from before the manifest.
+    /// a front end says so): a user's own, an older run's from before the manifest, or a
+    /// previous set's file that was changed or replaced since it was written.
     pub foreign: Vec<String>,
 }
 
-/// Writes a run's output set (file name, contents) into `dir` (created when missing) as one:
-/// holding an exclusive lock on the directory (`flock`; a second run into the same directory
-/// waits for the first to finish writing: their files never interleave), each file with
-/// [`write_atomic`], then the files that the previous set's list ([`SET_MANIFEST`]) names and
-/// this set does not write are removed — only those, and only regular files: what a set of
-/// servolab's wrote — and the list is replaced (atomically too) by this set's names. So the
-/// directory never holds files of two runs under the names of one set, and
-/// [`SetReport::foreign`] lists anything else there.
+/// One file of a set as [`SET_MANIFEST`] lists it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Entry {
+    hash: u64,
+    size: u64,
+    dev: u64,
+    ino: u64,
+    ctime: i128,
+    name: String,
+}
+
+impl Entry {
+    /// The manifest's line (without the newline).
+    fn line(&self) -> String {
+        format!("{:016x} {} {} {} {} {}", self.hash, self.size, self.dev, self.ino, self.ctime, self.name)
+    }
+
+    /// An entry of a manifest line; `None` for any line not of that shape (an older
+    /// manifest's bare names, a forged or damaged line), which then protects nothing and
+    /// removes nothing.
+    fn parse(line: &str) -> Option<Self> {
+        let mut it = line.splitn(6, ' ');
+        let hash = u64::from_str_radix(it.next()?, 16).ok()?;
+        let size = it.next()?.parse().ok()?;
+        let dev = it.next()?.parse().ok()?;
+        let ino = it.next()?.parse().ok()?;
+        let ctime = it.next()?.parse().ok()?;
+        let name = it.next()?.to_string();
+        set_name_ok(&name).then_some(Entry { hash, size, dev, ino, ctime, name })
+    }
+}
+
+/// Whether `name` can be a file of a set: one plain name inside the directory — not empty,
+/// no `/` (nor `\`), not `.` or `..` nor hidden (a leading `.`: the manifest, temporaries),
+/// no control character (the manifest is one name a line).
+fn set_name_ok(name: &str) -> bool {
+    !name.is_empty() && !name.starts_with('.') && !name.contains(['/', '\\']) && !name.chars().any(char::is_control)
+}
+
+/// FNV-1a, 64 bits, of `bytes`, continuing from `h` (start: [`FNV_OFFSET`]).
+fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// FNV-1a's offset basis.
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// What identifies a file as written: device, inode, status change time [ns] (a file made
+/// anew, even at a reused inode, or changed in any way since, has another) and size.
+type FileId = (u64, u64, i128, u64);
+
+/// The [`FileId`] of a regular file at `path` that is not a symlink, else `None`.
+fn regular_id(path: &Path) -> Option<FileId> {
+    use std::os::unix::fs::MetadataExt;
+    let m = std::fs::symlink_metadata(path).ok()?;
+    let ctime = i128::from(m.ctime()) * 1_000_000_000 + i128::from(m.ctime_nsec());
+    m.file_type().is_file().then(|| (m.dev(), m.ino(), ctime, m.len()))
+}
+
+/// Whether the regular file at `path` is still exactly `e`: the same file (device, inode,
+/// status change time), size and bytes (its FNV-1a hash).
+fn still_written(path: &Path, e: &Entry) -> bool {
+    use std::io::Read;
+    if regular_id(path) != Some((e.dev, e.ino, e.ctime, e.size)) {
+        return false;
+    }
+    // O_NOFOLLOW: a symlink swapped in since the check is not read through
+    let Ok(mut f) = ({
+        use std::os::unix::fs::OpenOptionsExt;
+        OpenOptions::new().read(true).custom_flags(libc::O_NOFOLLOW).open(path)
+    }) else {
+        return false;
+    };
+    let (mut h, mut buf, mut total) = (FNV_OFFSET, vec![0u8; 1 << 16], 0u64);
+    loop {
+        match f.read(&mut buf) {
+            Ok(0) => break,
+            Ok(k) => {
+                h = fnv1a(h, &buf[..k]);
+                total += k as u64;
+            }
+            Err(_) => return false,
+        }
+    }
+    total == e.size && h == e.hash
+}
+
+/// A run's output set being written into a directory, one file at a time, as one: opening it
+/// takes an exclusive lock on the directory (`flock`; a second set into the same directory
+/// waits until this one is finished, so their files never interleave); each file is written
+/// with [`write_atomic`]; [`finish`](Self::finish) removes the previous set's files this one
+/// did not write and replaces the list ([`SET_MANIFEST`]) with this set's. A set dropped
+/// unfinished (an error part way) keeps the files written so far and the previous list.
+///
+/// The previous set's files are removed only when each is still exactly the file that set
+/// wrote: a plain name inside the directory ([`SET_MANIFEST`]'s rule: no `/`, no `..`, not
+/// hidden), a regular file (a symlink is never followed nor removed) with the device, inode,
+/// status change time, size and bytes (FNV-1a) listed. A file the user wrote, edited or replaced under a listed
+/// name, or a name in a forged list, is left alone and reported as foreign.
+pub struct OutputSet {
+    dir: PathBuf,
+    _lock: File,
+    /// The previous set's list.
+    before: Vec<Entry>,
+    /// This set's files so far, each with its entry when it is a regular file it wrote.
+    written: Vec<(String, Option<Entry>)>,
+}
+
+impl OutputSet {
+    /// Creates `dir` when missing and locks it for a new set, waiting while another set is
+    /// being written there (`waiting` is called once first, for a front end to say so).
+    ///
+    /// Errors: an error naming the directory.
+    pub fn open(dir: &Path, waiting: impl FnOnce()) -> Result<Self, Error> {
+        let io = |source| Error::Io { path: dir.to_path_buf(), source };
+        std::fs::create_dir_all(dir).map_err(io)?;
+        let lock = File::open(dir).map_err(io)?;
+        match lock.try_lock() {
+            Ok(()) => {}
+            Err(std::fs::TryLockError::WouldBlock) => {
+                waiting();
+                lock.lock().map_err(io)?;
+            }
+            Err(std::fs::TryLockError::Error(e)) => return Err(io(e)),
+        }
+        let manifest = dir.join(SET_MANIFEST);
+        // the previous list, if it is a regular file (never read through a symlink)
+        let text = match std::fs::symlink_metadata(&manifest) {
+            Ok(m) if m.is_file() => std::fs::read_to_string(&manifest).unwrap_or_default(),
+            _ => String::new(),
+        };
+        let before = text.lines().filter_map(Entry::parse).collect();
+        Ok(OutputSet { dir: dir.to_path_buf(), _lock: lock, before, written: Vec::new() })
+    }
+
+    /// The directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Writes `bytes` as the set's file `name` ([`write_atomic`]). A name that is not a plain
+    /// file name of the directory is refused.
+    ///
+    /// Errors: an error naming the file.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), Error> {
+        let path = self.dir.join(name);
+        if !set_name_ok(name) {
+            let e = std::io::Error::new(ErrorKind::InvalidInput, "not a plain file name inside the directory");
+            return Err(Error::Io { path, source: e });
+        }
+        write_atomic(&path, bytes).map_err(|source| Error::Io { path: path.clone(), source })?;
+        self.written.retain(|(n, _)| n != name);
+        // listed (so a later set may remove it) only when it is the regular file just written,
+        // not a device or a symlink's target written in place
+        let entry = regular_id(&path).filter(|&(.., len)| len == bytes.len() as u64).map(|(dev, ino, ctime, size)| {
+            Entry { hash: fnv1a(FNV_OFFSET, bytes), size, dev, ino, ctime, name: name.to_string() }
+        });
+        self.written.push((name.to_string(), entry));
+        Ok(())
+    }
+
+    /// Whether the set has written `name`.
+    pub fn has(&self, name: &str) -> bool {
+        self.written.iter().any(|(n, _)| n == name)
+    }
+
+    /// Ends the set: removes the previous set's files that this one did not write and that
+    /// are still exactly as written (see [`OutputSet`]), replaces the list with this set's,
+    /// releases the lock and reports what else the directory holds.
+    ///
+    /// Errors: an error naming the file.
+    pub fn finish(self) -> Result<SetReport, Error> {
+        let io_at = |path: PathBuf| move |source| Error::Io { path, source };
+        let dir = &self.dir;
+        let mut report = SetReport::default();
+        for old in self.before.iter().filter(|e| !self.has(&e.name)) {
+            let path = dir.join(&old.name);
+            if still_written(&path, old) {
+                std::fs::remove_file(&path).map_err(io_at(path.clone()))?;
+                report.removed.push(old.name.clone());
+            }
+        }
+        let listed: String =
+            self.written.iter().filter_map(|(_, e)| e.as_ref()).map(|e| format!("{}\n", e.line())).collect();
+        let manifest = dir.join(SET_MANIFEST);
+        write_atomic(&manifest, listed.as_bytes()).map_err(io_at(manifest.clone()))?;
+        if let Ok(entries) = std::fs::read_dir(dir) {
+            for e in entries.flatten() {
+                let name = e.file_name().to_string_lossy().into_owned();
+                // the temporaries of a write in progress (`.NAME.….tmp`) are not a set's files
+                let temporary = name.starts_with('.') && name.ends_with(".tmp");
+                if name != SET_MANIFEST && !temporary && !self.has(&name) && e.file_type().is_ok_and(|t| t.is_file()) {
+                    report.foreign.push(name);
+                }
+            }
+        }
+        report.foreign.sort();
+        Ok(report)
+    }
+}
+
+/// Writes a run's output set (file name, contents) into `dir` (created when missing) as one
+/// [`OutputSet`]: under the directory's lock (a second run into the same directory waits for
+/// the first to finish writing), each file with [`write_atomic`], then the previous set's
+/// files that this set does not write removed — only those still exactly as that set wrote
+/// them — and the list replaced by this set's. So the directory never holds files of two
+/// runs under the names of one set, and [`SetReport::foreign`] lists anything else there.
 ///
 /// Errors: an error naming the file (or the directory).
 pub fn write_set(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<SetReport, Error> {
-    let io_at = |path: PathBuf| move |source| Error::Io { path, source };
-    std::fs::create_dir_all(dir).map_err(io_at(dir.to_path_buf()))?;
-    let lock = File::open(dir).map_err(io_at(dir.to_path_buf()))?;
-    lock.lock().map_err(io_at(dir.to_path_buf()))?;
-    let manifest = dir.join(SET_MANIFEST);
-    // the previous list, if it is a regular file (never read through a symlink)
-    let before = match std::fs::symlink_metadata(&manifest) {
-        Ok(m) if m.is_file() => std::fs::read_to_string(&manifest).unwrap_or_default(),
-        _ => String::new(),
-    };
+    let mut set = OutputSet::open(dir, || {})?;
     for (name, bytes) in files {
-        let path = dir.join(name);
-        write_atomic(&path, bytes).map_err(|source| Error::Io { path, source })?;
+        set.write(name, bytes)?;
     }
-    let ours = |n: &str| files.iter().any(|(f, _)| f == n);
-    let mut report = SetReport::default();
-    for old in before.lines().filter(|n| !n.is_empty() && !n.contains('/') && !n.starts_with('.') && !ours(n)) {
-        let path = dir.join(old);
-        if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
-            std::fs::remove_file(&path).map_err(io_at(path.clone()))?;
-            report.removed.push(old.to_string());
-        }
-    }
-    let listed: String = files.iter().map(|(f, _)| format!("{f}\n")).collect();
-    write_atomic(&manifest, listed.as_bytes()).map_err(io_at(manifest.clone()))?;
-    if let Ok(entries) = std::fs::read_dir(dir) {
-        for e in entries.flatten() {
-            let name = e.file_name().to_string_lossy().into_owned();
-            // the temporaries of a write in progress (`.NAME.….tmp`) are not a set's files
-            let temporary = name.starts_with('.') && name.ends_with(".tmp");
-            if name != SET_MANIFEST && !temporary && !ours(&name) && e.file_type().is_ok_and(|t| t.is_file()) {
-                report.foreign.push(name);
-            }
-        }
-    }
-    report.foreign.sort();
-    drop(lock);
-    Ok(report)
+    set.finish()
 }
 
 #[cfg(all(test, target_os = "linux"))]
@@ -442,6 +616,97 @@ mod tests {
         std::fs::write(d.join("file"), b"x").unwrap();
         assert!(check_output_dir(&d.join("file")).is_err());
         assert!(check_output_dir(&d.join("file/sub")).is_err());
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    /// main's `write_set` removed whatever regular file the previous list named: a forged
+    /// `.servolab-files` naming a user's files (or a list left from a set whose file the user
+    /// has since replaced) deleted them. Now a file is removed only when it is still exactly
+    /// the file a set wrote (device, inode, size, bytes); names outside the directory, hidden
+    /// ones and symlinks never are.
+    #[test]
+    fn a_forged_or_stale_list_never_removes_a_users_file() {
+        let d = tmpdir("forged-list");
+        let out = d.join("out");
+        let outside = d.join("outside.txt");
+        std::fs::write(&outside, b"precious").unwrap();
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("notes.txt"), b"mine").unwrap();
+        std::fs::write(out.join(".hidden"), b"mine").unwrap();
+        std::os::unix::fs::symlink(&outside, out.join("link.txt")).unwrap();
+        // a forged list: bare names (main's format), and lines of the new shape with made-up
+        // numbers, naming the user's files, a path outside, `..`, a hidden file and a symlink
+        let forged = "notes.txt\n../outside.txt\n..\n.hidden\nlink.txt\n\
+                      0000000000000000 4 1 1 1 notes.txt\n0000000000000000 8 1 1 1 ../outside.txt\n\
+                      0000000000000000 8 1 1 1 link.txt\n0000000000000000 4 1 1 1 .hidden\n";
+        std::fs::write(out.join(SET_MANIFEST), forged).unwrap();
+        let r = write_set(&out, &[("a.csv".into(), b"1".to_vec())]).unwrap();
+        assert!(r.removed.is_empty(), "{r:?}");
+        assert_eq!(std::fs::read(out.join("notes.txt")).unwrap(), b"mine");
+        assert_eq!(std::fs::read(out.join(".hidden")).unwrap(), b"mine");
+        assert_eq!(std::fs::read(&outside).unwrap(), b"precious");
+        assert!(std::fs::symlink_metadata(out.join("link.txt")).unwrap().file_type().is_symlink());
+        assert_eq!(r.foreign, [".hidden", "notes.txt"]); // a symlink is not a file of anyone's set
+                                                         // a forged line with the user's file's true device, inode, time and size but not its bytes
+        let (dev, ino, ctime, len) = regular_id(&out.join("notes.txt")).unwrap();
+        let line =
+            Entry { hash: fnv1a(FNV_OFFSET, b"other"), size: len, dev, ino, ctime, name: "notes.txt".into() }.line();
+        std::fs::write(out.join(SET_MANIFEST), format!("{line}\n")).unwrap();
+        let r = write_set(&out, &[("a.csv".into(), b"1".to_vec())]).unwrap();
+        assert!(r.removed.is_empty(), "{r:?}");
+        assert_eq!(std::fs::read(out.join("notes.txt")).unwrap(), b"mine");
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    /// A set's own file, untouched, is removed by the next set that does not write it; one the
+    /// user edited in place or replaced (a new inode, even with the same bytes) is kept.
+    #[test]
+    fn only_the_previous_sets_untouched_files_are_removed() {
+        let d = tmpdir("set-own");
+        let files: Vec<(String, Vec<u8>)> =
+            ["a.csv", "b.csv", "c.csv", "d.csv"].iter().map(|n| (n.to_string(), n.as_bytes().to_vec())).collect();
+        assert_eq!(write_set(&d, &files).unwrap(), SetReport::default());
+        std::fs::write(d.join("b.csv"), b"edited").unwrap(); // in place: other bytes
+        std::fs::remove_file(d.join("c.csv")).unwrap();
+        // past the kernel's coarse clock tick (≤ 10 ms): the new file's change time differs
+        // even when it gets the freed inode back
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        std::fs::write(d.join("c.csv"), b"c.csv").unwrap(); // replaced: the same bytes, a new file
+        let r = write_set(&d, &[("e.csv".into(), b"e".to_vec())]).unwrap();
+        assert_eq!(r.removed, ["a.csv", "d.csv"]);
+        assert_eq!(r.foreign, ["b.csv", "c.csv"]);
+        assert_eq!(names(&d), [SET_MANIFEST, "b.csv", "c.csv", "e.csv"]);
+        // the new list names e.csv only; a name that is not a plain file name is refused
+        let list = std::fs::read_to_string(d.join(SET_MANIFEST)).unwrap();
+        assert!(list.lines().count() == 1 && list.ends_with(" e.csv\n"), "{list}");
+        let mut set = OutputSet::open(&d, || {}).unwrap();
+        for bad in ["../x", "a/b", ".x", "..", "", "a\nb"] {
+            assert!(set.write(bad, b"x").is_err(), "{bad:?}");
+        }
+        drop(set);
+        assert!(!d.parent().unwrap().join("x").exists());
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    /// A second set into a directory waits for the first (held open here) and says so once.
+    #[test]
+    fn a_second_set_waits_for_the_first() {
+        let d = tmpdir("set-wait");
+        let first = OutputSet::open(&d, || panic!("nothing to wait for")).unwrap();
+        let (tx, rx) = std::sync::mpsc::channel();
+        let d2 = d.clone();
+        let second = std::thread::spawn(move || {
+            let mut set = OutputSet::open(&d2, || tx.send(()).unwrap()).unwrap();
+            set.write("b.csv", b"b").unwrap();
+            set.finish().unwrap()
+        });
+        rx.recv_timeout(std::time::Duration::from_secs(30)).expect("the second set says it waits");
+        let mut first = first;
+        first.write("a.csv", b"a").unwrap();
+        assert!(!d.join("b.csv").exists(), "the second set wrote while the first held the lock");
+        assert!(first.finish().unwrap().removed.is_empty());
+        let r = second.join().unwrap();
+        assert_eq!(r.removed, ["a.csv"]);
         std::fs::remove_dir_all(&d).unwrap();
     }
 
