@@ -3,7 +3,7 @@
 //! coupled loop linearized at random poses and along a gear-ratio sweep, against the design.
 
 use crate::args::{load_model, parse_list, samples};
-use crate::output::{print, write_atomic, write_charts};
+use crate::output::{print, Set};
 use anyhow::{anyhow, Result};
 use servolab::control::ControllerKind;
 use servolab::report::couple as report;
@@ -83,11 +83,16 @@ pub fn run(a: Args) -> Result<()> {
             anyhow!("{e}")
         }
     })?;
-    write_charts(&dir, &report::charts(&study))?;
+    // one set: a second run into the directory waits, a previous set's leftovers go
+    let mut set = Set::open(&dir)?;
+    for chart in &report::charts(&study) {
+        set.chart(chart)?;
+    }
     let json = format!("{}\n", serde_json::to_string_pretty(&report::json(&study))?);
-    write_atomic(&dir.join("couple.json"), json.as_bytes())?;
+    set.write("couple.json", json.as_bytes())?;
     let html = report::html(&study).map_err(|e| anyhow!("report: {e}"))?;
-    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    set.write("report.html", html.as_bytes())?;
+    set.finish()?;
     if a.json {
         print(&json);
     } else {

@@ -1,8 +1,8 @@
 //! `servolab demo [--out DIR]`: the lecture's study on the Puma 560, with no input files
 //! (the study is [`servolab::study::demo`]).
 
-use crate::output::{print, write_atomic};
-use anyhow::{Context, Result};
+use crate::output::print;
+use anyhow::Result;
 use std::path::PathBuf;
 
 /// `servolab demo [--out DIR]`
@@ -15,11 +15,10 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     let dir = a.out.unwrap_or_else(|| PathBuf::from("out/demo"));
-    std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
+    crate::output::check_dir(&dir)?; // before the study, not after
     let out = servolab::study::demo::demo()?;
-    for (name, bytes) in &out.files {
-        write_atomic(&dir.join(name), bytes)?;
-    }
+    // one set: a second demo into the directory waits, a previous set's leftovers go
+    crate::output::write_all(&dir, &out.files)?;
     print(&format!("{}\nreport: {}\n", out.text, dir.join("report.html").display()));
     Ok(())
 }

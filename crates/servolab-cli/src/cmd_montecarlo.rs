@@ -4,8 +4,8 @@
 //! metrics printed, and the sweep's files (summary.json with the spread, family plots of a
 //! thinned subset, histograms of the key metrics, report.html).
 
-use crate::cmd_sweep::{counts_text, create_dir, durations_text, finish, write_joint_charts, write_summary, Study};
-use crate::output::{file_safe, print, write_atomic};
+use crate::cmd_sweep::{counts_text, durations_text, finish, write_joint_charts, write_summary, Study};
+use crate::output::{file_safe, print, Set};
 use anyhow::Result;
 use servolab::report::monte_carlo as report;
 use servolab::report::sweep::{self as sweep_report, MAX_SERIES};
@@ -62,17 +62,19 @@ pub fn run(a: Args) -> Result<()> {
     let (results, elapsed) = study.run(&variants, &plotted);
     let base = &study.base;
 
-    create_dir(&dir)?;
+    // one set: a second run into the directory waits, a previous set's leftovers go
+    let mut set = Set::open(&dir)?;
     let summary = report::summary_json(base, &results, &params, a.seed, &joints, &plotted);
-    let summary_text = write_summary(&dir, &summary)?;
+    let summary_text = write_summary(&mut set, &summary)?;
     let name = |j: usize| &base.model.joint(j).name;
     let families =
-        write_joint_charts(&dir, &joints, |j| report::family_charts(&results, &plotted, &params, j, name(j)))?;
-    let histograms = write_joint_charts(&dir, &joints, |j| report::histograms(&results, j, name(j)))?;
+        write_joint_charts(&mut set, &joints, |j| report::family_charts(&results, &plotted, &params, j, name(j)))?;
+    let histograms = write_joint_charts(&mut set, &joints, |j| report::histograms(&results, j, name(j)))?;
     let plots = families.iter().chain(&histograms).any(|(_, f)| !f.is_empty());
     let shown = sweep_report::shown(&results, &plotted);
     let html = report::report(base, &results, &params, a.seed, &joints, histograms, families, shown).render();
-    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    set.write("report.html", html.as_bytes())?;
+    set.finish()?;
 
     // one line per joint and kind of warning: the variants' numbers differ
     for line in report::warning_lines(&results) {

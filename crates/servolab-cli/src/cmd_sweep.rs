@@ -5,9 +5,9 @@
 //! below are shared with `servolab montecarlo`.
 
 use crate::interrupt::Interrupted;
-use crate::output::{file_safe, print, write_atomic, write_chart};
+use crate::output::{file_safe, print, Set};
 use crate::RunFailed;
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use servolab::report::html::Figure;
 use servolab::report::plot::NamedChart;
 use servolab::report::sweep::{self as report, MAX_SERIES};
@@ -63,16 +63,18 @@ pub fn run(a: Args) -> Result<()> {
     let (results, elapsed) = study.run(&variants, &plotted);
     let base = &study.base;
 
-    create_dir(&dir)?;
+    // one set: a second run into the directory waits, a previous set's leftovers go
+    let mut set = Set::open(&dir)?;
     let summary = report::summary_json(base, &results, &params, &joints, &plotted);
-    let summary_text = write_summary(&dir, &summary)?;
-    let figures = write_joint_charts(&dir, &joints, |j| {
+    let summary_text = write_summary(&mut set, &summary)?;
+    let figures = write_joint_charts(&mut set, &joints, |j| {
         report::family_charts(&results, &plotted, &params, j, &base.model.joint(j).name)
     })?;
     let plots = figures.iter().any(|(_, f)| !f.is_empty());
     let shown = report::shown(&results, &plotted);
     let html = report::report(base, &results, &params, &joints, figures, shown).render();
-    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    set.write("report.html", html.as_bytes())?;
+    set.finish()?;
 
     print_warnings(&results);
     if a.json {
@@ -134,36 +136,37 @@ impl Study {
     }
 }
 
-/// Creates the output directory.
-pub fn create_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))
-}
-
-/// Writes `dir/summary.json` (pretty, with a final newline) and returns its text.
-pub fn write_summary(dir: &Path, summary: &serde_json::Value) -> Result<String> {
+/// Writes the set's `summary.json` (pretty, with a final newline) and returns its text.
+pub fn write_summary(set: &mut Set, summary: &serde_json::Value) -> Result<String> {
     let text = format!("{}\n", serde_json::to_string_pretty(summary)?);
-    write_atomic(&dir.join("summary.json"), text.as_bytes())?;
+    set.write("summary.json", text.as_bytes())?;
     Ok(text)
 }
 
 /// Writes the charts `charts(j)` of every joint of interest `j` (SVG and PNG; e.g. the
 /// family plots) and returns them as report figures, per joint.
 pub fn write_joint_charts(
-    dir: &Path,
+    set: &mut Set,
     joints: &[usize],
     charts: impl Fn(usize) -> Vec<NamedChart>,
 ) -> Result<Vec<(usize, Vec<Figure>)>> {
-    joints.iter().map(|&j| Ok((j, write_figures(dir, &charts(j))?))).collect()
+    let mut out = Vec::new();
+    for &j in joints {
+        // after a signal not even the next joint's charts are made
+        let figures = if crate::interrupt::interrupted() { Vec::new() } else { write_figures(set, &charts(j))? };
+        out.push((j, figures));
+    }
+    Ok(out)
 }
 
 /// Writes `charts` (SVG and PNG) and returns them as report figures; after Ctrl-C or
 /// SIGTERM ([`crate::interrupt::interrupted`]) no further chart is made (rendering a study's
 /// plots can take long), the report showing those written.
-pub fn write_figures(dir: &Path, charts: &[NamedChart]) -> Result<Vec<Figure>> {
+pub fn write_figures(set: &mut Set, charts: &[NamedChart]) -> Result<Vec<Figure>> {
     charts
         .iter()
         .take_while(|_| !crate::interrupt::interrupted())
-        .map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: write_chart(dir, chart)? }))
+        .map(|chart| Ok(Figure { caption: chart.caption.clone(), svg: set.chart(chart)? }))
         .collect()
 }
 
@@ -178,7 +181,7 @@ pub fn print_warnings(results: &[VariantResult]) {
 /// The variants' own simulated durations: one number, or a swept simulation.duration's
 /// range `lo–hi`.
 pub fn durations_text(base: &Setup, results: &[VariantResult]) -> String {
-    let durations = results.iter().filter_map(|r| r.outcome.as_ref().ok().map(|o| o.0.simulation.duration));
+    let durations = results.iter().filter_map(|r| r.outcome.as_ref().ok().map(|o| o.0.duration));
     let (lo, hi) = durations.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| (a.min(d), b.max(d)));
     if lo < hi {
         format!("{lo}–{hi}")

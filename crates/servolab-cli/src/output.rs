@@ -17,28 +17,73 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// atomically each, under the directory's lock, the previous set's leftovers removed), and
 /// says so on stderr when it removed a previous run's files or the directory holds others.
 pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
-    let report = servolab::output::write_set(dir, files)?;
-    let list = |names: &[String]| {
-        let shown: Vec<&str> = names.iter().take(5).map(String::as_str).collect();
-        format!("{}{}", shown.join(", "), if names.len() > 5 { ", …" } else { "" })
-    };
-    if !report.removed.is_empty() {
-        eprintln!(
-            "note: {}: removed {} file(s) of the previous run there that this run does not write ({})",
-            dir.display(),
-            report.removed.len(),
-            list(&report.removed)
-        );
+    let mut set = Set::open(dir)?;
+    for (name, bytes) in files {
+        set.write(name, bytes)?;
     }
-    if !report.foreign.is_empty() {
-        eprintln!(
-            "note: {}: also holds {} file(s) this run did not write ({})",
-            dir.display(),
-            report.foreign.len(),
-            list(&report.foreign)
-        );
+    set.finish()
+}
+
+/// An output set being written one file at a time ([`servolab::output::OutputSet`]: under
+/// the directory's lock, each file atomically; [`Set::finish`] removes the previous set's
+/// leftovers), for the commands that make their files as they go (a study's plots): a
+/// second run into the same directory waits, saying so, and the directory never mixes two
+/// runs' files.
+pub struct Set(servolab::output::OutputSet);
+
+impl Set {
+    /// Creates and locks `dir`; while another run is writing there, says so on stderr (one
+    /// line) and waits for it.
+    pub fn open(dir: &Path) -> Result<Self> {
+        let waiting =
+            || eprintln!("note: {}: another run is writing its files there; waiting for it to finish", dir.display());
+        let set = servolab::output::OutputSet::open(dir, waiting)
+            .map_err(|e| anyhow::anyhow!("{}: cannot create the output directory: {e}", dir.display()))?;
+        Ok(Set(set))
     }
-    Ok(())
+
+    /// Writes the set's file `name`.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<()> {
+        Ok(self.0.write(name, bytes)?)
+    }
+
+    /// Writes `c`'s chart as STEM.svg and STEM.png (900 × 500 px); returns the SVG, for the
+    /// report. An error names the chart (`plot WHAT: …`).
+    pub fn chart(&mut self, c: &NamedChart) -> Result<String> {
+        let svg = c.chart.svg().map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
+        let png = c.chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
+        self.write(&format!("{}.svg", c.stem), svg.as_bytes())?;
+        self.write(&format!("{}.png", c.stem), &png)?;
+        Ok(svg)
+    }
+
+    /// Ends the set (the previous set's leftovers removed, the list replaced) and says on
+    /// stderr what it removed and what else the directory holds.
+    pub fn finish(self) -> Result<()> {
+        let dir = self.0.dir().to_path_buf();
+        let report = self.0.finish()?;
+        let list = |names: &[String]| {
+            let shown: Vec<&str> = names.iter().take(5).map(String::as_str).collect();
+            format!("{}{}", shown.join(", "), if names.len() > 5 { ", …" } else { "" })
+        };
+        if !report.removed.is_empty() {
+            eprintln!(
+                "note: {}: removed {} file(s) of the previous run there that this run does not write ({})",
+                dir.display(),
+                report.removed.len(),
+                list(&report.removed)
+            );
+        }
+        if !report.foreign.is_empty() {
+            eprintln!(
+                "note: {}: also holds {} file(s) this run did not write ({})",
+                dir.display(),
+                report.foreign.len(),
+                list(&report.foreign)
+            );
+        }
+        Ok(())
+    }
 }
 
 /// [`servolab::output::check_output_dir`] before a run's work, its error saying so.
@@ -71,21 +116,12 @@ pub fn progress_bar(n: usize, items: &str) -> ProgressBar {
     bar
 }
 
-/// Writes `c`'s chart into `dir` as STEM.svg and STEM.png (900 × 500 px); returns the SVG,
-/// for the report. An error names the chart (`plot WHAT: …`).
-/// Creates `dir` and writes each chart into it ([`write_chart`]).
+/// Creates `dir` and writes each chart into it as one set ([`Set::chart`]: STEM.svg and
+/// STEM.png).
 pub fn write_charts(dir: &Path, charts: &[NamedChart]) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the output directory", dir.display()))?;
+    let mut set = Set::open(dir)?;
     for c in charts {
-        write_chart(dir, c)?;
+        set.chart(c)?;
     }
-    Ok(())
-}
-
-pub fn write_chart(dir: &Path, c: &NamedChart) -> Result<String> {
-    let svg = c.chart.svg().map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
-    let png = c.chart.png(900, 500).map_err(|e| anyhow::anyhow!("plot {}: {e}", c.what))?;
-    write_atomic(&dir.join(format!("{}.svg", c.stem)), svg.as_bytes())?;
-    write_atomic(&dir.join(format!("{}.png", c.stem)), &png)?;
-    Ok(svg)
+    set.finish()
 }

@@ -249,8 +249,8 @@ fn a_sweep_past_its_memory_bound_is_refused_before_it_runs() {
         None,
         HANG_LIMIT,
     );
-    // 10⁵ × (2 KiB + 200 × 10 KiB) ≈ 191 GiB
-    assert_bad_input(&o, &["--values", "2 GiB", "100000 variants of 200 joints", "191 GiB"]);
+    // 10⁵ × (2 KiB + 200 × 2 KiB) ≈ 38.3 GiB (sweep_bytes' constants)
+    assert_bad_input(&o, &["--values", "2 GiB", "100000 variants of 200 joints", "38.3 GiB"]);
     assert!(!out.exists());
 }
 

@@ -7,7 +7,7 @@
 use servolab::dynamics::gravity;
 use servolab::model::builtin;
 use servolab::scenario::{parse_scenario, with_override, with_override_for, OverrideJoints, Scenario};
-use servolab::study::sweep::{grid, resolve_params, run_sweep};
+use servolab::study::sweep::{grid, resolve_params, run_sweep, variant_scenario};
 use servolab::Data;
 use std::path::{Path, PathBuf};
 
@@ -233,7 +233,8 @@ fn gear_reduction_shrinks_joint_2s_error_as_the_lecture_says() {
     let results = run_sweep(&text, &scenarios(), &variants, &|| {});
     let mut last = f64::INFINITY;
     for r in &results {
-        let (s, out, _) = r.outcome.as_ref().unwrap_or_else(|e| panic!("{}: {e}", r.variant.label));
+        let (_, out, _) = r.outcome.as_ref().unwrap_or_else(|e| panic!("{}: {e}", r.variant.label));
+        let s = &variant_scenario(&text, &scenarios(), &r.variant).unwrap();
         assert!(out.failure.is_none());
         let n = s.model.joint(1).drive.as_ref().unwrap().gear_ratio;
         assert!(s.model.joints().iter().all(|j| j.drive.as_ref().unwrap().coulomb_pos == 0.0));

@@ -74,7 +74,7 @@ fn ki_family_legends_give_k_i_and_the_routh_bound() {
     let variants = grid(&[("controller.tune.ki_margin".into(), vec![5.0, 0.5])]);
     let results = run_sweep(&text, &scenarios(), &variants, &|| {});
     let (s, _, rows) = results[0].outcome.as_ref().unwrap();
-    let bound = s.controller.designs[0].as_ref().unwrap().ki_max;
+    let bound = s.ki_max[0].unwrap();
     assert!((rows[0].ki - bound / 5.0).abs() < 1e-9 * bound);
     let params = vec![("controller.tune.ki_margin".to_string(), vec![5.0, 0.5])];
     let charts = sweep::family_charts(&results, &[0, 1], &params, 0, "joint1");
@@ -217,7 +217,7 @@ fn a_joint_2_ki_sweep_marks_the_bound_on_joint_2_only() {
     let params = vec![("controller.tune.ki_margin[2]".to_string(), vec![2.0, 0.5])];
     let results = run_sweep(&text, &scenarios(), &grid(&params), &|| {});
     let (s, _, rows) = results[1].outcome.as_ref().unwrap();
-    let bound = s.controller.designs[1].as_ref().unwrap().ki_max;
+    let bound = s.ki_max[1].unwrap();
     let j2 = sweep::family_charts(&results, &[0, 1], &params, 1, "joint2");
     let fmt = |x: f64| servolab::format::format_sig(x, 3);
     assert!(j2[0].chart.title.contains(&format!("Routh bound K_i,max = {}", fmt(bound))));

@@ -4,7 +4,7 @@
 
 use servolab::control::tuning::{ki_bound, Gains};
 use servolab::scenario::{load_scenario, parse_scenario};
-use servolab::study::sweep::{grid, run_sweep, Variant};
+use servolab::study::sweep::{grid, run_sweep, variant_scenario, Variant};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -96,7 +96,7 @@ fn results_keep_variant_order_and_an_invalid_variant_does_not_stop_the_others() 
         } else {
             let (s, out, rows) = r.outcome.as_ref().unwrap_or_else(|e| panic!("{}: {e}", v.label));
             let d = v.params[0].1;
-            assert_eq!(s.simulation.duration, d);
+            assert_eq!(s.duration, d);
             assert!((out.trace.time.last().unwrap() - d).abs() < 1e-9, "{}: the trace ends at the duration", v.label);
             assert_eq!(rows.len(), 1);
             assert!(r.completed());
@@ -113,7 +113,9 @@ fn ki_sweep_across_the_routh_bound_settles_below_and_does_not_above() {
     let variants = grid(&[("controller.ki".into(), ratios.iter().map(|r| r * bound).collect())]);
     let results = run_sweep(&text, &scenarios(), &variants, &|| {});
     for (r, ratio) in results.iter().zip(ratios) {
-        let (s, out, rows) = r.outcome.as_ref().unwrap_or_else(|e| panic!("{}: {e}", r.variant.label));
+        let (_, out, rows) = r.outcome.as_ref().unwrap_or_else(|e| panic!("{}: {e}", r.variant.label));
+        // the sweep keeps the overrides, not the scenario: rebuilt from the text and them
+        let s = variant_scenario(&text, &scenarios(), &r.variant).unwrap();
         assert_eq!(s.controller.gains[0].ki, ratio * bound);
         let row = &rows[0];
         let tail_err = out.trace.error[0].iter().rev().take(200).fold(0.0f64, |m, e| m.max(e.abs()));

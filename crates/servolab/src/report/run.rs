@@ -34,6 +34,7 @@ use crate::joint::InertiaStats;
 use crate::sim::setup::ReferenceKind;
 use crate::sim::{RunOutput, Setup, Trace};
 use crate::study::summary::tuned_inertia;
+use crate::study::sweep::VariantSetup;
 use crate::study::JointSummary;
 use serde_json::{json, Value};
 
@@ -47,14 +48,38 @@ use serde_json::{json, Value};
 /// of a model, else null. Type `lqr` adds `lqr: {q_pos, q_vel, r, k: [k_θ, k_θ̇], poles}`.
 pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -> Value {
     let ranges = tuned_inertia(s);
+    let range = |k: usize| match (ranges.get(k), s.controller.designs.get(k)) {
+        (Some(Some(st)), Some(Some(d))) => super::tune::inertia_range_json_over(st, d),
+        _ => Value::Null,
+    };
+    let sim = &s.simulation;
+    run_json_parts(name, s.model.name(), sim.duration, sim.integrator.name(), sim.control_period, &range, out, rows)
+}
+
+/// [`run_json`] of a sweep's variant, from what the sweep kept of its scenario
+/// ([`VariantSetup`]): the same object.
+pub fn variant_run_json(name: &str, v: &VariantSetup, out: &RunOutput, rows: &[JointSummary]) -> Value {
+    let range = |k: usize| v.inertia_range.get(k).cloned().unwrap_or(Value::Null);
+    run_json_parts(name, &v.model, v.duration, v.integrator.name(), v.control_period, &range, out, rows)
+}
+
+/// [`run_json`] of its parts: `range(k)` is joint k's `inertia_range`.
+#[allow(clippy::too_many_arguments)]
+fn run_json_parts(
+    name: &str,
+    model: &str,
+    duration: f64,
+    integrator: &str,
+    control_period: Option<f64>,
+    range: &dyn Fn(usize) -> Value,
+    out: &RunOutput,
+    rows: &[JointSummary],
+) -> Value {
     let joints: Vec<Value> = rows
         .iter()
         .enumerate()
         .map(|(k, r)| {
-            let range = match (ranges.get(k), s.controller.designs.get(k)) {
-                (Some(Some(st)), Some(Some(d))) => super::tune::inertia_range_json_over(st, d),
-                _ => Value::Null,
-            };
+            let range = range(k);
             let mut o = json!({
                 "joint": r.joint, "controller": r.controller, "kp": r.kp, "kd": r.kd, "ki": r.ki,
                 "ess_predicted": num(r.ess_predicted), "ess_simulated": num(r.ess_simulated),
@@ -73,10 +98,10 @@ pub fn run_json(name: &str, s: &Setup, out: &RunOutput, rows: &[JointSummary]) -
         .collect();
     json!({
         "name": name,
-        "model": s.model.name(),
-        "duration": s.simulation.duration,
-        "integrator": s.simulation.integrator.name(),
-        "control_period": s.simulation.control_period,
+        "model": model,
+        "duration": duration,
+        "integrator": integrator,
+        "control_period": control_period,
         "completed": out.failure.is_none(),
         "interrupted": out.failure.as_ref().is_some_and(|f| f.is_interruption()),
         "failure": out.failure,

@@ -5,12 +5,11 @@
 
 use super::html::{Figure, Report, Section, Table};
 use super::plot::{self, Chart, NamedChart};
-use super::run::run_json;
+use super::run::variant_run_json;
 use crate::format::{file_safe, format_sig};
 use crate::sim::{Failure, RunOutput, Setup, Trace};
-use crate::study::sweep::{finished, SweepCounts, Variant, VariantResult};
+use crate::study::sweep::{finished, SweepCounts, Variant, VariantResult, VariantSetup};
 use crate::study::JointSummary;
-use crate::study::{design_warnings, linear_checks};
 use serde_json::{json, Map, Value};
 
 /// Most runs drawn in one family plot (the plots' palette has 10 colours); a larger sweep
@@ -48,10 +47,10 @@ pub fn variant_json(i: usize, r: &VariantResult, plotted: bool) -> Value {
     let v = &r.variant;
     let mut obj = match &r.outcome {
         Ok((s, out, rows)) => {
-            let mut o = run_json(&v.label, s, out, rows);
+            let mut o = variant_run_json(&v.label, s, out, rows);
             if let Value::Object(m) = &mut o {
                 m.insert("error".into(), Value::Null);
-                m.insert("warnings".into(), json!(design_warnings(s)));
+                m.insert("warnings".into(), json!(s.warnings));
             }
             o
         }
@@ -205,7 +204,7 @@ pub fn family_charts(
     j: usize,
     name: &str,
 ) -> Vec<NamedChart> {
-    let ran: Vec<(&VariantResult, &Setup, &RunOutput, &JointSummary)> = plotted
+    let ran: Vec<(&VariantResult, &VariantSetup, &RunOutput, &JointSummary)> = plotted
         .iter()
         .filter(|&&i| results[i].finished())
         .filter_map(|&i| match &results[i].outcome {
@@ -227,7 +226,7 @@ pub fn family_charts(
     // The Routh bound of a K_i family (K_p, K_d the same in every run): its value, when
     // every plotted run's design has the same one.
     let ki_family = params.iter().any(|(k, _)| is_ki_key(k) && key_applies_to(k, j, name));
-    let bound = |s: &Setup| routh_bound(s, j);
+    let bound = |s: &VariantSetup| routh_bound(s, j);
     let ki_max = bound(first_setup).filter(|b| {
         ki_family
             && b.is_finite()
@@ -277,7 +276,7 @@ pub fn family_charts(
     let keys = short_keys(params);
     let joint = plot::joint_label(j, name);
     let bound_note = ki_max.map_or(String::new(), |b| format!("; Routh bound K_i,max = {}", format_sig(b, 3)));
-    let response = plot::response_title(first_setup.reference.kind);
+    let response = plot::response_title(first_setup.reference);
     let mut charts: Vec<NamedChart> =
         [("q", "q", response), ("error", "error", "Tracking error"), ("voltage", "command", "Actuator command")]
             .into_iter()
@@ -368,7 +367,7 @@ fn ki_series(
     bound: f64,
     metric: impl Fn(&JointSummary, &Trace) -> f64,
 ) -> (Vec<plot::Series>, Vec<plot::Marker>, String, Option<f64>) {
-    let same_bound = |s: &Setup| routh_bound(s, j).is_some_and(|b| (b - bound).abs() <= 1e-9 * bound);
+    let same_bound = |s: &VariantSetup| routh_bound(s, j).is_some_and(|b| (b - bound).abs() <= 1e-9 * bound);
     // (other keys' legend, [(K_i, metric)])
     let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     let mut unit = String::from("V");
@@ -410,9 +409,9 @@ fn ki_series(
 }
 
 /// The Routh–Hurwitz bound K_i,max = (B + K K_d) K_p / J of joint `j`'s loop in `s`, tuned
-/// or given ([`linear_checks`]: the design's, or the given gains' on J_eff's mean).
-fn routh_bound(s: &Setup, j: usize) -> Option<f64> {
-    linear_checks(s).get(j).cloned().flatten().map(|d| d.ki_max).filter(|b| b.is_finite() && *b > 0.0)
+/// or given ([`linear_checks`](crate::study::linear_checks), kept in [`VariantSetup::ki_max`]: the design's, or the given gains' on J_eff's mean).
+fn routh_bound(s: &VariantSetup, j: usize) -> Option<f64> {
+    s.ki_max.get(j).copied().flatten()
 }
 
 /// Whether a swept key sets K_i (directly or through its margin below the Routh bound).

@@ -356,12 +356,12 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
                         cells[0], cells[1], cells[2], cells[3], cells[4], cells[5], cells[6]
                     );
                     rows.push(cells.to_vec());
-                    let mut v = run_json(&r.variant.label, setup, out, summary);
+                    let mut v = crate::report::run::variant_run_json(&r.variant.label, setup, out, summary);
                     v["label"] = json!(r.variant.label);
                     variants_json.push(v);
                     // short legends with the value: "ζ = 0.7 (K_d = 0.0601)", "K_i = 94.6 (bound/5)"
                     let sig = crate::format::format_sig;
-                    let ki_max = setup.controller.designs[j2_index()].as_ref().map_or(f64::NAN, |d| d.ki_max);
+                    let ki_max = setup.ki_max[j2_index()].unwrap_or(f64::NAN);
                     let label = if key.ends_with("zeta") {
                         format!("ζ = {} (K_d = {})", sig(r.variant.params[0].1, 3), sig(j.kd, 3))
                     } else if j.ki >= ki_max {
@@ -385,7 +385,7 @@ pub fn demo() -> Result<DemoOutput, DemoError> {
         // the K_i family: each variant's peak |u| against K_i, the Routh bound marked
         let bound = results.iter().find_map(|r| {
             let (s, _, _) = r.outcome.as_ref().ok()?;
-            s.controller.designs.get(j2_index())?.as_ref().map(|d| d.ki_max)
+            s.ki_max.get(j2_index()).copied().flatten()
         });
         if let (false, Some(b)) = (key.ends_with("zeta"), bound) {
             use crate::report::sweep::{ki_chart, ki_error_chart};

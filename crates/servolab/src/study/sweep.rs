@@ -28,13 +28,14 @@
 //! assert_eq!(variants[1].label, "controller.kd = 0.1, controller.ki = 10");
 //! ```
 
-use super::{design_warnings, summarize, JointSummary};
+use super::summary::tuned_inertia;
+use super::{design_warnings, linear_checks, summarize, JointSummary};
 use crate::error::InputError;
 pub use crate::format::format_sig;
 use crate::scenario::{
     key_kind, parse_scenario, split_joint, with_override, with_override_for, OverrideJoints, Scenario,
 };
-use crate::sim::{RunOutput, Setup, Simulator, Trace};
+use crate::sim::{IntegratorKind, ReferenceKind, RunOutput, Setup, Simulator, Trace};
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -46,11 +47,13 @@ pub const MAX_VARIANTS: usize = 100_000;
 /// a larger sweep is refused before any variant runs ([`check_sweep_bytes`]).
 pub const MAX_SWEEP_BYTES: f64 = 2147483648.0;
 
-/// What a finished variant keeps per joint of its model [bytes]: its resolved scenario (the
-/// model, the designs, the controller's settings) and its summary row. Measured: 9.2 KB per
-/// joint and variant on a 20-joint chain (peak RSS of `servolab sweep` over 100 and 300
-/// variants: 33.2 and 69.9 MB), 8.3 KB on a 200-joint chain (1000 variants: 1.65 GB).
-pub const VARIANT_BYTES_PER_JOINT: f64 = 10240.0;
+/// What a finished variant keeps per joint of its model [bytes]: its summary row, the
+/// per-joint headers of its emptied trace and its [`VariantSetup`]'s per-joint fields (not
+/// the scenario: see [`VariantResult`]). Counted exactly (the counting allocator,
+/// `tests/sweep_memory.rs`): 1632 B per joint and variant on chains of 50 and 200 joints
+/// (main kept the resolved scenario too: 8.3 KB per joint, 1000 variants of a 200-joint chain
+/// 1.65 GB); 2 KiB leaves a quarter's margin.
+pub const VARIANT_BYTES_PER_JOINT: f64 = 2048.0;
 
 /// What a finished variant keeps besides its joints [bytes] (measured: 6.8 KB per variant in
 /// all on the one-joint `single-joint.toml`, 500 and 2000 variants: 13.8 and 24.1 MB).
@@ -102,14 +105,69 @@ pub struct Variant {
     pub label: String,
 }
 
+/// What a sweep keeps of a variant's resolved scenario: the few fields and lines its reports
+/// read, taken from the scenario once the variant has run — not the scenario itself, which
+/// holds the whole model (main kept it: 1000 variants of a 200-joint chain took 1.65 GB).
+/// The variant's overrides are [`Variant::params`]; its whole scenario, when a caller needs
+/// it, is rebuilt from the base text and them ([`variant_scenario`]).
+#[derive(Clone, Debug)]
+pub struct VariantSetup {
+    /// The model's name.
+    pub model: String,
+    /// `simulation.duration` [s].
+    pub duration: f64,
+    /// The integrator.
+    pub integrator: IntegratorKind,
+    /// The control period [s] (`None`: every step, as [`SimulationSettings::control_period`](crate::sim::SimulationSettings::control_period)).
+    pub control_period: Option<f64>,
+    /// The reference's kind.
+    pub reference: ReferenceKind,
+    /// The design warnings of the scenario ([`design_warnings`]).
+    pub warnings: Vec<String>,
+    /// Per joint, the Routh–Hurwitz bound K_i,max of its loop ([`linear_checks`]: the
+    /// design's, or the given gains' on J_eff's mean), when finite and positive.
+    pub ki_max: Vec<Option<f64>>,
+    /// Per joint, `inertia_range` of its summary ([`tuned_inertia`] with the joint's design,
+    /// as [`report::tune::inertia_range_json_over`](crate::report::tune::inertia_range_json_over)
+    /// writes it): `null` for a joint whose gains were given or whose J_eff does not vary.
+    pub inertia_range: Vec<serde_json::Value>,
+}
+
+impl VariantSetup {
+    /// What the reports read of `s`.
+    pub fn of(s: &Setup) -> Self {
+        let ranges = tuned_inertia(s);
+        let inertia_range = (0..s.model.nv())
+            .map(|k| match (ranges.get(k), s.controller.designs.get(k)) {
+                (Some(Some(st)), Some(Some(d))) => crate::report::tune::inertia_range_json_over(st, d),
+                _ => serde_json::Value::Null,
+            })
+            .collect();
+        VariantSetup {
+            model: s.model.name().to_string(),
+            duration: s.simulation.duration,
+            integrator: s.simulation.integrator,
+            control_period: s.simulation.control_period,
+            reference: s.reference.kind,
+            warnings: design_warnings(s),
+            ki_max: linear_checks(s)
+                .into_iter()
+                .map(|d| d.map(|d| d.ki_max).filter(|b| b.is_finite() && *b > 0.0))
+                .collect(),
+            inertia_range,
+        }
+    }
+}
+
 /// What one variant gave.
 #[derive(Clone, Debug)]
 pub struct VariantResult {
     /// The variant.
     pub variant: Variant,
-    /// The resolved scenario, its run (complete, or up to a failure: `failure` set) and the
-    /// per-joint summary; or, when the variant could not run, why (one line).
-    pub outcome: Result<(Scenario, RunOutput, Vec<JointSummary>), String>,
+    /// What the reports need of the resolved scenario ([`VariantSetup`]), its run (complete,
+    /// or up to a failure: `failure` set) and the per-joint summary; or, when the variant
+    /// could not run, why (one line).
+    pub outcome: Result<(VariantSetup, RunOutput, Vec<JointSummary>), String>,
     /// The sweep was cancelled before this variant finished ([`run_sweep_cancellable`]): it
     /// never started (`outcome` is [`NOT_RUN`]) or its run stopped early (its failure
     /// [`is_interruption`](super::Failure::is_interruption)). Its outcome says nothing about
@@ -405,6 +463,29 @@ fn in_original(mut e: InputError, text: &str, variant: &Variant, joints: Option<
     e
 }
 
+/// The resolved scenario of `variant`: the base `text` (relative paths from `base_dir`) with
+/// the variant's overrides set, parsed as the sweep parsed it — the scenario a
+/// [`VariantResult`] no longer keeps. Errors: as the variant's own outcome (one line).
+pub fn variant_scenario(text: &str, base_dir: &Path, variant: &Variant) -> Result<Scenario, String> {
+    let params: Vec<(String, Vec<f64>)> = variant.params.iter().map(|(k, v)| (k.clone(), vec![*v])).collect();
+    let joints = joints_for(text, base_dir, &params).map_err(|e| e.to_string())?;
+    resolve_variant(text, base_dir, variant, joints.as_ref())
+}
+
+/// [`variant_scenario`] with the joints a `KEY[N]` names resolved.
+fn resolve_variant(
+    text: &str,
+    base_dir: &Path,
+    variant: &Variant,
+    joints: Option<&OverrideJoints>,
+) -> Result<Scenario, String> {
+    let edited = variant_text_for(text, variant, joints).map_err(|e| e.to_string())?;
+    parse_scenario(&edited, base_dir).map_err(|e| match e {
+        crate::Error::Input(e) => in_original(e, text, variant, joints).to_string(),
+        e => e.to_string(),
+    })
+}
+
 /// Resolves and runs one variant (see [`run_sweep`]); `keep_trace` false empties the trace
 /// once the summary is made.
 pub fn run_variant(
@@ -412,7 +493,7 @@ pub fn run_variant(
     base_dir: &Path,
     variant: &Variant,
     keep_trace: bool,
-) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
+) -> Result<(VariantSetup, RunOutput, Vec<JointSummary>), String> {
     let params: Vec<(String, Vec<f64>)> = variant.params.iter().map(|(k, v)| (k.clone(), vec![*v])).collect();
     let joints = joints_for(text, base_dir, &params).map_err(|e| e.to_string())?;
     run_variant_cancellable(text, base_dir, variant, keep_trace, joints.as_ref(), &AtomicBool::new(false))
@@ -426,12 +507,8 @@ fn run_variant_cancellable(
     keep_trace: bool,
     joints: Option<&OverrideJoints>,
     cancel: &AtomicBool,
-) -> Result<(Scenario, RunOutput, Vec<JointSummary>), String> {
-    let edited = variant_text_for(text, variant, joints).map_err(|e| e.to_string())?;
-    let scenario = parse_scenario(&edited, base_dir).map_err(|e| match e {
-        crate::Error::Input(e) => in_original(e, text, variant, joints).to_string(),
-        e => e.to_string(),
-    })?;
+) -> Result<(VariantSetup, RunOutput, Vec<JointSummary>), String> {
+    let scenario = resolve_variant(text, base_dir, variant, joints)?;
     // a numeric corner the validation let through must not take the other variants down
     let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut out = Simulator::new(&scenario).run_cancellable(cancel);
@@ -442,10 +519,12 @@ fn run_variant_cancellable(
             empty.command_limit = std::mem::take(&mut out.trace.command_limit);
             out.trace = empty;
         }
-        (out, rows)
+        // what the reports read of the scenario; the scenario itself (the whole model) is
+        // dropped here
+        (VariantSetup::of(&scenario), out, rows)
     }));
     match run {
-        Ok((out, rows)) => Ok((scenario, out, rows)),
+        Ok((setup, out, rows)) => Ok((setup, out, rows)),
         Err(p) => {
             let what = p
                 .downcast_ref::<&str>()
@@ -577,10 +656,10 @@ pub fn grouped_warnings(results: &[VariantResult]) -> Vec<(String, Vec<usize>)> 
     let mut out: Vec<(String, Vec<usize>)> = Vec::new();
     for (i, r) in finished(results) {
         if let Ok((s, _, _)) = &r.outcome {
-            for w in design_warnings(s) {
-                match out.iter_mut().find(|(x, _)| *x == w) {
+            for w in &s.warnings {
+                match out.iter_mut().find(|(x, _)| x == w) {
                     Some((_, v)) => v.push(i),
-                    None => out.push((w, vec![i])),
+                    None => out.push((w.clone(), vec![i])),
                 }
             }
         }
@@ -622,7 +701,7 @@ impl SweepCounts {
             c.finished += 1;
             if let Ok((s, _, _)) = &r.outcome {
                 c.ran += 1;
-                c.warned += usize::from(!design_warnings(s).is_empty());
+                c.warned += usize::from(!s.warnings.is_empty());
             }
             c.completed += usize::from(r.completed());
         }
