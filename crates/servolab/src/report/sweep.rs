@@ -409,7 +409,8 @@ fn ki_series(
 }
 
 /// The Routh–Hurwitz bound K_i,max = (B + K K_d) K_p / J of joint `j`'s loop in `s`, tuned
-/// or given ([`linear_checks`](crate::study::linear_checks), kept in [`VariantSetup::ki_max`]: the design's, or the given gains' on J_eff's mean).
+/// or given ([`VariantSetup::ki_max`], from [`linear_checks`](crate::study::linear_checks):
+/// the design's, or the given gains' on J_eff's mean).
 fn routh_bound(s: &VariantSetup, j: usize) -> Option<f64> {
     s.ki_max.get(j).copied().flatten()
 }

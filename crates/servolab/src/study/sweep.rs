@@ -118,7 +118,8 @@ pub struct VariantSetup {
     pub duration: f64,
     /// The integrator.
     pub integrator: IntegratorKind,
-    /// The control period [s] (`None`: every step, as [`SimulationSettings::control_period`](crate::sim::SimulationSettings::control_period)).
+    /// The control period [s]; `None`: sampled every step
+    /// ([`SimulationSettings::control_period`](crate::sim::SimulationSettings::control_period)).
     pub control_period: Option<f64>,
     /// The reference's kind.
     pub reference: ReferenceKind,
