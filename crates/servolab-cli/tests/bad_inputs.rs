@@ -1158,7 +1158,10 @@ fn issue19_guards_on_every_path() {
 
 /// `sweep` and `compare` exited 101 (rayon's global pool panicked) when the pool could not
 /// start: `RAYON_NUM_THREADS` far above what `ulimit -v` leaves room for (each thread's stack
-/// is mapped). Now fewer threads start, or none, and the study runs (exit 0).
+/// is mapped). Now fewer threads start, or none, and the study runs (exit 0). Each command
+/// runs four times: with 256 threads on 2 cores, about one compare in six aborted (a new
+/// thread found no room for its signal stack beside the stacks and malloc arenas); the pool
+/// now starts at most 8 threads per core.
 #[test]
 fn issue19_a_thread_pool_that_cannot_start_is_no_panic() {
     let d = tmpdir("bad-issue19-pool");
@@ -1171,7 +1174,10 @@ fn issue19_a_thread_pool_that_cannot_start_is_no_panic() {
             format!("sweep '{scenario}' --param controller.tune.zeta --values 0.5,1 --out '{}'", s(&d.join("s"))),
         ),
         ("compare", format!("compare '{tracking}' --controllers pid --speeds 2 --out '{}'", s(&d.join("c")))),
-    ] {
+    ]
+    .iter()
+    .flat_map(|c| std::iter::repeat_n(c.clone(), 4))
+    {
         // 2000 threads of 2 MiB stacks need 4 GB of address space; 1.5 GB is left
         let mut child = std::process::Command::new("sh")
             .arg("-c")

@@ -13,11 +13,18 @@ pub const MAX_THREADS: usize = 256;
 
 static POOL: OnceLock<Option<rayon::ThreadPool>> = OnceLock::new();
 
+/// Most threads per core: the runs are CPU-bound, so threads past a few per core add only
+/// memory — each maps a 2 MiB stack, and glibc gives busy threads their own 64 MiB malloc
+/// arenas (up to 8 per core). Under `ulimit -v` the 256 threads once allowed on 2 cores
+/// left no room for a new thread's signal stack, and the process aborted.
+pub const MAX_THREADS_PER_CORE: usize = 8;
+
 /// The threads asked for: `RAYON_NUM_THREADS` when it is a number ≥ 1, else the available
-/// parallelism; at most [`MAX_THREADS`].
+/// parallelism; at most [`MAX_THREADS_PER_CORE`] per core and [`MAX_THREADS`] in all.
 fn wanted() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let env = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse::<usize>().ok()).filter(|&n| n > 0);
-    env.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(MAX_THREADS)
+    env.unwrap_or(cores).min(MAX_THREADS_PER_CORE * cores).min(MAX_THREADS)
 }
 
 /// The studies' pool, started on first use with [`wanted`] threads, or fewer when those
