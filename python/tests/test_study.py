@@ -69,13 +69,13 @@ def test_sweep_keys_and_errors():
         servolab.monte_carlo(SINGLE, {"controller.tune.omega": ("lognormal", 30, 1)}, n=3)
     with pytest.raises(servolab.InputError, match="controller.tune.omega: "):
         servolab.monte_carlo(SINGLE, {"controller.tune.omega": ("normal", 30, -1)}, n=3)
-    # the CLI's memory bound, before any variant runs: 10^5 variants of the 6-joint Puma keep
-    # about 6 GB of results (2 KiB + 6 × 10 KiB each), past the 2 GiB bound
+    # the CLI's memory bound, before any variant runs: 10^6 variants of the 6-joint Puma keep
+    # more than 12 GB of results (at least 2 KiB per joint and variant), past the 2 GiB bound
     puma = SCENARIOS / "puma-pd-step.toml"
-    with pytest.raises(servolab.InputError, match=r"^grid: expected a sweep whose results fit in 2 GiB, found 100000"):
-        servolab.sweep(puma, {"controller.tune.omega": "10:40:100000"})
-    with pytest.raises(servolab.InputError, match=r"^n: expected a sweep whose results fit in 2 GiB, found 100000"):
-        servolab.monte_carlo(puma, {"controller.tune.omega": ("normal", 30, 1)}, n=100_000)
+    with pytest.raises(servolab.InputError, match=r"^grid: expected a sweep whose results fit in 2 GiB, found 1000000 "):
+        servolab.sweep(puma, {"controller.tune.omega": "10:40:1000000"})
+    with pytest.raises(servolab.InputError, match=r"^n: expected a sweep whose results fit in 2 GiB, found 1000000 "):
+        servolab.monte_carlo(puma, {"controller.tune.omega": ("normal", 30, 1)}, n=1_000_000)
 
 
 def test_gear_ratio_study_matches_the_closed_form():
