@@ -69,13 +69,10 @@ def test_sweep_keys_and_errors():
         servolab.monte_carlo(SINGLE, {"controller.tune.omega": ("lognormal", 30, 1)}, n=3)
     with pytest.raises(servolab.InputError, match="controller.tune.omega: "):
         servolab.monte_carlo(SINGLE, {"controller.tune.omega": ("normal", 30, -1)}, n=3)
-    # the CLI's memory bound, before any variant runs: 10^6 variants of the 6-joint Puma keep
-    # more than 12 GB of results (at least 2 KiB per joint and variant), past the 2 GiB bound
+    # a grid past the CLI's 100,000 variants is refused before any variant runs
     puma = SCENARIOS / "puma-pd-step.toml"
-    with pytest.raises(servolab.InputError, match=r"^grid: expected a sweep whose results fit in 2 GiB, found 1000000 "):
-        servolab.sweep(puma, {"controller.tune.omega": "10:40:1000000"})
-    with pytest.raises(servolab.InputError, match=r"^n: expected a sweep whose results fit in 2 GiB, found 1000000 "):
-        servolab.monte_carlo(puma, {"controller.tune.omega": ("normal", 30, 1)}, n=1_000_000)
+    with pytest.raises(servolab.InputError, match=r"^grid: more than 100000 variants"):
+        servolab.sweep(puma, {"controller.tune.omega": "10:40:1000", "controller.tune.zeta": "0.5:1.5:1000"})
 
 
 def test_gear_ratio_study_matches_the_closed_form():
