@@ -265,7 +265,9 @@ test('compare overlays the errors and voltages of the controllers', async () => 
 test('cancel stops a sweep: the fetch is aborted and the server cancels the rest', async () => {
   await page.getByTestId('sweep-scenario').fill('examples/scenarios/puma-kd-sweep.toml');
   await page.getByTestId('sweep-key').fill('controller.tune.zeta');
-  const values = Array.from({ length: 40 }, (_, i) => (0.2 + 0.1 * i).toFixed(1));
+  // enough variants that the sweep cannot finish between its first line and the click (40 did
+  // on a fast machine: the click then met a finished stream and nothing was left to cancel)
+  const values = Array.from({ length: 400 }, (_, i) => (0.2 + 0.01 * i).toFixed(2));
   await page.getByTestId('sweep-values').fill(values.join(','));
   await page.getByTestId('sweep-joint').fill('2');
   await page.evaluate(() => { delete document.body.dataset.sweepDone; delete document.body.dataset.sweepFinished; });
