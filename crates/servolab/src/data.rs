@@ -2,7 +2,7 @@
 
 use crate::model::Model;
 use crate::spatial::{Force, Inertia, Mat3, Motion, Transform, Vec3};
-use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
+use nalgebra::{DMatrix, DVector, Vector6};
 
 /// Scratch space and results for one [`Model`]. Build once with [`Data::new`], reuse for
 /// every call: the algorithms then allocate nothing.
@@ -44,7 +44,6 @@ pub struct Data {
     /// crba in world coordinates on chains: S_i's six components (ω, v), row k at k nv + i
     pub(crate) s_rows: Vec<f64>,
     // articulated-body algorithm
-    pub(crate) ia: Vec<Matrix6<f64>>,
     /// the ABA's articulated inertias, lower triangles packed row by row
     pub(crate) ia_sym: Vec<[f64; 21]>,
     pub(crate) pa: Vec<Vector6<f64>>,
@@ -99,7 +98,6 @@ impl Data {
             a_body: vec![Motion::zero(); n],
             ycrb: vec![Inertia::zero(); n],
             s_rows: vec![0.0; 6 * n],
-            ia: vec![Matrix6::zeros(); n],
             ia_sym: vec![[0.0; 21]; n],
             pa: vec![Vector6::zeros(); n],
             u: vec![Vector6::zeros(); n],

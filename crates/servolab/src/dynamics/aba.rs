@@ -4,7 +4,7 @@ use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, De
 use crate::model::{Model, NO_PARENT};
 use crate::spatial::{BodyInertia, Inertia, Mat3, Motion, Transform, Vec3};
 use crate::Data;
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::Vector6;
 
 /// Solves D(q) q̈ + C(q, q̇) q̇ + g(q) = τ for q̈ (rigid body only), Featherstone's
 /// articulated-body algorithm in world coordinates. `q`, `qd`, `tau`: len `model.nv()`.
@@ -56,6 +56,13 @@ fn aba_impl<'a>(
     check_len(model, "q", q);
     check_len(model, "qd", qd);
     check_len(model, "tau", tau);
+    aba_run(model, data, q, qd, tau, drives, locked);
+    data.qdd.as_slice()
+}
+
+/// The three sweeps of [`aba_impl`], lengths checked.
+#[inline(always)]
+fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], drives: bool, locked: Option<&[bool]>) {
     let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     let n = model.nv();
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
@@ -67,53 +74,14 @@ fn aba_impl<'a>(
         let vp = if p == NO_PARENT { Motion::zero() } else { data.v[p] };
         let v = vp + vj;
         // at a root, v = v_J and v × v_J = 0 (each product cancels its twin exactly)
-        data.c[i] = if p == NO_PARENT { Motion::zero() } else { v.cross(&vj) };
+        let c = if p == NO_PARENT { Motion::zero() } else { v.cross(&vj) };
         let y = world_inertia(&model.body_inertias[i], &data.body_pose[i]);
-        data.ia_sym[i] = packed(&y);
-        data.pa[i] = v.cross_force(&y.apply(&v)).to_vector();
+        articulated_body(data, i, &y, &v.cross_force(&y.apply(&v)).to_vector(), c);
         data.v[i] = v;
     }
     // backward: the articulated inertias, each body's handed to its parent (Featherstone,
     // Table 7.1), on the packed lower triangles
-    for i in (0..n).rev() {
-        let s = data.s[i].to_vector();
-        let u = packed_mul(&data.ia_sym[i], &s);
-        let mut d = s.dot(&u);
-        let mut taui = tau[i];
-        if drives {
-            d += model.armature[i];
-            taui -= drive_friction(model, i, qd[i]);
-        }
-        let dinv = 1.0 / d;
-        let uu = taui - s.dot(&data.pa[i]);
-        data.u[i] = u;
-        data.dinv[i] = dinv;
-        data.uu[i] = uu;
-        let p = model.parents[i];
-        if p == NO_PARENT {
-            continue;
-        }
-        let c = data.c[i].to_vector();
-        let mut ia = data.ia_sym[i];
-        let pa = if is_locked(i) {
-            // welded: the parent carries the whole articulated body, accelerating with it
-            data.pa[i] + packed_mul(&ia, &c)
-        } else {
-            // Ia = IA − U D⁻¹ Uᵀ (symmetric rank-1 update)
-            for col in 0..6 {
-                let k = u[col] * dinv;
-                for row in col..6 {
-                    ia[at(row, col)] -= u[row] * k;
-                }
-            }
-            data.pa[i] + packed_mul(&ia, &c) + u * (uu * dinv)
-        };
-        let iap = &mut data.ia_sym[p];
-        for (a, b) in iap.iter_mut().zip(&ia) {
-            *a += b;
-        }
-        data.pa[p] += pa;
-    }
+    backward_sweep(model, data, qd, tau, drives, locked, |_, _, _, _, _| {});
     // forward: accelerations from the root out
     let a0 = base_acceleration(model).to_vector();
     for i in 0..n {
@@ -130,11 +98,28 @@ fn aba_impl<'a>(
         if locked.is_some() {
             data.lock_torque[i] = 0.0;
         }
-        let qddi = data.dinv[i] * (data.uu[i] - data.u[i].dot(&a));
+        let qddi = joint_acceleration(data.dinv[i], data.uu[i], &data.u[i], &a);
         data.qdd[i] = qddi;
         data.a[i] = motion(&a) + data.s[i].scaled(qddi);
     }
-    data.qdd.as_slice()
+}
+
+/// The articulated-body algorithm's start at body i (its per-joint forward step, shared by
+/// [`aba`] and [`super::aba_derivatives`]): the articulated inertia (packed, [`at`]) and
+/// bias force begin as the body's own, Y_i and v_i ×* h_i (`bias`), and c_i = v_i × S_i q̇_i
+/// is the velocity-product acceleration.
+#[inline(always)]
+pub(super) fn articulated_body(data: &mut Data, i: usize, y: &Inertia, bias: &Vector6<f64>, c: Motion) {
+    data.ia_sym[i] = packed(y);
+    data.pa[i] = *bias;
+    data.c[i] = c;
+}
+
+/// The articulated-body algorithm's q̈_i = D_i⁻¹ (u_i − U_iᵀ a) from the acceleration
+/// a = a_λ(i) + c_i (`[lin; ang]`), shared by [`aba`] and [`super::aba_derivatives`].
+#[inline(always)]
+pub(super) fn joint_acceleration(dinv: f64, uu: f64, u: &Vector6<f64>, a: &Vector6<f64>) -> f64 {
+    dinv * (uu - u.dot(a))
 }
 
 /// Index of entry (row, col), col ≤ row, of a symmetric 6 × 6 matrix stored as its lower
@@ -144,8 +129,8 @@ const fn at(row: usize, col: usize) -> usize {
     row * (row + 1) / 2 + col
 }
 
-/// M x for a symmetric 6 × 6 M stored as its lower triangle ([`at`]); the same products in
-/// the same order as [`sym_mul`], so the same numbers.
+/// M x for a symmetric 6 × 6 M stored as its lower triangle ([`at`]): y_r = Σ_c M_rc x_c,
+/// summed in the order c = 0‥5 (the order of a column-major product, so the same numbers).
 #[inline(always)]
 fn packed_mul(m: &[f64; 21], x: &Vector6<f64>) -> Vector6<f64> {
     let mut y = Vector6::zeros();
@@ -200,16 +185,14 @@ pub(super) fn motion(a: &Vector6<f64>) -> Motion {
 }
 
 /// The articulated-body backward sweep (Featherstone, Table 7.1) in world coordinates, shared
-/// by [`aba`] and [`super::aba_derivatives`]. In: the body inertias in `data.ia`, the bias
-/// forces in `data.pa`, S_i in `data.s`, the velocity-product accelerations in `data.c`.
-/// Out: U_i = IA_i S_i in `data.u`, D_i⁻¹ (D_i = S_iᵀ U_i, + N² J_m with `drives`) in
-/// `data.dinv`, u_i = τ_i − S_iᵀ pA_i (− the drive friction) in `data.uu`; each body's
-/// articulated inertia and bias force handed to its parent, projected (IA − U D⁻¹ Uᵀ) or,
-/// for a locked joint, whole. `each(derivatives, i, S_i, U_i, D_i⁻¹)` runs at each joint
-/// before its parent takes its share.
-///
-/// The articulated inertias are symmetric: only their lower triangles are updated, summed
-/// and read (the upper triangles hold the bodies' own, unused).
+/// by [`aba`] and [`super::aba_derivatives`]. In: the body inertias in `data.ia_sym` (packed
+/// lower triangles, [`articulated_body`]), the bias forces in `data.pa`, S_i in `data.s`, the
+/// velocity-product accelerations in `data.c`. Out: U_i = IA_i S_i in `data.u`, D_i⁻¹
+/// (D_i = S_iᵀ U_i, + N² J_m with `drives`) in `data.dinv`, u_i = τ_i − S_iᵀ pA_i (− the
+/// drive friction) in `data.uu`; each body's articulated inertia and bias force handed to its
+/// parent, projected (IA − U D⁻¹ Uᵀ) or, for a locked joint, whole.
+/// `each(derivatives, i, S_i, U_i, D_i⁻¹)` runs at each joint before its parent takes its
+/// share.
 #[inline(always)]
 pub(super) fn backward_sweep(
     model: &Model,
@@ -223,7 +206,7 @@ pub(super) fn backward_sweep(
     let n = model.nv();
     for i in (0..n).rev() {
         let s = data.s[i].to_vector();
-        let u = sym_mul(&data.ia[i], &s);
+        let u = packed_mul(&data.ia_sym[i], &s);
         let mut d = s.dot(&u);
         let mut taui = tau[i];
         if drives {
@@ -241,55 +224,89 @@ pub(super) fn backward_sweep(
             continue;
         }
         let c = data.c[i].to_vector();
-        let mut ia = data.ia[i];
+        let mut ia = data.ia_sym[i];
         let pa = if locked.is_some_and(|l| l[i]) {
             // welded: the parent carries the whole articulated body, accelerating with it
-            data.pa[i] + sym_mul(&ia, &c)
+            data.pa[i] + packed_mul(&ia, &c)
         } else {
-            // Ia = IA − U D⁻¹ Uᵀ (symmetric rank-1 update, lower triangle)
+            // Ia = IA − U D⁻¹ Uᵀ (symmetric rank-1 update)
             for col in 0..6 {
                 let k = u[col] * dinv;
                 for row in col..6 {
-                    ia[(row, col)] -= u[row] * k;
+                    ia[at(row, col)] -= u[row] * k;
                 }
             }
-            data.pa[i] + sym_mul(&ia, &c) + u * (uu * dinv)
+            data.pa[i] + packed_mul(&ia, &c) + u * (uu * dinv)
         };
-        let iap = &mut data.ia[p];
-        for col in 0..6 {
-            for row in col..6 {
-                iap[(row, col)] += ia[(row, col)];
-            }
+        let iap = &mut data.ia_sym[p];
+        for (a, b) in iap.iter_mut().zip(&ia) {
+            *a += b;
         }
         data.pa[p] += pa;
     }
-}
-
-/// M x for a symmetric 6 × 6 M of which only the lower triangle is read.
-#[inline(always)]
-fn sym_mul(m: &Matrix6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
-    let mut y = Vector6::zeros();
-    for col in 0..6 {
-        y[col] += m[(col, col)] * x[col];
-        for row in col + 1..6 {
-            let a = m[(row, col)];
-            y[row] += a * x[col];
-            y[col] += a * x[row];
-        }
-    }
-    y
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::{load, LoadOptions};
+    use nalgebra::Matrix6;
 
-    /// The ABA as it was before the packed storage (world coordinates, `Matrix6` inertias,
-    /// the sweep [`backward_sweep`] that `aba_derivatives` still runs): the reference the
-    /// packed one must give bit for bit.
+    /// M x for a symmetric 6 × 6 M of which only the lower triangle is read.
+    fn sym_mul(m: &Matrix6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
+        let mut y = Vector6::zeros();
+        for col in 0..6 {
+            y[col] += m[(col, col)] * x[col];
+            for row in col + 1..6 {
+                let a = m[(row, col)];
+                y[row] += a * x[col];
+                y[col] += a * x[row];
+            }
+        }
+        y
+    }
+
+    /// The backward sweep as it was on `Matrix6` inertias (lower triangles updated, summed
+    /// and read), inertias in `ia`.
+    fn backward_sweep_matrix6(model: &Model, data: &mut Data, ia: &mut [Matrix6<f64>], qd: &[f64], tau: &[f64], locked: Option<&[bool]>) {
+        for i in (0..model.nv()).rev() {
+            let s = data.s[i].to_vector();
+            let u = sym_mul(&ia[i], &s);
+            let d = s.dot(&u) + model.armature[i];
+            let dinv = 1.0 / d;
+            let uu = tau[i] - drive_friction(model, i, qd[i]) - s.dot(&data.pa[i]);
+            (data.u[i], data.dinv[i], data.uu[i]) = (u, dinv, uu);
+            let p = model.parents[i];
+            if p == NO_PARENT {
+                continue;
+            }
+            let c = data.c[i].to_vector();
+            let mut a = ia[i];
+            let pa = if locked.is_some_and(|l| l[i]) {
+                data.pa[i] + sym_mul(&a, &c)
+            } else {
+                for col in 0..6 {
+                    let k = u[col] * dinv;
+                    for row in col..6 {
+                        a[(row, col)] -= u[row] * k;
+                    }
+                }
+                data.pa[i] + sym_mul(&a, &c) + u * (uu * dinv)
+            };
+            for col in 0..6 {
+                for row in col..6 {
+                    ia[p][(row, col)] += a[(row, col)];
+                }
+            }
+            data.pa[p] += pa;
+        }
+    }
+
+    /// The ABA as it was before the packed storage (world coordinates, `Matrix6` inertias):
+    /// the reference the packed one must give bit for bit.
     fn aba_matrix6(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], locked: Option<&[bool]>) {
         let n = model.nv();
+        let mut ia = vec![Matrix6::zeros(); n];
         for i in 0..n {
             body_pose_and_axis(model, data, i, q[i]);
             let vj = data.s[i].scaled(qd[i]);
@@ -298,11 +315,11 @@ mod tests {
             let v = vp + vj;
             data.c[i] = v.cross(&vj);
             let y = model.body_inertias[i].transformed(&data.body_pose[i]);
-            data.ia[i] = y.to_matrix();
+            ia[i] = y.to_matrix();
             data.pa[i] = v.cross_force(&y.apply(&v)).to_vector();
             data.v[i] = v;
         }
-        backward_sweep(model, data, qd, tau, true, locked, |_, _, _, _, _| {});
+        backward_sweep_matrix6(model, data, &mut ia, qd, tau, locked);
         let a0 = base_acceleration(model).to_vector();
         for i in 0..n {
             let p = model.parents[i];

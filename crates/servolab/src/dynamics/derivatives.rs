@@ -34,7 +34,7 @@
 //!
 //! All functions are allocation-free after `Data::new`.
 
-use super::aba::backward_sweep;
+use super::aba::{articulated_body, backward_sweep, joint_acceleration};
 use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, has_avx2};
 use crate::model::{Model, NO_PARENT};
 use crate::spatial::{skew, Force, Inertia, Mat3, Motion, Vec3};
@@ -290,23 +290,6 @@ fn forward_pass(
         kinematics(model, data, i, q[i], qd[i]);
         each(data, i);
     }
-}
-
-/// The articulated-body algorithm's start at body i (its per-joint forward step, as in
-/// `aba.rs`): the articulated inertia and bias force begin as the body's own, Y_i and
-/// v_i ×* h_i, and c_i = v_i × S_i q̇_i is the velocity-product acceleration.
-#[inline(always)]
-fn articulated_body(data: &mut Data, i: usize, y: &Inertia, bias: &Force, c: Motion) {
-    data.ia[i] = y.to_matrix();
-    data.pa[i] = bias.to_vector();
-    data.c[i] = c;
-}
-
-/// The articulated-body algorithm's q̈_i = D_i⁻¹ (u_i − U_iᵀ a) from the acceleration a =
-/// a_λ(i) + c_i (as in `aba.rs`'s forward pass).
-#[inline(always)]
-fn joint_acceleration(dinv: f64, uu: f64, u: &Vector6<f64>, a: &Motion) -> f64 {
-    dinv * (uu - u.dot(&a.to_vector()))
 }
 
 /// Body i's pose and S_i (into `data.body_pose`, `data.s`), v_i, Ṡ_i, Y_i, v_i ×* h_i and
@@ -627,7 +610,7 @@ fn aba_derivatives_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], ta
     forward_pass(model, data, q, qd, ("tau", tau), |data, i| {
         let d = &data.derivatives;
         let (y, bias, c) = (d.yc[i], d.bias[i], d.sdot[i].scaled(qd[i]));
-        articulated_body(data, i, &y, &bias, c);
+        articulated_body(data, i, &y, &bias.to_vector(), c);
     });
     // backward: the ABA's sweep; with it the upper triangle of D⁻¹ up to the terms from the
     // ancestors' accelerations (D⁻¹_ij, j in i's subtree: the unit torque at j seen at i)
@@ -652,7 +635,7 @@ fn aba_derivatives_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], ta
             let s = data.s[i];
             let p = model.parents[i];
             let (u, dinv, uu) = (data.u[i], data.dinv[i], data.uu[i]);
-            let qddi = body_acceleration(model, d, &s, i, a0, qd[i], |a| joint_acceleration(dinv, uu, &u, a));
+            let qddi = body_acceleration(model, d, &s, i, a0, qd[i], |a| joint_acceleration(dinv, uu, &u, &a.to_vector()));
             data.qdd[i] = qddi;
             // D⁻¹_ci −= D_i⁻¹ U_iᵀ a_λ(i)(c), then a_i(c) = a_λ(i)(c) + S_i D⁻¹_ci, for c ≥ i
             let s6 = s.to_vector();
