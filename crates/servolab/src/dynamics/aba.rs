@@ -1,6 +1,6 @@
 //! Articulated-body algorithm: forward dynamics q̈ = D⁻¹ (τ − C q̇ − g) in O(n).
 
-use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, DerivativeData};
+use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, has_avx2, DerivativeData};
 use crate::model::{Model, NO_PARENT};
 use crate::spatial::{BodyInertia, Inertia, Mat3, Motion, Transform, Vec3};
 use crate::Data;
@@ -56,8 +56,32 @@ fn aba_impl<'a>(
     check_len(model, "q", q);
     check_len(model, "qd", qd);
     check_len(model, "tau", tau);
-    aba_run(model, data, q, qd, tau, drives, locked);
+    if has_avx2() {
+        // SAFETY: the CPU has AVX2, the one feature the function is compiled for
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            aba_avx2(model, data, q, qd, tau, drives, locked)
+        };
+    } else {
+        aba_run(model, data, q, qd, tau, drives, locked);
+    }
     data.qdd.as_slice()
+}
+
+/// [`aba_run`] built for AVX2 ([`super::has_avx2`]): the same operations in the same order,
+/// so the same q̈ bit for bit.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn aba_avx2(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    drives: bool,
+    locked: Option<&[bool]>,
+) {
+    aba_run(model, data, q, qd, tau, drives, locked)
 }
 
 /// The three sweeps of [`aba_impl`], lengths checked.
@@ -368,6 +392,43 @@ mod tests {
                             assert_eq!(d1.lock_torque[k].to_bits(), d2.lock_torque[k].to_bits(), "{name} λ_{k}");
                         }
                         assert_eq!(d1.dinv[k].to_bits(), d2.dinv[k].to_bits(), "{name} D⁻¹_{k}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The AVX2 build of the ABA ([`aba_avx2`], what [`aba`] runs on a CPU that has it) gives
+    /// the plain build's q̈, D⁻¹ and lock torques bit for bit: the same operations in the same
+    /// order, no fused multiply-adds. Rigid body and with drives, free and with locked joints,
+    /// on a chain and a tree.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_aba_is_the_plain_aba_bit_for_bit() {
+        if !has_avx2() {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/");
+        for name in ["ur5_robot.urdf", "panda.urdf"] {
+            let model = load(&format!("{dir}{name}"), &LoadOptions::default()).unwrap();
+            let n = model.nv();
+            let (mut d1, mut d2) = (Data::new(&model), Data::new(&model));
+            let mut rng = crate::rng::SplitMix64::new(11);
+            for trial in 0..50 {
+                let mut v = || (0..n).map(|_| rng.range(-2.0, 2.0)).collect::<Vec<f64>>();
+                let (q, qd, tau) = (v(), v(), v());
+                let locked: Vec<bool> = (0..n).map(|k| (trial + k) % 3 == 0).collect();
+                for (drives, lock) in [(false, None), (true, None), (true, Some(&locked[..]))] {
+                    aba_run(&model, &mut d1, &q, &qd, &tau, drives, lock);
+                    // SAFETY: the CPU has AVX2 (checked above)
+                    unsafe { aba_avx2(&model, &mut d2, &q, &qd, &tau, drives, lock) };
+                    for k in 0..n {
+                        assert_eq!(d1.qdd[k].to_bits(), d2.qdd[k].to_bits(), "{name} q̈_{k}");
+                        assert_eq!(d1.dinv[k].to_bits(), d2.dinv[k].to_bits(), "{name} D⁻¹_{k}");
+                        if lock.is_some() {
+                            assert_eq!(d1.lock_torque[k].to_bits(), d2.lock_torque[k].to_bits(), "{name} λ_{k}");
+                        }
                     }
                 }
             }
