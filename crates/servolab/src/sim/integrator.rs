@@ -236,7 +236,7 @@ pub fn new_integrator(kind: IntegratorKind, dim: usize, opts: &IntegratorOptions
 
 /// Index of the first NaN or infinite entry of `v`.
 fn first_non_finite(v: &[f64]) -> Option<usize> {
-    v.iter().position(|a| !a.is_finite())
+    super::first_non_finite(v)
 }
 
 /// Checks what every method needs: the lengths, a finite non-negative span, a positive finite dt, and a

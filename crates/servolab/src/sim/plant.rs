@@ -152,6 +152,8 @@ pub struct RobotPlant<'m> {
     plain: bool,
     /// The disturbance is zero at all times.
     quiet: bool,
+    /// Every actuator is an ideal torque source (no motor, no current state).
+    torque_sources: bool,
     /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
     fault: Option<PlantFault>,
     n: usize,
@@ -189,6 +191,7 @@ impl<'m> RobotPlant<'m> {
                 _ => true,
             });
         let quiet = disturbance.is_zero();
+        let torque_sources = actuators.iter().all(|a| matches!(a, ActuatorSpec::Torque(_)));
         Self {
             model,
             data: Data::new(model),
@@ -211,6 +214,7 @@ impl<'m> RobotPlant<'m> {
             modes_changed: true,
             plain,
             quiet,
+            torque_sources,
             fault: None,
             n,
             dim,
@@ -343,6 +347,16 @@ impl<'m> RobotPlant<'m> {
     /// back, for the modes to set), and di/dt of the motors with a current state into `dx`.
     fn net_torques(&mut self, t: f64, x: &[f64], dx: Option<&mut [f64]>) {
         let n = self.n;
+        if self.plain && self.quiet && self.torque_sources {
+            // ideal torque sources, no Coulomb friction, no disturbance, no current state:
+            // τ_k is the source's torque (+ 0: the general path's τ − 0 + 0, the same bits)
+            for (k, a) in self.actuators.iter().enumerate() {
+                if let ActuatorSpec::Torque(source) = a {
+                    self.tau[k] = source.joint_torque(self.u[k], x[n + k]) + 0.0;
+                }
+            }
+            return;
+        }
         let mut dx = dx;
         for k in 0..n {
             let (_, _, tau) = self.actuator_output(k, x);
@@ -654,7 +668,7 @@ impl OdeSystem for RobotPlant<'_> {
 
 /// Whether every entry of `v` is finite.
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|a| a.is_finite())
+    super::first_non_finite(v).is_none()
 }
 
 #[cfg(test)]

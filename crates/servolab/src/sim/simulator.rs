@@ -226,7 +226,7 @@ impl<'m> Simulator<'m> {
         self.sample_reference(self.t);
         // (t) => q_ref, q̇_ref, q̈_ref: every one a number, or the trajectory is broken here
         for (what, v) in [("q_ref", &self.q_ref), ("q̇_ref", &self.qd_ref), ("q̈_ref", &self.qdd_ref)] {
-            if let Some(k) = v.iter().position(|a| !a.is_finite()) {
+            if let Some(k) = super::first_non_finite(v) {
                 return Err(Failure {
                     time: self.t,
                     joint: Some(k),
@@ -251,7 +251,7 @@ impl<'m> Simulator<'m> {
         };
         self.controller.update(&input, dt, &mut self.plant.u);
         self.prev_t = Some(self.t);
-        if let Some(k) = self.plant.u.iter().position(|a| !a.is_finite()) {
+        if let Some(k) = super::first_non_finite(&self.plant.u) {
             return Err(Failure {
                 time: self.t,
                 joint: Some(k),
