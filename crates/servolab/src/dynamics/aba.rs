@@ -292,7 +292,14 @@ mod tests {
 
     /// The backward sweep as it was on `Matrix6` inertias (lower triangles updated, summed
     /// and read), inertias in `ia`.
-    fn backward_sweep_matrix6(model: &Model, data: &mut Data, ia: &mut [Matrix6<f64>], qd: &[f64], tau: &[f64], locked: Option<&[bool]>) {
+    fn backward_sweep_matrix6(
+        model: &Model,
+        data: &mut Data,
+        ia: &mut [Matrix6<f64>],
+        qd: &[f64],
+        tau: &[f64],
+        locked: Option<&[bool]>,
+    ) {
         for i in (0..model.nv()).rev() {
             let s = data.s[i].to_vector();
             let u = sym_mul(&ia[i], &s);

@@ -635,7 +635,8 @@ fn aba_derivatives_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], ta
             let s = data.s[i];
             let p = model.parents[i];
             let (u, dinv, uu) = (data.u[i], data.dinv[i], data.uu[i]);
-            let qddi = body_acceleration(model, d, &s, i, a0, qd[i], |a| joint_acceleration(dinv, uu, &u, &a.to_vector()));
+            let qddi =
+                body_acceleration(model, d, &s, i, a0, qd[i], |a| joint_acceleration(dinv, uu, &u, &a.to_vector()));
             data.qdd[i] = qddi;
             // D⁻¹_ci −= D_i⁻¹ U_iᵀ a_λ(i)(c), then a_i(c) = a_λ(i)(c) + S_i D⁻¹_ci, for c ≥ i
             let s6 = s.to_vector();
