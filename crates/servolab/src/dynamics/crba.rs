@@ -74,9 +74,11 @@ unsafe fn crba_upper_avx2(model: &Model, data: &mut Data, q: &[f64], convention:
 const WORLD_PAIRS_PER_JOINT: usize = 4;
 
 /// The number of (ancestor, descendant) joint pairs: Σ_i (size of i's subtree − 1), the
-/// off-diagonal entries of D's upper triangle that can be nonzero (n (n − 1) / 2 for a chain).
+/// off-diagonal entries of D's upper triangle that can be nonzero (n (n − 1) / 2 for a chain);
+/// counted once when the model is built (`Model::ancestor_pairs`), where summing it on every
+/// call cost about 60 instructions of the UR5's 3.2 k.
 fn ancestor_pairs(model: &Model) -> usize {
-    (0..model.nv()).map(|i| model.subtree_end[i] - i - 1).sum()
+    model.ancestor_pairs
 }
 
 /// The upper triangle of D (column i: rows i and its ancestors) in body coordinates, as
@@ -398,6 +400,24 @@ mod tests {
                         assert_eq!(plain[(r, c)].to_bits(), data.mass[(r, c)].to_bits(), "{file} {convention:?}");
                     }
                 }
+            }
+        }
+    }
+
+    /// The pair count the model keeps is Σ_i (size of i's subtree − 1), on every random chain
+    /// and tree of the reference data and on the UR5 (a chain of 6: 6 · 5 / 2 = 15 pairs).
+    #[test]
+    fn the_models_pair_count_is_the_subtrees() {
+        let root = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+        let ur5 = load_urdf(&root.join("examples/urdf/ur5_robot.urdf"), &UrdfOptions::default()).unwrap();
+        assert_eq!(ancestor_pairs(&ur5), 15);
+        let dir = root.join("crates/servolab/tests/data/random");
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let file = e.unwrap().path();
+            if file.extension().is_some_and(|x| x == "urdf") {
+                let model = load_urdf(&file, &UrdfOptions::default()).unwrap();
+                let counted: usize = (0..model.nv()).map(|i| model.subtree_end[i] - i - 1).sum();
+                assert_eq!(ancestor_pairs(&model), counted, "{file:?}");
             }
         }
     }

@@ -257,6 +257,7 @@ impl ModelBuilder {
                 subtree_end[p] = subtree_end[p].max(subtree_end[i]);
             }
         }
+        let ancestor_pairs = (0..n).map(|i| subtree_end[i] - i - 1).sum();
         if !self.gravity.iter().all(|g| g.is_finite()) {
             return Err(InputError::new("gravity", "expected three finite numbers"));
         }
@@ -270,6 +271,7 @@ impl ModelBuilder {
             body_inertias: inertias.iter().map(crate::spatial::BodyInertia::from_inertia).collect(),
             inertias,
             subtree_end,
+            ancestor_pairs,
             armature,
             frames,
             base_mass,

@@ -148,6 +148,9 @@ pub struct Model {
     pub(crate) body_inertias: Vec<crate::spatial::BodyInertia>,
     /// `subtree_end[i]`: one past the last joint of i's subtree (subtree = i..subtree_end[i]).
     pub(crate) subtree_end: Vec<usize>,
+    /// Σ_i (size of i's subtree − 1): the (ancestor, descendant) joint pairs, which pick the
+    /// CRBA's convention (`dynamics::crba`); set with `subtree_end`.
+    pub(crate) ancestor_pairs: usize,
     /// Rotor inertia N² J_m at each joint (0 without a drive) [kg·m²].
     pub(crate) armature: Vec<f64>,
     pub(crate) frames: Vec<Frame>,
