@@ -395,18 +395,36 @@ impl OutputSet {
     ///
     /// Errors: an error naming the file.
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), Error> {
+        self.write_with(name, |w| w.write_all(bytes))
+    }
+
+    /// [`write`](Self::write) of what `fill` writes ([`write_atomic_with`]: buffered, the file
+    /// appearing only when `fill` returns `Ok`), for a file too large to hold in memory first
+    /// (a large study's `summary.json`); the bytes are hashed for the set's list as they pass.
+    ///
+    /// Errors: an error naming the file.
+    pub fn write_with(
+        &mut self,
+        name: &str,
+        fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> Result<(), Error> {
         let path = self.dir.join(name);
         if !set_name_ok(name) {
             let e = std::io::Error::new(ErrorKind::InvalidInput, "not a plain file name inside the directory");
             return Err(Error::Io { path, source: e });
         }
-        write_atomic(&path, bytes).map_err(|source| Error::Io { path: path.clone(), source })?;
+        let (mut hash, mut len) = (FNV_OFFSET, 0u64);
+        write_atomic_with(&path, |w| {
+            let mut hashing = Hashing { inner: w, hash: &mut hash, len: &mut len };
+            fill(&mut hashing)
+        })
+        .map_err(|source| Error::Io { path: path.clone(), source })?;
         self.written.retain(|(n, _)| n != name);
         // listed (so a later set may remove it) only when it is the regular file just written,
         // not a device or a symlink's target written in place
-        let entry = regular_id(&path).filter(|&(.., len)| len == bytes.len() as u64).map(|(dev, ino, ctime, size)| {
-            Entry { hash: fnv1a(FNV_OFFSET, bytes), size, dev, ino, ctime, name: name.to_string() }
-        });
+        let entry = regular_id(&path)
+            .filter(|&(.., size)| size == len)
+            .map(|(dev, ino, ctime, size)| Entry { hash, size, dev, ino, ctime, name: name.to_string() });
         self.written.push((name.to_string(), entry));
         Ok(())
     }
@@ -448,6 +466,26 @@ impl OutputSet {
         }
         report.foreign.sort();
         Ok(report)
+    }
+}
+
+/// A writer that passes its bytes on and keeps their FNV-1a hash and count.
+struct Hashing<'a> {
+    inner: &'a mut dyn Write,
+    hash: &'a mut u64,
+    len: &'a mut u64,
+}
+
+impl Write for Hashing<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        *self.hash = fnv1a(*self.hash, &buf[..n]);
+        *self.len += n as u64;
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
     }
 }
 
