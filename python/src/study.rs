@@ -95,7 +95,7 @@ fn monte_carlo_variants<'py>(
     n: usize,
     seed: u64,
 ) -> PyResult<Bound<'py, PyList>> {
-    use servolab::study::monte_carlo::{draw, drawn_values, Distribution};
+    use servolab::study::monte_carlo::{check_samples, draw, drawn_values, Distribution};
     let setup = resolve(scenario)?;
     let mut params: Vec<(String, Distribution)> = Vec::new();
     for (k, v) in distributions.iter() {
@@ -110,12 +110,14 @@ fn monte_carlo_variants<'py>(
         .map_err(|e| input(format!("{key}: {}", e.message)))?;
         params.push((key, d));
     }
-    let variants = draw(&params, n, seed).map_err(|e| match e.item.as_str() {
+    let named = |e: servolab::InputError| match e.item.as_str() {
         "--samples" => input(format!("n: {}", e.message)),
         "--param" => input(format!("distributions: {}", e.message)),
         _ => input(e),
-    })?;
-    sweep::check_sweep_bytes(&setup.inner, n, 0).map_err(|e| input(format!("n: {}", e.message)))?;
+    };
+    // the CLI's guard (the sample count, the 2 GiB bound on the results), before any drawing
+    check_samples(&setup.inner, n, 0).map_err(named)?;
+    let variants = draw(&params, n, seed).map_err(named)?;
     sweep::check_params_in(&setup.text, &setup.base_dir, &drawn_values(&params, &variants)).map_err(input)?;
     let items: Vec<Bound<'py, PyTuple>> = variants.iter().map(|v| variant_py(py, v)).collect::<PyResult<_>>()?;
     PyList::new(py, items)

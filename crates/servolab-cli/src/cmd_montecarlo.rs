@@ -4,7 +4,7 @@
 //! metrics printed, and the sweep's files (summary.json with the spread, family plots of a
 //! thinned subset, histograms of the key metrics, report.html).
 
-use crate::cmd_sweep::{counts_text, durations_text, finish, write_joint_charts, write_summary, Study};
+use crate::cmd_sweep::{counts_text, durations_text, finish, print_summary, write_joint_charts, write_summary, Study};
 use crate::output::{file_safe, print, Set};
 use anyhow::Result;
 use servolab::report::monte_carlo as report;
@@ -49,11 +49,10 @@ pub fn run(a: Args) -> Result<()> {
     let study = Study::load(&a.scenario)?;
     let params = mc::resolve_params_in(&a.params, &a.dists, &study.text, &study.base_dir)?;
     let joints = sweep::joints_of_interest(&study.base, a.joint)?;
-    let variants = mc::draw(&params, a.samples, a.seed)?;
-    let n = variants.len();
+    let n = a.samples;
     let plotted = sweep::thin(n, MAX_SERIES);
-    sweep::check_sweep_bytes(&study.base, n, plotted.len())
-        .map_err(|e| servolab::InputError::new("--samples", e.message.replace("sweep fewer values", "draw fewer")))?;
+    mc::check_samples(&study.base, n, plotted.len())?; // before drawing, before any variant runs
+    let variants = mc::draw(&params, n, a.seed)?;
     let dir = a
         .out
         .clone()
@@ -64,16 +63,16 @@ pub fn run(a: Args) -> Result<()> {
 
     // one set: a second run into the directory waits, a previous set's leftovers go
     let mut set = Set::open(&dir)?;
-    let summary = report::summary_json(base, &results, &params, a.seed, &joints, &plotted);
-    let summary_text = write_summary(&mut set, &summary)?;
+    let summary = report::summary_head(base, &results, &params, a.seed, &joints);
+    write_summary(&mut set, &summary, &results, &plotted)?;
     let name = |j: usize| &base.model.joint(j).name;
     let families =
         write_joint_charts(&mut set, &joints, |j| report::family_charts(&results, &plotted, &params, j, name(j)))?;
     let histograms = write_joint_charts(&mut set, &joints, |j| report::histograms(&results, j, name(j)))?;
     let plots = families.iter().chain(&histograms).any(|(_, f)| !f.is_empty());
     let shown = sweep_report::shown(&results, &plotted);
-    let html = report::report(base, &results, &params, a.seed, &joints, histograms, families, shown).render();
-    set.write("report.html", html.as_bytes())?;
+    let html = report::report_streamed(base, &results, &params, a.seed, &joints, histograms, families, shown);
+    set.write_with("report.html", |w| html.write_to(w))?;
     set.finish()?;
 
     // one line per joint and kind of warning: the variants' numbers differ
@@ -81,7 +80,7 @@ pub fn run(a: Args) -> Result<()> {
         eprintln!("warning: {line}");
     }
     if a.json {
-        print(&summary_text);
+        print_summary(&summary, &results, &plotted);
     } else {
         let mut out = format!(
             "{}: {n} samples (seed {}) of {} s of {} ({}) on {} threads in {elapsed:.2} s\n{}\n",

@@ -14,6 +14,7 @@ use servolab::report::sweep::{self as report, MAX_SERIES};
 use servolab::scenario::load_scenario;
 use servolab::sim::Setup;
 use servolab::study::sweep::{self, SweepCounts, Variant, VariantResult};
+use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -65,22 +66,22 @@ pub fn run(a: Args) -> Result<()> {
 
     // one set: a second run into the directory waits, a previous set's leftovers go
     let mut set = Set::open(&dir)?;
-    let summary = report::summary_json(base, &results, &params, &joints, &plotted);
-    let summary_text = write_summary(&mut set, &summary)?;
+    let summary = report::summary_head(base, &results, &params, &joints);
+    write_summary(&mut set, &summary, &results, &plotted)?;
     let figures = write_joint_charts(&mut set, &joints, |j| {
         report::family_charts(&results, &plotted, &params, j, &base.model.joint(j).name)
     })?;
     let plots = figures.iter().any(|(_, f)| !f.is_empty());
     let shown = report::shown(&results, &plotted);
-    let html = report::report(base, &results, &params, &joints, figures, shown).render();
-    set.write("report.html", html.as_bytes())?;
+    let html = report::report_streamed(base, &results, &params, &joints, figures, shown);
+    set.write_with("report.html", |w| html.write_to(w))?;
     set.finish()?;
 
     print_warnings(&results);
     if a.json {
-        print(&summary_text);
+        print_summary(&summary, &results, &plotted);
     } else {
-        let mut out = format!(
+        print(&format!(
             "{}: {n} variants of {} s of {} ({}), {} on {} threads in {elapsed:.2} s\n\n",
             base.name,
             durations_text(base, &results),
@@ -88,13 +89,12 @@ pub fn run(a: Args) -> Result<()> {
             base.simulation.integrator.name(),
             report::keys_text(&params),
             sweep::threads()
-        );
+        ));
+        // one joint's table at a time: 200 joints of 1000 variants are 30 MB of text
         for &j in &joints {
-            out += &report::table_text(&results, &params, j, &base.model.joint(j).name);
-            out += "\n";
+            print(&format!("{}\n", report::table_text(&results, &params, j, &base.model.joint(j).name)));
         }
-        out += &counts_text(&results, &dir, if plots { "family plots and " } else { "" });
-        print(&out);
+        print(&counts_text(&results, &dir, if plots { "family plots and " } else { "" }));
     }
     finish(&results, &dir)
 }
@@ -136,11 +136,22 @@ impl Study {
     }
 }
 
-/// Writes the set's `summary.json` (pretty, with a final newline) and returns its text.
-pub fn write_summary(set: &mut Set, summary: &serde_json::Value) -> Result<String> {
-    let text = format!("{}\n", serde_json::to_string_pretty(summary)?);
-    set.write("summary.json", text.as_bytes())?;
-    Ok(text)
+/// Writes the set's `summary.json`: `head` ([`report::summary_head`] or a study's) with the
+/// variants' runs streamed into it ([`report::write_summary`]: pretty, then a final newline),
+/// never the whole text in memory.
+pub fn write_summary(set: &mut Set, head: &Value, results: &[VariantResult], plotted: &[usize]) -> Result<()> {
+    set.write_with("summary.json", |w| {
+        report::write_summary(w, head, results, plotted)?;
+        w.write_all(b"\n")
+    })
+}
+
+/// Prints what [`write_summary`] writes (`--json`), streamed the same way.
+pub fn print_summary(head: &Value, results: &[VariantResult], plotted: &[usize]) {
+    crate::output::print_with(|w| {
+        report::write_summary(w, head, results, plotted)?;
+        w.write_all(b"\n")
+    });
 }
 
 /// Writes the charts `charts(j)` of every joint of interest `j` (SVG and PNG; e.g. the

@@ -47,6 +47,12 @@ impl Set {
         Ok(self.0.write(name, bytes)?)
     }
 
+    /// Writes the set's file `name` from what `fill` writes, never holding it whole
+    /// ([`servolab::output::OutputSet::write_with`]).
+    pub fn write_with(&mut self, name: &str, fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
+        Ok(self.0.write_with(name, fill)?)
+    }
+
     /// Writes `c`'s chart as STEM.svg and STEM.png (900 × 500 px); returns the SVG, for the
     /// report. An error names the chart (`plot WHAT: …`).
     pub fn chart(&mut self, c: &NamedChart) -> Result<String> {
@@ -96,6 +102,14 @@ pub fn check_dir(dir: &Path) -> Result<()> {
 pub fn print(text: &str) {
     let mut out = std::io::stdout().lock();
     if out.write_all(text.as_bytes()).and_then(|_| out.flush()).is_err() {
+        std::process::exit(0);
+    }
+}
+
+/// Prints what `fill` writes to stdout (buffered); a closed pipe ends quietly, as [`print`].
+pub fn print_with(fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    if fill(&mut out).and_then(|_| out.flush()).is_err() {
         std::process::exit(0);
     }
 }

@@ -59,7 +59,8 @@ pub fn spread_json(s: &JointSpread, name: &str) -> Value {
 /// summary.json of a Monte-Carlo study of `base`: [`sweep::summary_json`] (its `params`
 /// entries give every drawn value as `values`, in variant order) with, per parameter, its
 /// `distribution`, `spec` and the `drawn` values' statistics; and `study: "monte-carlo"`,
-/// `samples`, `seed` and `spread` (one [`spread_json`] per joint of interest).
+/// `samples`, `seed` and `spread` (one [`spread_json`] per joint of interest). A large
+/// study's file is written with [`summary_head`] and [`sweep::write_summary`] instead.
 pub fn summary_json(
     base: &Setup,
     results: &[VariantResult],
@@ -68,8 +69,22 @@ pub fn summary_json(
     joints: &[usize],
     plotted: &[usize],
 ) -> Value {
+    let mut summary = summary_head(base, results, params, seed, joints);
+    summary["runs"] = sweep::runs_json(results, plotted);
+    summary
+}
+
+/// [`summary_json`] without its runs (`runs` null in its place: [`sweep::write_summary`]
+/// fills it as it writes).
+pub fn summary_head(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Distribution)],
+    seed: u64,
+    joints: &[usize],
+) -> Value {
     let values = drawn(params, results);
-    let mut summary = sweep::summary_json(base, results, &values, joints, plotted);
+    let mut summary = sweep::summary_head(base, results, &values, joints);
     if let Some(Value::Array(entries)) = summary.get_mut("params") {
         for (e, ((_, d), (_, v))) in entries.iter_mut().zip(params.iter().zip(&values)) {
             e["distribution"] = distribution_json(d);
@@ -336,9 +351,47 @@ pub fn report(
     families: Vec<(usize, Vec<Figure>)>,
     shown: usize,
 ) -> Report {
+    report_streamed(base, results, params, seed, joints, histograms, families, shown).into_report()
+}
+
+/// [`report`], streamed ([`sweep::StreamedReport`]: the tables of every sample made row by
+/// row as it is written).
+#[allow(clippy::too_many_arguments)]
+pub fn report_streamed<'a>(
+    base: &Setup,
+    results: &'a [VariantResult],
+    params: &[(String, Distribution)],
+    seed: u64,
+    joints: &[usize],
+    histograms: Vec<(usize, Vec<Figure>)>,
+    families: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> sweep::StreamedReport<'a> {
     let values = drawn(params, results);
     let varied = format!("{} (seed {seed})", distributions_text(params));
-    let mut r = sweep::report_of(base, results, &values, &varied, joints, families, shown);
+    let mut r = sweep::report_of_streamed(base, results, &values, &varied, joints, families, shown);
+    r.insert_first(spread_section(base, results, params, seed, joints, histograms, &values));
+    let c = SweepCounts::of(results);
+    if let Some(s) = r.report.sections.get_mut(1) {
+        s.heading = "Every sample".into();
+    }
+    r.report.title = format!("servolab montecarlo — {}", base.name);
+    r.report.subtitle =
+        format!("{} samples of {}, model {}", c.variants, distributions_text(params), base.model.name());
+    r
+}
+
+/// The report's first section: the spread of the drawn values and of each joint's metrics,
+/// with the histograms.
+fn spread_section(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Distribution)],
+    seed: u64,
+    joints: &[usize],
+    histograms: Vec<(usize, Vec<Figure>)>,
+    values: &[(String, Vec<f64>)],
+) -> Section {
     let c = SweepCounts::of(results);
     let mut paragraphs = Vec::new();
     if c.interrupted() {
@@ -365,7 +418,7 @@ pub fn report(
         headers: ["key", "distribution"].iter().chain(&STATS_HEADERS).map(|h| h.to_string()).collect(),
         rows: params
             .iter()
-            .zip(&values)
+            .zip(values)
             .map(|((k, d), (_, v))| {
                 let mut row = vec![k.clone(), d.text()];
                 row.extend(stats_cells(Stats::of(v).as_ref()));
@@ -394,13 +447,7 @@ pub fn report(
             figures.extend(hist.swap_remove(k).1);
         }
     }
-    r.sections.insert(0, Section { heading: "Spread".into(), paragraphs, tables, figures });
-    if let Some(s) = r.sections.get_mut(1) {
-        s.heading = "Every sample".into();
-    }
-    r.title = format!("servolab montecarlo — {}", base.name);
-    r.subtitle = format!("{} samples of {}, model {}", c.variants, distributions_text(params), base.model.name());
-    r
+    Section { heading: "Spread".into(), paragraphs, tables, figures }
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ use crate::format::{file_safe, format_sig};
 use crate::sim::{Failure, RunOutput, Setup, Trace};
 use crate::study::sweep::{finished, SweepCounts, Variant, VariantResult, VariantSetup};
 use crate::study::JointSummary;
+use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
 use serde_json::{json, Map, Value};
 
 /// Most runs drawn in one family plot (the plots' palette has 10 colours); a larger sweep
@@ -70,7 +71,8 @@ pub fn variant_json(i: usize, r: &VariantResult, plotted: bool) -> Value {
 /// summary.json of a sweep of `base`: the parameters, the counts ([`SweepCounts`]), the
 /// joints of interest (1-based), one [`variant_json`] per finished variant (`plotted`: the
 /// indices drawn in the family plots, ascending) and, when the sweep was interrupted, the
-/// `unfinished` variants.
+/// `unfinished` variants. A large sweep's file is written with [`summary_head`] and
+/// [`write_summary`] instead, never held whole.
 pub fn summary_json(
     base: &Setup,
     results: &[VariantResult],
@@ -78,6 +80,14 @@ pub fn summary_json(
     joints: &[usize],
     plotted: &[usize],
 ) -> Value {
+    let mut summary = summary_head(base, results, params, joints);
+    summary["runs"] = runs_json(results, plotted);
+    summary
+}
+
+/// [`summary_json`] without its runs: every key, `runs` null in its place (which
+/// [`write_summary`] fills as it writes).
+pub fn summary_head(base: &Setup, results: &[VariantResult], params: &[(String, Vec<f64>)], joints: &[usize]) -> Value {
     let c = SweepCounts::of(results);
     let mut summary = json!({
         "scenario": base.name,
@@ -89,9 +99,7 @@ pub fn summary_json(
         "diverged": c.diverged(),
         "invalid": c.invalid(),
         "joints": joints.iter().map(|j| j + 1).collect::<Vec<_>>(),
-        "runs": finished(results)
-            .map(|(i, r)| variant_json(i, r, plotted.binary_search(&i).is_ok()))
-            .collect::<Vec<_>>(),
+        "runs": Value::Null,
     });
     if c.interrupted() {
         summary["unfinished"] = results
@@ -102,6 +110,66 @@ pub fn summary_json(
             .collect();
     }
     summary
+}
+
+/// summary.json's `runs`: one [`variant_json`] per finished variant.
+pub fn runs_json(results: &[VariantResult], plotted: &[usize]) -> Value {
+    finished(results).map(|(i, r)| variant_json(i, r, plotted.binary_search(&i).is_ok())).collect()
+}
+
+/// Writes `head` ([`summary_head`], or a study's built on it as
+/// [`monte_carlo::summary_head`](super::monte_carlo::summary_head)) to `w` as pretty JSON with
+/// its `runs` filled, each finished variant's [`variant_json`] made, written and dropped in
+/// turn: byte for byte `serde_json::to_writer_pretty` of the whole [`summary_json`], holding
+/// one variant's object at a time (1000 variants of a 200-joint chain: a 0.17 GB text).
+///
+/// Errors: `w`'s.
+pub fn write_summary(
+    w: &mut dyn std::io::Write,
+    head: &Value,
+    results: &[VariantResult],
+    plotted: &[usize],
+) -> serde_json::Result<()> {
+    serde_json::to_writer_pretty(w, &StreamedSummary { head, runs: Runs { results, plotted } })
+}
+
+/// A summary head whose `runs` is serialized from the results as it goes.
+struct StreamedSummary<'a> {
+    head: &'a Value,
+    runs: Runs<'a>,
+}
+
+/// The `runs` of a summary, serialized one variant at a time.
+struct Runs<'a> {
+    results: &'a [VariantResult],
+    plotted: &'a [usize],
+}
+
+impl Serialize for StreamedSummary<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let Value::Object(head) = self.head else { return self.head.serialize(s) };
+        // the head's own key order (sorted, or insertion with `preserve_order`): `runs` is
+        // where summary_json has it
+        let mut map = s.serialize_map(Some(head.len()))?;
+        for (k, v) in head {
+            if k == "runs" {
+                map.serialize_entry(k, &self.runs)?;
+            } else {
+                map.serialize_entry(k, v)?;
+            }
+        }
+        map.end()
+    }
+}
+
+impl Serialize for Runs<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(None)?;
+        for (i, r) in finished(self.results) {
+            seq.serialize_element(&variant_json(i, r, self.plotted.binary_search(&i).is_ok()))?;
+        }
+        seq.end()
+    }
 }
 
 /// `v` for a table cell, or `-`.
@@ -473,19 +541,120 @@ pub fn report(
     figures: Vec<(usize, Vec<Figure>)>,
     shown: usize,
 ) -> Report {
-    let varied = params
+    report_of(base, results, params, &varied_text(params), joints, figures, shown)
+}
+
+/// What a grid varies: `controller.kd over 5 values from 0.1 to 0.5`, joined by ` × `.
+fn varied_text(params: &[(String, Vec<f64>)]) -> String {
+    params
         .iter()
         .map(|(k, v)| {
             format!("{k} over {} values from {} to {}", v.len(), format_sig(v[0], 4), format_sig(v[v.len() - 1], 4))
         })
         .collect::<Vec<_>>()
-        .join(" × ");
-    report_of(base, results, params, &varied, joints, figures, shown)
+        .join(" × ")
 }
 
 /// [`report`] with what was varied said by `varied` (`controller.kd over 5 values from 0.1
 /// to 0.5`), for a study whose variants are not a grid (a Monte-Carlo study's draws).
 pub fn report_of(
+    base: &Setup,
+    results: &[VariantResult],
+    params: &[(String, Vec<f64>)],
+    varied: &str,
+    joints: &[usize],
+    figures: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> Report {
+    report_of_streamed(base, results, params, varied, joints, figures, shown).into_report()
+}
+
+/// A study's report whose tables of every run (one per joint of interest, a row per finished
+/// variant: 200 joints of 1000 variants are 3.4 million cells) are made row by row as it is
+/// written ([`write_to`](Self::write_to)), never held whole.
+pub struct StreamedReport<'a> {
+    /// The report, those tables' rows left empty.
+    pub report: Report,
+    results: &'a [VariantResult],
+    joints: Vec<usize>,
+    /// The number of the tables before the first of every run's.
+    tables_before: usize,
+}
+
+impl StreamedReport<'_> {
+    /// Writes the report's HTML to `w` ([`Report::write_to`]): the bytes of
+    /// [`report`]`(…).render()`.
+    ///
+    /// Errors: `w`'s.
+    pub fn write_to(&self, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let rows = |no: usize| -> Option<Box<dyn Iterator<Item = Vec<String>> + '_>> {
+            let k = no.checked_sub(self.tables_before + 1)?;
+            let &j = self.joints.get(k)?;
+            Some(Box::new(run_rows(self.results, j)))
+        };
+        self.report.write_to(w, &rows)
+    }
+
+    /// The whole report, the rows of every run in their tables.
+    pub fn into_report(mut self) -> Report {
+        for (k, t) in self.report.sections.iter_mut().flat_map(|s| s.tables.iter_mut()).enumerate() {
+            if let Some(&j) = k.checked_sub(self.tables_before).and_then(|k| self.joints.get(k)) {
+                t.rows = run_rows(self.results, j).collect();
+            }
+        }
+        self.report
+    }
+
+    /// Puts `section` first (a study's own summary before the sweep's), keeping the rows in
+    /// their tables.
+    pub fn insert_first(&mut self, section: Section) {
+        self.tables_before += section.tables.len();
+        self.report.sections.insert(0, section);
+    }
+}
+
+/// [`report`], streamed ([`StreamedReport`]).
+pub fn report_streamed<'a>(
+    base: &Setup,
+    results: &'a [VariantResult],
+    params: &[(String, Vec<f64>)],
+    joints: &[usize],
+    figures: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> StreamedReport<'a> {
+    report_of_streamed(base, results, params, &varied_text(params), joints, figures, shown)
+}
+
+/// [`report_of`], streamed ([`StreamedReport`]).
+pub fn report_of_streamed<'a>(
+    base: &Setup,
+    results: &'a [VariantResult],
+    params: &[(String, Vec<f64>)],
+    varied: &str,
+    joints: &[usize],
+    figures: Vec<(usize, Vec<Figure>)>,
+    shown: usize,
+) -> StreamedReport<'a> {
+    let report = report_parts(base, results, params, varied, joints, figures, shown);
+    StreamedReport { report, results, joints: joints.to_vec(), tables_before: 0 }
+}
+
+/// The rows of joint `j`'s table of every run: per finished variant its number, parameters,
+/// [`metrics`] (units dropped) and [`joint_status`].
+fn run_rows(results: &[VariantResult], j: usize) -> impl Iterator<Item = Vec<String>> + '_ {
+    finished(results).map(move |(i, r)| {
+        let mut row = vec![(i + 1).to_string()];
+        row.extend(r.variant.params.iter().map(|(_, x)| format_sig(*x, 6)));
+        let js = r.outcome.as_ref().ok().and_then(|(_, _, rows)| rows.get(j));
+        row.extend(metrics(js).into_iter().map(|c| c.trim_end_matches(['%', 's']).to_string()));
+        row.push(joint_status(r, j));
+        row
+    })
+}
+
+/// [`report_of`], the tables of every run (the first `joints.len()` tables) left empty (their
+/// rows: [`run_rows`]).
+fn report_parts(
     base: &Setup,
     results: &[VariantResult],
     params: &[(String, Vec<f64>)],
@@ -535,16 +704,7 @@ pub fn report_of(
         .map(|&j| Table {
             caption: format!("Joint {} — {}: every run", j + 1, base.model.joint(j).name),
             headers: headers.clone(),
-            rows: finished(results)
-                .map(|(i, r)| {
-                    let mut row = vec![(i + 1).to_string()];
-                    row.extend(r.variant.params.iter().map(|(_, x)| format_sig(*x, 6)));
-                    let js = r.outcome.as_ref().ok().and_then(|(_, _, rows)| rows.get(j));
-                    row.extend(metrics(js).into_iter().map(|c| c.trim_end_matches(['%', 's']).to_string()));
-                    row.push(joint_status(r, j));
-                    row
-                })
-                .collect(),
+            rows: Vec::new(), // run_rows(results, j), as the report is written
         })
         .collect();
     let mut sections = vec![Section { heading: "Sweep".into(), paragraphs, tables, figures: Vec::new() }];

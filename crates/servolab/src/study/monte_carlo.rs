@@ -282,6 +282,20 @@ pub fn draw(params: &[(String, Distribution)], n: usize, seed: u64) -> Result<Ve
     Ok(variants)
 }
 
+/// Whether a study of `n` samples of `base`, `kept_traces` of them with their whole trace, may
+/// run: `n` in 1 … [`MAX_SAMPLES`] and its results within a sweep's 2 GiB
+/// ([`sweep::check_sweep_bytes`]). Every front end that runs a study (`servolab montecarlo`,
+/// Python's `servolab.monte_carlo`) calls it before drawing, so none runs what another refuses.
+///
+/// Errors (item `--samples`): the count or the estimate and the bound.
+pub fn check_samples(base: &crate::sim::Setup, n: usize, kept_traces: usize) -> Result<(), InputError> {
+    if n == 0 || n > MAX_SAMPLES {
+        return Err(InputError::new("--samples", format!("expected a sample count 1 … {MAX_SAMPLES}, found {n}")));
+    }
+    sweep::check_sweep_bytes(base, n, kept_traces)
+        .map_err(|e| InputError::new("--samples", e.message.replace("sweep fewer values", "draw fewer")))
+}
+
 /// The checks of [`draw`] that need no drawing.
 fn check_request(params: &[(String, Distribution)], n: usize) -> Result<(), InputError> {
     if n == 0 || n > MAX_SAMPLES {
