@@ -8,52 +8,15 @@
 //! `ru_maxrss` of `getrusage(RUSAGE_CHILDREN)`, the largest of any child waited for — so the
 //! smaller run goes first, and no other test's child can raise the figure.
 
+#[path = "../../servolab/tests/common/chain.rs"]
+mod chain;
 mod common;
-use common::{servolab_bounded, tmpdir, write};
+use common::{children_peak_kb, servolab_bounded, tmpdir, write};
 use std::time::Duration;
-
-/// A serial chain of `n` revolute joints (the bad-input suite's chain).
-fn chain(n: usize) -> String {
-    let mut t = String::with_capacity(n * 330);
-    t.push_str("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
-    for k in 1..=n {
-        t.push_str(&format!(
-            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\" rpy=\"0 0.1 0\"/><axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n",
-            k - 1
-        ));
-        t.push_str(&format!(
-            "<link name=\"l{k}\"><inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/></inertial></link>\n"
-        ));
-    }
-    t.push_str("</robot>\n");
-    t
-}
-
-/// Linux's `struct rusage` (x86_64 and aarch64: two `timeval`s, then 14 `long`s, the first
-/// `ru_maxrss` [kB]).
-#[repr(C)]
-struct Rusage {
-    utime: [i64; 2],
-    stime: [i64; 2],
-    maxrss: i64,
-    rest: [i64; 13],
-}
-
-extern "C" {
-    fn getrusage(who: i32, usage: *mut Rusage) -> i32;
-}
-
-/// The largest peak RSS of the children waited for so far [kB].
-fn children_peak_kb() -> i64 {
-    let mut r = Rusage { utime: [0; 2], stime: [0; 2], maxrss: 0, rest: [0; 13] };
-    // SAFETY: getrusage writes one struct rusage, which `Rusage` lays out
-    assert_eq!(unsafe { getrusage(-1, &mut r) }, 0, "getrusage(RUSAGE_CHILDREN)");
-    r.maxrss
-}
 
 /// Output bytes and peak RSS [kB] of `joints CHAIN --json --samples 2` on `n` joints.
 fn joints(dir: &std::path::Path, n: usize, extra: &[&str]) -> (usize, i64, serde_json::Value) {
-    let f = write(dir, &format!("chain{n}.urdf"), &chain(n));
+    let f = write(dir, &format!("chain{n}.urdf"), &chain::bent_chain_urdf(n));
     let mut args = vec!["joints", &f, "--json", "--samples", "2"];
     args.extend_from_slice(extra);
     let o = servolab_bounded(&args, None, Duration::from_secs(120));

@@ -3,6 +3,8 @@
 //! table, the same seed giving the same variants, bad --dist, --samples and --param as one line
 //! with exit 2, and Ctrl-C: what finished is written and said, exit 130.
 
+#[path = "../../servolab/tests/common/chain.rs"]
+mod chain;
 mod common;
 use common::{assert_bad_input, example, servolab, tmpdir, write};
 
@@ -245,4 +247,38 @@ fn ctrl_c_writes_the_samples_that_finished_and_exits_130() {
     assert!(err.contains(&format!("interrupted: wrote the {finished} of 200 variants that finished")), "{err}");
     assert!(out.contains(&format!("interrupted: {finished} of 200 variants finished")), "{out}");
     assert!(std::fs::read_to_string(out_dir.join("report.html")).unwrap().contains("INTERRUPTED"));
+}
+
+/// A Monte-Carlo study has the sweep's guards, in one place (`study::monte_carlo::check_samples`,
+/// which Python's `servolab.monte_carlo` calls too), before any drawing or run: at most
+/// 100 000 samples, and results within 2 GiB — 10⁵ samples of a 20-joint chain keep
+/// 10⁵ × (2 KiB + 20 × 2 KiB) ≈ 4.01 GiB (`sweep_bytes`' constants). Exit 2, one line naming
+/// `--samples`, at once, and no output directory.
+#[test]
+fn a_study_past_the_sample_cap_or_the_memory_bound_is_refused_before_it_runs() {
+    let dir = tmpdir("mc-bounds");
+    write(&dir, "chain.urdf", &chain::chain_urdf(20));
+    let f = write(&dir, "chain.toml", &chain::chain_scenario("chain.urdf"));
+    let out = dir.join("out");
+    for (n, needles) in [
+        ("1000000", &["--samples", "expected a sample count 1 … 100000, found 1000000"][..]),
+        ("100000", &["--samples", "fit in 2 GiB", "found 100000 variants of 20 joints ≈ 4.01 GiB", "draw fewer"][..]),
+    ] {
+        let start = Instant::now();
+        let o = servolab(&[
+            "montecarlo",
+            &f,
+            "--param",
+            "controller.kd",
+            "--dist",
+            "normal:1,0.1",
+            "--samples",
+            n,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_bad_input(&o, needles);
+        assert!(start.elapsed() < Duration::from_secs(10), "{n} samples: refused only after {:?}", start.elapsed());
+        assert!(!out.exists(), "{n} samples: the output directory was made");
+    }
 }

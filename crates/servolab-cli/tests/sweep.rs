@@ -348,3 +348,41 @@ fn the_header_says_the_variants_own_durations() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.lines().next().unwrap().contains("2 variants of 0.5–1.5 s"), "{text}");
 }
+
+/// summary.json is now written variant by variant, never built whole in memory (main held a
+/// `serde_json::Value` of every variant and its pretty text: 1000 variants of a 200-joint
+/// chain peaked at 1.4 GB): its bytes are still main's. `tests/data/summary-golden/` holds
+/// main's output (commit 1fd488f, `--json` and the file alike) for a sweep and a Monte-Carlo
+/// study of a copy of `single-joint.toml` with finished, plotted and invalid (ζ < 0)
+/// variants; both are compared byte for byte, on stdout and in the file.
+#[test]
+fn summary_json_is_streamed_with_mains_bytes() {
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/summary-golden");
+    let scenario = dir.join("single-joint.toml").to_string_lossy().into_owned();
+    let out = tmpdir("summary-golden");
+    let runs: [(&str, Vec<&str>); 2] = [
+        (
+            "sweep.json",
+            vec!["sweep", &scenario, "--param", "controller.tune.zeta", "--values", "0.5,1,-0.5", "--param"],
+        ),
+        (
+            "montecarlo.json",
+            vec!["montecarlo", &scenario, "--param", "controller.tune.zeta", "--dist", "normal:0.7,0.5", "--param"],
+        ),
+    ];
+    for (golden, mut args) in runs {
+        let into = out.join(golden.trim_end_matches(".json")).to_string_lossy().into_owned();
+        if golden == "sweep.json" {
+            args.extend(["simulation.duration", "--values", "0.02,0.05"]);
+        } else {
+            args.extend(["simulation.duration", "--dist", "uniform:0.02,0.05", "--samples", "6"]);
+        }
+        args.extend(["--json", "--out", &into]);
+        let o = servolab(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let expected = std::fs::read(dir.join(golden)).unwrap();
+        assert!(o.stdout == expected, "{golden}: stdout differs from main's");
+        let file = std::fs::read(Path::new(&into).join("summary.json")).unwrap();
+        assert!(file == expected, "{golden}: summary.json differs from main's");
+    }
+}
