@@ -4,26 +4,14 @@
 //! slower than the run, a record rate moved onto the control grid, absurd step times, sine
 //! frequencies and filter constants, initial states of 1e300.
 
+#[path = "../../servolab/tests/common/chain.rs"]
+mod chain;
 mod common;
-use common::{assert_bad_input, servolab_bounded, tmpdir, write, HANG_LIMIT};
+use common::{assert_bad_input, servolab_bounded, single, tmpdir, write, HANG_LIMIT};
 use std::path::Path;
 
 fn s(p: &Path) -> String {
     p.to_string_lossy().into_owned()
-}
-
-/// `examples/scenarios/single-joint.toml` (1 s, dt 1e-4, RK4, continuous control, trace at
-/// 1000 Hz, a PD loop tuned on the Puma's joint-2 drive) with its model path made absolute
-/// and each `(from, to)` replaced once.
-fn single(subs: &[(&str, &str)]) -> String {
-    let mut t = std::fs::read_to_string(common::example("single-joint.toml"))
-        .unwrap()
-        .replace("model = \"one-joint.toml\"", &format!("model = {:?}", common::example("one-joint.toml")));
-    for (from, to) in subs {
-        assert!(t.contains(from), "single-joint.toml has no {from:?}");
-        t = t.replacen(from, to, 1);
-    }
-    t
 }
 
 /// `examples/scenarios/one-joint.toml` with `(from, to)` replaced once.
@@ -225,24 +213,8 @@ fn teach_scales_with_the_points() {
 #[test]
 fn a_sweep_past_its_memory_bound_is_refused_before_it_runs() {
     let d = tmpdir("weak-sweep-bytes");
-    let mut urdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
-    for k in 1..=200 {
-        urdf += &format!(
-            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\"/>\
-             <axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n<link name=\"l{k}\">\
-             <inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>\
-             </inertial></link>\n",
-            k - 1
-        );
-    }
-    urdf += "</robot>\n";
-    write(&d, "chain.urdf", &urdf);
-    let f = write(
-        &d,
-        "chain.toml",
-        "model = \"chain.urdf\"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = \"pd\"\nkp = 10.0\n\
-         kd = 1.0\n[reference]\ntarget = 0.0\n",
-    );
+    write(&d, "chain.urdf", &chain::chain_urdf(200));
+    let f = write(&d, "chain.toml", &chain::chain_scenario("chain.urdf"));
     let out = d.join("out");
     let o = servolab_bounded(
         &["sweep", &f, "--param", "controller.kp", "--values", "1:10:100000", "--out", &s(&out)],

@@ -23,8 +23,14 @@ pub const HANG_LIMIT: Duration = Duration::from_secs(20);
 /// stdin), and fails with "hang" — after killing it — when it runs longer than `limit`.
 /// Threads drain stdout and stderr, so a chatty run cannot block on a full pipe.
 pub fn servolab_bounded(args: &[&str], stdin: Option<&[u8]>, limit: Duration) -> Output {
+    servolab_bounded_env(args, &[], stdin, limit)
+}
+
+/// [`servolab_bounded`] with the variables `env` (name, value) set for the child.
+pub fn servolab_bounded_env(args: &[&str], env: &[(&str, &str)], stdin: Option<&[u8]>, limit: Duration) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
         .args(args)
+        .envs(env.iter().copied())
         .stdin(if stdin.is_some() { Stdio::piped() } else { Stdio::null() })
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -108,4 +114,42 @@ pub fn assert_bad_input(out: &Output, needles: &[&str]) {
 /// vertical, so gravity does nothing (for runs that must diverge or finish on their gains).
 pub fn torque_joint() -> String {
     dh::vertical_arm("torque-joint", "", "")
+}
+
+/// `examples/scenarios/single-joint.toml` (1 s, dt 1e-4, RK4, continuous control, trace at
+/// 1000 Hz, a PD loop tuned on the Puma's joint-2 drive) with its model path made absolute
+/// and each `(from, to)` replaced once.
+pub fn single(subs: &[(&str, &str)]) -> String {
+    let mut t = std::fs::read_to_string(example("single-joint.toml"))
+        .unwrap()
+        .replace("model = \"one-joint.toml\"", &format!("model = {:?}", example("one-joint.toml")));
+    for (from, to) in subs {
+        assert!(t.contains(from), "single-joint.toml has no {from:?}");
+        t = t.replacen(from, to, 1);
+    }
+    t
+}
+
+/// Linux's `struct rusage` (x86_64 and aarch64: two `timeval`s, then 14 `long`s, the first
+/// `ru_maxrss` [kB]).
+#[repr(C)]
+struct Rusage {
+    utime: [i64; 2],
+    stime: [i64; 2],
+    maxrss: i64,
+    rest: [i64; 13],
+}
+
+extern "C" {
+    fn getrusage(who: i32, usage: *mut Rusage) -> i32;
+}
+
+/// The largest peak RSS of the children waited for so far [kB] (`ru_maxrss` of
+/// `getrusage(RUSAGE_CHILDREN)`): a test that reads it runs alone in its binary, its smaller
+/// runs first.
+pub fn children_peak_kb() -> i64 {
+    let mut r = Rusage { utime: [0; 2], stime: [0; 2], maxrss: 0, rest: [0; 13] };
+    // SAFETY: getrusage writes one struct rusage, which `Rusage` lays out
+    assert_eq!(unsafe { getrusage(-1, &mut r) }, 0, "getrusage(RUSAGE_CHILDREN)");
+    r.maxrss
 }
