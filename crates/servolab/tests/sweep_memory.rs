@@ -16,25 +16,14 @@ use servolab::study::sweep::{
 };
 use std::path::Path;
 
-/// A chain of `n` revolute joints (URDF), each link 0.5 kg, and a PD scenario of it that
-/// moves no joint (the test of `servolab-cli/tests/weak_spots.rs`' memory bound).
+#[path = "common/chain.rs"]
+mod chain;
+
+/// A chain of `n` revolute joints written to `dir` ([`chain::chain_urdf`]) and its PD
+/// scenario that moves no joint ([`chain::chain_scenario`]).
 fn chain(dir: &Path, n: usize) -> String {
-    let mut urdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
-    for k in 1..=n {
-        urdf += &format!(
-            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\"/>\
-             <axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n<link name=\"l{k}\">\
-             <inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>\
-             </inertial></link>\n",
-            k - 1
-        );
-    }
-    urdf += "</robot>\n";
-    std::fs::write(dir.join(format!("chain{n}.urdf")), urdf).unwrap();
-    format!(
-        "model = \"chain{n}.urdf\"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = \"pd\"\nkp = 10.0\n\
-         kd = 1.0\n[reference]\ntarget = 0.0\n"
-    )
+    std::fs::write(dir.join(format!("chain{n}.urdf")), chain::chain_urdf(n)).unwrap();
+    chain::chain_scenario(&format!("chain{n}.urdf"))
 }
 
 /// The bytes one finished variant keeps (its result without a trace, as a sweep keeps the
@@ -99,5 +88,99 @@ fn the_scenario_is_rebuilt_from_the_text_and_the_overrides() {
     );
     assert_eq!((kept.warnings, kept.ki_max), (again.warnings, again.ki_max));
     assert_eq!(kept.inertia_range, again.inertia_range);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The bytes [`write_summary`](servolab::report::sweep::write_summary) streams are exactly
+/// `serde_json::to_string_pretty` of the whole [`summary_json`](servolab::report::sweep::summary_json)
+/// (what main wrote, holding the tree and its text: 1000 variants of a 200-joint chain peaked
+/// at 1.4 GB): for a sweep with plotted and unplotted, invalid and finished variants, one
+/// interrupted part-way (some `unfinished`), one interrupted before any ran (`runs: []`), and
+/// a Monte-Carlo study's summary built on the sweep's.
+#[test]
+fn the_streamed_summary_is_byte_for_byte_the_whole_one() {
+    use servolab::report::{monte_carlo as mc_report, sweep as report};
+    use servolab::study::monte_carlo as mc;
+    use servolab::study::sweep::run_sweep_cancellable;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let dir = std::env::temp_dir().join(format!("servolab-sweep-stream-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = chain(&dir, 3);
+    let base = servolab::scenario::parse_scenario(&text, &dir).unwrap();
+    let streamed = |head: &serde_json::Value, results: &[servolab::study::sweep::VariantResult], plotted: &[usize]| {
+        let mut bytes = Vec::new();
+        report::write_summary(&mut bytes, head, results, plotted).unwrap();
+        String::from_utf8(bytes).unwrap()
+    };
+    // kd = -5 makes an unstable loop, dt = 0 an invalid scenario
+    let params = vec![("controller.kd".to_string(), vec![1.0, -5.0, 2.0]), ("simulation.dt".into(), vec![1e-3, 0.0])];
+    let variants = grid(&params);
+    let plotted = [0, 3, 5];
+    let keep = |i: usize| plotted.contains(&i);
+    let never = AtomicBool::new(false);
+    let all = run_sweep_cancellable(&text, &dir, &variants, &keep, &|| {}, &never);
+    assert!(all.iter().any(|r| r.outcome.is_err()) && all.iter().any(|r| r.outcome.is_ok()));
+    // stopped after two variants finished (on the workers: some finish, some do not start)
+    let stop = AtomicBool::new(false);
+    let done = AtomicUsize::new(0);
+    let after_two = || {
+        if done.fetch_add(1, Ordering::SeqCst) + 1 >= 2 {
+            stop.store(true, Ordering::SeqCst)
+        }
+    };
+    let part =
+        run_sweep_cancellable(&text, &dir, &grid(&[("controller.kp".into(), vec![1.0; 40])]), &keep, &after_two, &stop);
+    assert!(part.iter().any(|r| !r.finished()), "nothing was left unfinished");
+    let cancelled = AtomicBool::new(true);
+    let none = run_sweep_cancellable(&text, &dir, &variants, &keep, &|| {}, &cancelled);
+    let kp = vec![("controller.kp".to_string(), vec![1.0; 40])];
+    for (results, params) in [(&all, &params), (&part, &kp), (&none, &params)] {
+        let whole =
+            serde_json::to_string_pretty(&report::summary_json(&base, results, params, &[0, 2], &plotted)).unwrap();
+        let head = report::summary_head(&base, results, params, &[0, 2]);
+        assert_eq!(streamed(&head, results, &plotted), whole);
+    }
+    assert!(streamed(&report::summary_head(&base, &none, &params, &[0]), &none, &[]).contains("\"runs\": [],"));
+
+    let dists = mc::resolve_params_in(&["controller.kd".into()], &["normal:1,0.5".into()], &text, &dir).unwrap();
+    let drawn = mc::draw(&dists, 5, 7).unwrap();
+    let results = run_sweep_cancellable(&text, &dir, &drawn, &keep, &|| {}, &never);
+    let whole =
+        serde_json::to_string_pretty(&mc_report::summary_json(&base, &results, &dists, 7, &[1], &plotted)).unwrap();
+    let head = mc_report::summary_head(&base, &results, &dists, 7, &[1]);
+    assert_eq!(streamed(&head, &results, &plotted), whole);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The HTML report is written in chunks, the tables of every run made row by row
+/// ([`StreamedReport`](servolab::report::sweep::StreamedReport)): the bytes of `render()` of
+/// the whole report, for a sweep (one table per joint of interest) and a Monte-Carlo study
+/// (its spread tables first, then the tables of every sample).
+#[test]
+fn the_streamed_report_is_byte_for_byte_the_whole_one() {
+    use servolab::report::{monte_carlo as mc_report, sweep as report};
+    use servolab::study::monte_carlo as mc;
+    use servolab::study::sweep::run_sweep;
+    let dir = std::env::temp_dir().join(format!("servolab-report-stream-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = chain(&dir, 3);
+    let base = servolab::scenario::parse_scenario(&text, &dir).unwrap();
+    let params = vec![("controller.kd".to_string(), vec![1.0, -5.0, 2.0]), ("simulation.dt".into(), vec![1e-3, 0.0])];
+    let results = run_sweep(&text, &dir, &grid(&params), &|| {});
+    let joints = [0, 2];
+    let whole = report::report(&base, &results, &params, &joints, Vec::new(), 0).render();
+    let mut streamed = Vec::new();
+    report::report_streamed(&base, &results, &params, &joints, Vec::new(), 0).write_to(&mut streamed).unwrap();
+    assert_eq!(String::from_utf8(streamed).unwrap(), whole);
+    assert!(whole.matches("<tr>").count() > 12, "the tables of every run are empty");
+
+    let dists = mc::resolve_params_in(&["controller.kd".into()], &["normal:1,0.5".into()], &text, &dir).unwrap();
+    let results = run_sweep(&text, &dir, &mc::draw(&dists, 5, 7).unwrap(), &|| {});
+    let whole = mc_report::report(&base, &results, &dists, 7, &joints, Vec::new(), Vec::new(), 0).render();
+    let mut streamed = Vec::new();
+    mc_report::report_streamed(&base, &results, &dists, 7, &joints, Vec::new(), Vec::new(), 0)
+        .write_to(&mut streamed)
+        .unwrap();
+    assert_eq!(String::from_utf8(streamed).unwrap(), whole);
     let _ = std::fs::remove_dir_all(&dir);
 }
