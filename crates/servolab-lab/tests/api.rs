@@ -3,6 +3,9 @@
 //! (raw paths, so `..` reaches the server as sent), and compares the answers with the
 //! library's own functions and with closed forms.
 
+#[path = "../../servolab/tests/common/chain.rs"]
+mod chain;
+
 use serde_json::{json, Value};
 use servolab_lab::{bind, LabOptions, Stats};
 use std::io::{Read, Write};
@@ -480,25 +483,12 @@ fn a_lab_sweep_past_the_clis_memory_bound_is_refused_before_it_runs() {
     use servolab::study::sweep::{MAX_SWEEP_BYTES, VARIANT_BYTES_FIXED, VARIANT_BYTES_PER_JOINT};
     // the fewest joints whose 2000 variants pass the bound (the library's own estimate)
     let n = ((MAX_SWEEP_BYTES / 2000.0 - VARIANT_BYTES_FIXED) / VARIANT_BYTES_PER_JOINT).ceil() as usize + 1;
-    let mut urdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
-    for k in 1..=n {
-        urdf += &format!(
-            "<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><origin xyz=\"0 0 0.1\"/>\
-             <axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"2\"/></joint>\n<link name=\"l{k}\">\
-             <inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>\
-             </inertial></link>\n",
-            k - 1
-        );
-    }
-    urdf += "</robot>\n";
+    let urdf = chain::chain_urdf(n);
     let name = format!("servolab-lab-test-chain-{}.urdf", std::process::id());
     let file = repo().join("target").join(&name);
     std::fs::create_dir_all(file.parent().unwrap()).unwrap();
     std::fs::write(&file, urdf).unwrap();
-    let scenario = format!(
-        "model = \"target/{name}\"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = \"pd\"\nkp = 10.0\n\
-         kd = 1.0\n[reference]\ntarget = 0.0\n"
-    );
+    let scenario = chain::chain_scenario(&format!("target/{name}"));
     let (addr, stats) = start();
     let t0 = Instant::now();
     let r = post(addr, "/api/sweep", &json!({"scenario": scenario, "grid": {"controller.kp": "1:10:2000"}}));
