@@ -8,13 +8,13 @@ use crate::interrupt::Interrupted;
 use crate::output::{file_safe, print, Set};
 use crate::RunFailed;
 use anyhow::{bail, Result};
+use serde_json::Value;
 use servolab::report::html::Figure;
 use servolab::report::plot::NamedChart;
 use servolab::report::sweep::{self as report, MAX_SERIES};
 use servolab::scenario::load_scenario;
 use servolab::sim::Setup;
 use servolab::study::sweep::{self, SweepCounts, Variant, VariantResult};
-use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

@@ -422,9 +422,14 @@ impl OutputSet {
         self.written.retain(|(n, _)| n != name);
         // listed (so a later set may remove it) only when it is the regular file just written,
         // not a device or a symlink's target written in place
-        let entry = regular_id(&path)
-            .filter(|&(.., size)| size == len)
-            .map(|(dev, ino, ctime, size)| Entry { hash, size, dev, ino, ctime, name: name.to_string() });
+        let entry = regular_id(&path).filter(|&(.., size)| size == len).map(|(dev, ino, ctime, size)| Entry {
+            hash,
+            size,
+            dev,
+            ino,
+            ctime,
+            name: name.to_string(),
+        });
         self.written.push((name.to_string(), entry));
         Ok(())
     }
