@@ -2,6 +2,7 @@
 cluster give identical summaries; the keys are the sweep's."""
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -74,6 +75,40 @@ def test_sweep_keys_and_errors():
     with pytest.raises(servolab.InputError, match=r"^grid: more than 100000 variants"):
         servolab.sweep(puma, {"controller.tune.omega": "10:40:1000", "controller.tune.zeta": "0.5:1.5:1000"})
 
+
+
+def chain_urdf(n):
+    """A chain of n revolute joints, each link 0.5 kg (crates/servolab/tests/common/chain.rs's)."""
+    t = '<?xml version="1.0"?>\n<robot name="chain">\n<link name="l0"/>\n'
+    for k in range(1, n + 1):
+        t += (
+            f'<joint name="j{k}" type="revolute"><parent link="l{k - 1}"/><child link="l{k}"/>'
+            '<origin xyz="0 0 0.1"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="2"/>'
+            f'</joint>\n<link name="l{k}"><inertial><mass value="0.5"/><inertia ixx="1e-3" ixy="0" ixz="0" '
+            'iyy="1e-3" iyz="0" izz="1e-3"/></inertial></link>\n'
+        )
+    return t + "</robot>\n"
+
+
+def test_studies_past_the_clis_bounds_are_refused_before_they_run(tmp_path):
+    # the CLI's guards (study::monte_carlo::check_samples, study::sweep::check_sweep_bytes),
+    # before any variant is drawn or run: at once, not after 10^6 runs
+    (tmp_path / "chain.urdf").write_text(chain_urdf(20))
+    chain = tmp_path / "chain.toml"
+    chain.write_text(
+        'model = "chain.urdf"\n[simulation]\nduration = 0.002\ndt = 1e-3\n[controller]\ntype = "pd"\n'
+        "kp = 10.0\nkd = 1.0\n[reference]\ntarget = 0.0\n"
+    )
+    kd = {"controller.kd": ("normal", 1, 0.1)}
+    start = time.monotonic()
+    with pytest.raises(servolab.InputError, match=r"^n: expected a sample count 1 … 100000, found 1000000$"):
+        servolab.monte_carlo(chain, kd, n=1_000_000)
+    # 10^5 variants of 20 joints keep 10^5 × (2 KiB + 20 × 2 KiB) ≈ 4.01 GiB, past 2 GiB
+    with pytest.raises(servolab.InputError, match=r"^grid: expected a sweep whose results fit in 2 GiB, found 100000 variants of 20 joints ≈ 4\.01 GiB"):
+        servolab.sweep(chain, {"controller.kp": "1:10:100000"})
+    with pytest.raises(servolab.InputError, match=r"^n: expected a sweep whose results fit in 2 GiB, found 100000 variants of 20 joints ≈ 4\.01 GiB .*draw fewer$"):
+        servolab.monte_carlo(chain, kd, n=100_000)
+    assert time.monotonic() - start < 10
 
 def test_gear_ratio_study_matches_the_closed_form():
     # PD e_ss on joint 2 of the Puma without Coulomb friction: r² g / (K K_p) on the joint side
