@@ -705,7 +705,10 @@ mod tests {
     /// user edited in place or replaced (a new inode, even with the same bytes) is kept.
     #[test]
     fn only_the_previous_sets_untouched_files_are_removed() {
-        let d = tmpdir("set-own");
+        // the set's directory inside a private one: "../x" must not appear beside it
+        let top = tmpdir("set-own");
+        let d = top.join("set");
+        std::fs::create_dir(&d).unwrap();
         let files: Vec<(String, Vec<u8>)> =
             ["a.csv", "b.csv", "c.csv", "d.csv"].iter().map(|n| (n.to_string(), n.as_bytes().to_vec())).collect();
         assert_eq!(write_set(&d, &files).unwrap(), SetReport::default());
@@ -727,8 +730,8 @@ mod tests {
             assert!(set.write(bad, b"x").is_err(), "{bad:?}");
         }
         drop(set);
-        assert!(!d.parent().unwrap().join("x").exists());
-        std::fs::remove_dir_all(&d).unwrap();
+        assert!(!top.join("x").exists());
+        std::fs::remove_dir_all(&top).unwrap();
     }
 
     /// A second set into a directory waits for the first (held open here) and says so once.
