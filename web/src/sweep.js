@@ -37,6 +37,17 @@ export class SweepPanel {
         p.setSeries(series, time ?? [], variants.map((_, i) => fam[k][i] ?? (time ?? []).map(() => null)));
       }
     };
+    // at most one redraw per 100 ms while lines stream in: a redraw draws every variant so
+    // far, and one per line kept the page busy drawing (400 variants: the Cancel button did
+    // not answer); the last state is drawn when the stream ends, however it ends
+    let timer = null;
+    const redrawSoon = () => { timer ??= setTimeout(() => { timer = null; redraw(); }, 100); };
+    const redrawNow = () => {
+      if (timer === null) return;
+      clearTimeout(timer);
+      timer = null;
+      redraw();
+    };
     try {
       await apiStream('/api/sweep', body, (m) => {
         if (m.total !== undefined) {
@@ -57,9 +68,10 @@ export class SweepPanel {
           if (!time) time = tr.time;
           for (const k of ['q', 'error', 'voltage']) fam[k][idx] = resample(tr.time, tr[k], time);
           rows.push(v);
-          redraw();
+          redrawSoon();
           document.body.dataset.sweepDone = String(rows.length);
         } else if (m.finished) {
+          redrawNow();
           $('sweep-count').textContent += ' finished';
           document.body.dataset.sweepFinished = '1';
         } else if (m.error) {
@@ -69,6 +81,7 @@ export class SweepPanel {
     } catch (e) {
       $('sweep-error').textContent = e.name === 'AbortError' ? 'cancelled' : e.message;
     } finally {
+      redrawNow();
       $('sweep-start').disabled = false;
       $('sweep-cancel').disabled = true;
     }
