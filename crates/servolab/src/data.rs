@@ -32,6 +32,8 @@ pub struct Data {
     pub jacobian: DMatrix<f64>,
 
     pub(crate) local_pose: Vec<Transform>,
+    /// (sin q_i, cos q_i) of each joint (`dynamics::joint_sin_cos`)
+    pub(crate) joint_sc: Vec<(f64, f64)>,
     pub(crate) s: Vec<Motion>,
     pub(crate) v: Vec<Motion>,
     pub(crate) a: Vec<Motion>,
@@ -41,6 +43,9 @@ pub struct Data {
     pub(crate) v_body: Vec<Motion>,
     pub(crate) a_body: Vec<Motion>,
     pub(crate) ycrb: Vec<Inertia>,
+    /// crba in body coordinates: the six rows (ω, f) of the force columns Yᶜ_k S_k being
+    /// carried, row r's column k at r (nv + 3) + 3 + k (`dynamics::crba`)
+    pub(crate) crb_rows: Vec<f64>,
     /// crba in world coordinates on chains: S_i's six components (ω, v), row k at k nv + i
     pub(crate) s_rows: Vec<f64>,
     // articulated-body algorithm
@@ -90,6 +95,7 @@ impl Data {
             frame_pose: vec![Transform::identity(); nf],
             jacobian: DMatrix::zeros(6, n),
             local_pose: vec![Transform::identity(); n],
+            joint_sc: vec![(0.0, 1.0); n],
             s: vec![Motion::zero(); n],
             v: vec![Motion::zero(); n],
             a: vec![Motion::zero(); n],
@@ -97,6 +103,7 @@ impl Data {
             v_body: vec![Motion::zero(); n],
             a_body: vec![Motion::zero(); n],
             ycrb: vec![Inertia::zero(); n],
+            crb_rows: vec![0.0; 6 * (n + 3)],
             s_rows: vec![0.0; 6 * n],
             ia_sym: vec![[0.0; 21]; n],
             pa: vec![Vector6::zeros(); n],

@@ -1,6 +1,9 @@
 //! Composite rigid-body algorithm: the joint-space inertia matrix D(q).
 
-use super::{axis_component, body_pose_and_axis, check_len, has_avx2, joint_transform};
+use super::lanes::F64x4;
+use super::{
+    axis_component, body_pose_and_axis, check_len, has_avx2, joint_sin_cos, joint_transform, joint_transform_at,
+};
 use crate::model::{JointKind, Model, NO_PARENT};
 use crate::spatial::{Force, Inertia, Mat3, Transform, Vec3};
 use crate::Data;
@@ -11,15 +14,15 @@ use nalgebra::DMatrix;
 /// Allocation-free.
 ///
 /// Featherstone's CRBA (Table 6.2), in one of two conventions by the shape of the tree:
-/// - for few ancestors per joint (at most 4 on average: the UR5, the Panda), in body coordinates
-///   ([`crba_body`], Pinocchio's local convention): each body's joint axis is its z axis, so
-///   the force Yᶜ_i S_i is a column of the composite inertia and S_jᵀ f one component of f
-///   carried to joint j's frame; the last carry, to a root, computes that component only;
+/// - for few ancestors per joint (at most 24 on average: the UR5, the Panda, chains of up to
+///   49 joints), in body coordinates ([`crba_body`], Pinocchio's local convention): each
+///   body's joint axis is its z axis, so the force Yᶜ_i S_i is a column of the composite
+///   inertia and S_jᵀ f one component of f carried to joint j's frame, the columns of a
+///   subtree carried together, four to a vector; the last carry, to a root, computes that
+///   component only; both triangles are written as they are found;
 /// - for more (long chains), in world coordinates ([`crba_world`]): one inertia
 ///   transform per body, then one 6-vector product per (ancestor, descendant) pair where the
-///   body form needs a force transform.
-///
-/// Either computes the upper triangle once; it is mirrored once.
+///   body form needs a force transform; the upper triangle, mirrored once.
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {
     let convention =
         if ancestor_pairs(model) > WORLD_PAIRS_PER_JOINT * model.nv() { Convention::World } else { Convention::Local };
@@ -48,7 +51,7 @@ pub fn crba_in<'a>(model: &Model, data: &'a mut Data, q: &[f64], convention: Con
     } else {
         crba_upper(model, data, q, convention);
     }
-    mirror_upper(model, data.mass.as_mut_slice());
+    complete(model, convention, data.mass.as_mut_slice());
     &data.mass
 }
 
@@ -68,10 +71,13 @@ unsafe fn crba_upper_avx2(model: &Model, data: &mut Data, q: &[f64], convention:
     crba_upper(model, data, q, convention)
 }
 
-/// Past this many (ancestor, descendant) pairs per joint, [`crba_world`] is the faster: a
-/// pair costs about 90 instructions in body coordinates and 35 in world, a body about 210
-/// more in world (callgrind on the UR5, the Panda and the 30-joint chain, README Speed).
-const WORLD_PAIRS_PER_JOINT: usize = 4;
+/// Past this many (ancestor, descendant) pairs per joint, [`crba_world`] is the faster: the
+/// body form carries four pairs to a vector but a pair there still costs a force transform,
+/// where the world form's is one 6-vector product after an inertia transform per body. Timed
+/// on random chains (n (n − 1) / 2 pairs): body coordinates were faster at 30 joints (2.1
+/// against 2.5 µs), about even at 45, slower at 80 (11.5 against 9.7 µs) and 120 (20 against
+/// 15 µs); on the random trees of the reference data 30–40 % faster.
+const WORLD_PAIRS_PER_JOINT: usize = 24;
 
 /// The number of (ancestor, descendant) joint pairs: Σ_i (size of i's subtree − 1), the
 /// off-diagonal entries of D's upper triangle that can be nonzero (n (n − 1) / 2 for a chain);
@@ -81,49 +87,158 @@ fn ancestor_pairs(model: &Model) -> usize {
     model.ancestor_pairs
 }
 
-/// The upper triangle of D (column i: rows i and its ancestors) in body coordinates, as
-/// Pinocchio's local convention: column i's force Yᶜ_i S_i carried up the path to the root,
-/// one transform per ancestor (the last, to a root, only the one component it needs).
-/// Carrying a subtree's columns together as a block, Pinocchio's way, measured 10 % more
-/// instructions here (the block goes through memory; one column stays in registers).
+/// Lanes of the block carry in [`crba_body`]: the force columns go through a transform four
+/// at a time.
+const LANES: usize = 4;
+/// Columns in front of column 0 in the rows of the block (`Data::crb_rows`, stride nv + PAD),
+/// so a block of any size widens in front to whole lanes.
+const PAD: usize = LANES - 1;
+
+/// D in body coordinates, both triangles, as Pinocchio's local convention
+/// (`CrbaLocalConventionBackwardStep`): when the backward pass reaches joint i, the force
+/// columns F_k = X_i…k Yᶜ_k S_k of i's whole subtree are in frame i, so row i of D over the
+/// subtree is one component of each, S_iᵀ F_k; then the block goes through the one transform
+/// to the parent's frame (to a root, only the one component the root's row needs).
+///
+/// The block is held row by row (`Data::crb_rows`: the six components of each column) and
+/// carried four columns to a vector, widened in front to whole lanes: the columns it takes in
+/// there are those of joints before i, which the backward pass has not reached and sets
+/// afresh when it does. One column at a time up its ancestors (the previous form) cost about
+/// 55 instructions per (ancestor, descendant) pair, each transform waiting for the one
+/// before; four lanes of a block cost about as much for four pairs, side by side.
 #[inline(always)]
 fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
     let n = model.nv();
+    let w = n + PAD;
     // forward: q => joint transforms; composites start as the bodies' own inertias
-    for i in 0..n {
-        data.local_pose[i] = joint_transform(model, i, q[i]);
-        data.ycrb[i] = model.inertias[i];
-    }
-    // backward: composite inertias; D_ji = S_jᵀ (X_j…i Yᶜ_i S_i) up the path to the root
+    joint_sin_cos(q, &mut data.joint_sc);
     let mass = data.mass.as_mut_slice(); // column-major: (r, c) at c n + r
+    for i in 0..n {
+        data.local_pose[i] = joint_transform_at(model, i, q[i], data.joint_sc[i]);
+        let y = model.inertias[i];
+        data.ycrb[i] = y;
+        if model.parents[i] == NO_PARENT {
+            // a root's composite is wanted only as D_ii = S_iᵀ Yᶜ_i S_i: summed there
+            mass[i * n + i] = axis_inertia(model, i, &y);
+        }
+    }
+    // backward: composite inertias; row and column i of D from the block of i's subtree
+    let rows = &mut data.crb_rows[..6 * w];
     for i in (0..n).rev() {
-        let y = data.ycrb[i];
-        let col = &mut mass[i * n..(i + 1) * n];
-        let mut f = match model.kinds[i] {
-            // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
-            JointKind::Revolute => Force { ang: y.rot.column(2).into(), lin: Vec3::new(-y.h.y, y.h.x, 0.0) },
-            // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
-            JointKind::Prismatic => Force { ang: Vec3::new(y.h.y, -y.h.x, 0.0), lin: Vec3::new(0.0, 0.0, y.mass) },
-        };
-        col[i] = axis_component(model, i, &f);
-        let mut j = i;
-        let mut p = model.parents[j];
-        while p != NO_PARENT {
-            let x = &data.local_pose[j];
-            if model.parents[p] == NO_PARENT {
-                col[p] = carried_axis_component(model, p, x, &f);
-                break;
-            }
-            f = x.act_force(&f);
-            col[p] = axis_component(model, p, &f);
-            j = p;
-            p = model.parents[j];
-        }
         let p = model.parents[i];
-        if p != NO_PARENT {
-            let yp = carry_inertia(&data.local_pose[i], &y);
-            data.ycrb[p] += yp;
+        if p == NO_PARENT {
+            // a root: its row and column came straight from its children's carries
+            continue;
         }
+        let end = model.subtree_end[i];
+        let y = data.ycrb[i];
+        let f = match model.kinds[i] {
+            // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
+            JointKind::Revolute => [y.rot[(0, 2)], y.rot[(1, 2)], y.rot[(2, 2)], -y.h.y, y.h.x, 0.0],
+            // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
+            JointKind::Prismatic => [y.h.y, -y.h.x, 0.0, 0.0, 0.0, y.mass],
+        };
+        for (r, x) in f.into_iter().enumerate() {
+            rows[r * w + PAD + i] = x;
+        }
+        let row = &rows[axis_row(model, i) * w + PAD..][i..end];
+        for (k, d) in (i..end).zip(row) {
+            mass[i * n + k] = *d;
+            mass[k * n + i] = *d;
+        }
+        let x = &data.local_pose[i];
+        if model.parents[p] == NO_PARENT {
+            carry_block_to_root(model, p, x, rows, w, i, end, mass);
+            // of the carried inertia only S_pᵀ Y S_p is used (the rest is not computed)
+            mass[p * n + p] += axis_inertia(model, p, &carry_inertia(x, &y));
+        } else {
+            let len = (end - i).div_ceil(LANES) * LANES;
+            carry_block(x, rows, w, PAD + end - len, len);
+            data.ycrb[p] += carry_inertia(x, &y);
+        }
+    }
+}
+
+/// S_iᵀ Y S_i for joint i's axis in its own frame: I_zz (revolute) or the mass (prismatic).
+#[inline(always)]
+fn axis_inertia(model: &Model, i: usize, y: &Inertia) -> f64 {
+    match model.kinds[i] {
+        JointKind::Revolute => y.rot[(2, 2)],
+        JointKind::Prismatic => y.mass,
+    }
+}
+
+/// The row of the block that holds S_iᵀ F: ω_z for a revolute joint, f_z for a prismatic one.
+#[inline(always)]
+fn axis_row(model: &Model, i: usize) -> usize {
+    match model.kinds[i] {
+        JointKind::Revolute => 2,
+        JointKind::Prismatic => 5,
+    }
+}
+
+/// The six rows of the block, each `len` entries from `start` (stride `w`).
+#[inline(always)]
+fn block_rows(rows: &mut [f64], w: usize, start: usize, len: usize) -> [&mut [f64]; 6] {
+    let mut it = rows.chunks_exact_mut(w).map(|r| &mut r[start..start + len]);
+    std::array::from_fn(|_| it.next().expect("six rows"))
+}
+
+/// The block's columns `start..start + len` (a whole number of [`LANES`]) carried by the force
+/// transform `x` (f ↦ (R f_ω + t × R f_v, R f_v), as [`Transform::act_force`]), in place.
+#[inline(always)]
+fn carry_block(x: &Transform, rows: &mut [f64], w: usize, start: usize, len: usize) {
+    let k = |v: f64| F64x4([v; LANES]);
+    let r: [[F64x4; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| k(x.rot[(i, j)])));
+    let (tx, ty, tz) = (k(x.trans.x), k(x.trans.y), k(x.trans.z));
+    let rot = |r: &[F64x4; 3], v0: F64x4, v1: F64x4, v2: F64x4| r[0] * v0 + r[1] * v1 + r[2] * v2;
+    let [ax, ay, az, lx, ly, lz] = block_rows(rows, w, start, len);
+    fn lanes(s: &mut [f64]) -> impl Iterator<Item = &mut [f64; LANES]> {
+        s.chunks_exact_mut(LANES).map(|c| <&mut [f64; LANES]>::try_from(c).expect("a lane"))
+    }
+    let angular = lanes(ax).zip(lanes(ay)).zip(lanes(az));
+    let linear = lanes(lx).zip(lanes(ly)).zip(lanes(lz));
+    for (((ax, ay), az), ((lx, ly), lz)) in angular.zip(linear) {
+        let (a0, a1, a2) = (F64x4(*ax), F64x4(*ay), F64x4(*az));
+        let (l0, l1, l2) = (F64x4(*lx), F64x4(*ly), F64x4(*lz));
+        let (m0, m1, m2) = (rot(&r[0], l0, l1, l2), rot(&r[1], l0, l1, l2), rot(&r[2], l0, l1, l2));
+        *ax = (rot(&r[0], a0, a1, a2) + (ty * m2 - tz * m1)).0;
+        *ay = (rot(&r[1], a0, a1, a2) + (tz * m0 - tx * m2)).0;
+        *az = (rot(&r[2], a0, a1, a2) + (tx * m1 - ty * m0)).0;
+        (*lx, *ly, *lz) = (m0.0, m1.0, m2.0);
+    }
+}
+
+/// Row and column p (a root) of D over the block's columns `i..end`: S_pᵀ (X F_k) without the
+/// rest of X F_k (ω_z = R₂·f_ω + t_x (R₁·f_v) − t_y (R₀·f_v), or f_z = R₂·f_v), into D_pk, D_kp.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn carry_block_to_root(
+    model: &Model,
+    p: usize,
+    x: &Transform,
+    rows: &mut [f64],
+    w: usize,
+    i: usize,
+    end: usize,
+    mass: &mut [f64],
+) {
+    let n = model.nv();
+    let r = &x.rot;
+    let t = &x.trans;
+    let [ax, ay, az, lx, ly, lz] = block_rows(rows, w, PAD + i, end - i);
+    let row = |k: usize, v0: f64, v1: f64, v2: f64| r[(k, 0)] * v0 + r[(k, 1)] * v1 + r[(k, 2)] * v2;
+    let angular = ax.iter().zip(ay.iter()).zip(az.iter());
+    let linear = lx.iter().zip(ly.iter()).zip(lz.iter());
+    let revolute = model.kinds[p] == JointKind::Revolute;
+    for (k, (((a0, a1), a2), ((l0, l1), l2))) in (i..end).zip(angular.zip(linear)) {
+        let d = if revolute {
+            row(2, *a0, *a1, *a2) + (t.x * row(1, *l0, *l1, *l2) - t.y * row(0, *l0, *l1, *l2))
+        } else {
+            row(2, *l0, *l1, *l2)
+        };
+        mass[p * n + k] = d;
+        mass[k * n + p] = d;
     }
 }
 
@@ -182,6 +297,30 @@ fn crba_world(model: &Model, data: &mut Data, q: &[f64]) {
     }
 }
 
+/// The rest of D after [`crba_upper`] in `convention`: in body coordinates it wrote both
+/// triangles, in world coordinates the upper one.
+fn complete(model: &Model, convention: Convention, mass: &mut [f64]) {
+    match convention {
+        Convention::Local => zero_across_branches(model, mass),
+        Convention::World => mirror_upper(model, mass),
+    }
+}
+
+/// The entries of D between joints on different branches, zero (none on a chain: every pair
+/// of joints is then an ancestor and a descendant).
+fn zero_across_branches(model: &Model, mass: &mut [f64]) {
+    let n = model.nv();
+    if 2 * ancestor_pairs(model) == n * n.saturating_sub(1) {
+        return;
+    }
+    for c in 0..n {
+        for r in model.subtree_end[c]..n {
+            mass[c * n + r] = 0.0;
+            mass[r * n + c] = 0.0;
+        }
+    }
+}
+
 /// The lower triangle from the upper; entries of joints on different branches are zero
 /// (depth-first order: r is in c's subtree exactly for c < r < subtree_end[c]).
 fn mirror_upper(model: &Model, mass: &mut [f64]) {
@@ -195,18 +334,6 @@ fn mirror_upper(model: &Model, mass: &mut [f64]) {
             mass[c * n + r] = 0.0;
             mass[r * n + c] = 0.0;
         }
-    }
-}
-
-/// S_pᵀ (X f) without the rest of X f: the one component of the force f carried by `x` to
-/// joint p's frame (ang.z = R₂·n + t_x (R₁·f) − t_y (R₀·f), or lin.z = R₂·f).
-#[inline(always)]
-fn carried_axis_component(model: &Model, p: usize, x: &Transform, f: &Force) -> f64 {
-    let r = &x.rot;
-    let row = |k: usize, v: &Vec3| r[(k, 0)] * v.x + r[(k, 1)] * v.y + r[(k, 2)] * v.z;
-    match model.kinds[p] {
-        JointKind::Revolute => row(2, &f.ang) + x.trans.x * row(1, &f.lin) - x.trans.y * row(0, &f.lin),
-        JointKind::Prismatic => row(2, &f.lin),
     }
 }
 
@@ -389,12 +516,12 @@ mod tests {
             let mut data = Data::new(&model);
             for convention in [Convention::Local, Convention::World] {
                 crba_upper(&model, &mut data, &q, convention);
-                mirror_upper(&model, data.mass.as_mut_slice());
+                complete(&model, convention, data.mass.as_mut_slice());
                 let plain = data.mass.clone();
                 data.mass.fill(f64::NAN);
                 // SAFETY: the CPU has AVX2 (checked above)
                 unsafe { crba_upper_avx2(&model, &mut data, &q, convention) };
-                mirror_upper(&model, data.mass.as_mut_slice());
+                complete(&model, convention, data.mass.as_mut_slice());
                 for c in 0..n {
                     for r in 0..n {
                         assert_eq!(plain[(r, c)].to_bits(), data.mass[(r, c)].to_bits(), "{file} {convention:?}");
@@ -418,6 +545,69 @@ mod tests {
                 let model = load_urdf(&file, &UrdfOptions::default()).unwrap();
                 let counted: usize = (0..model.nv()).map(|i| model.subtree_end[i] - i - 1).sum();
                 assert_eq!(ancestor_pairs(&model), counted, "{file:?}");
+            }
+        }
+    }
+
+    /// On forests (several roots, prismatic roots and leaves, arbitrary axes), in both
+    /// conventions, column k of D is τ(q, 0, e_k) − τ(q, 0, 0) of the RNEA (an independent
+    /// computation: D q̈ is the part of τ linear in q̈), to rounding; entries across trees zero.
+    #[test]
+    fn forests_match_the_rnea_columns() {
+        use crate::model::{JointSpec, ModelBuilder};
+        use crate::rng::SplitMix64;
+        use crate::spatial::rot_rpy;
+        let mut rng = SplitMix64::new(17);
+        for n in [1, 2, 3, 5, 6, 9, 13] {
+            let mut b = ModelBuilder::new("forest");
+            for i in 0..n {
+                let mut r = |lo: f64, hi: f64| rng.range(lo, hi);
+                let placement = Transform::new(
+                    rot_rpy(r(-3.0, 3.0), r(-3.0, 3.0), r(-3.0, 3.0)),
+                    Vec3::new(r(-0.4, 0.4), r(-0.4, 0.4), r(-0.4, 0.4)),
+                );
+                let axis = Vec3::new(r(-1.0, 1.0), r(-1.0, 1.0), r(-1.0, 1.0) + 2.0);
+                let parent = if i == 0 || r(0.0, 1.0) < 0.3 { None } else { Some((r(0.0, 1.0) * i as f64) as usize) };
+                let name = format!("j{i}");
+                let spec = if r(0.0, 1.0) < 0.3 {
+                    JointSpec::prismatic(&name, parent, placement, axis)
+                } else {
+                    JointSpec::revolute(&name, parent, placement, axis)
+                };
+                let j = b.add_joint(spec).unwrap();
+                let com = Vec3::new(r(-0.2, 0.2), r(-0.2, 0.2), r(-0.2, 0.2));
+                let tensor = Mat3::new(0.3, 0.01, -0.02, 0.01, 0.25, 0.03, -0.02, 0.03, 0.2 + r(0.0, 0.1));
+                b.add_inertia(Some(j), Transform::identity(), Inertia::from_com(1.0 + r(0.0, 1.0), com, tensor));
+            }
+            let model = b.build().unwrap();
+            let mut data = Data::new(&model);
+            let q: Vec<f64> = (0..n).map(|_| rng.range(-4.0, 4.0)).collect();
+            let zero = vec![0.0; n];
+            let bias = crate::dynamics::rnea(&model, &mut data, &q, &zero, &zero).to_vec();
+            let mut columns = DMatrix::zeros(n, n);
+            for k in 0..n {
+                let mut e = zero.clone();
+                e[k] = 1.0;
+                let tau = crate::dynamics::rnea(&model, &mut data, &q, &zero, &e);
+                for r in 0..n {
+                    columns[(r, k)] = tau[r] - bias[r];
+                }
+            }
+            for convention in [Convention::Local, Convention::World] {
+                data.mass.fill(f64::NAN);
+                let d = crba_in(&model, &mut data, &q, convention);
+                assert!(
+                    (d - &columns).norm() <= 1e-12 * (1.0 + columns.norm()),
+                    "n = {n} {convention:?}: {d} vs {columns}"
+                );
+                for c in 0..n {
+                    for r in 0..n {
+                        assert_eq!(d[(r, c)], d[(c, r)], "n = {n} {convention:?}: symmetric");
+                        if r >= model.subtree_end[c] && c >= model.subtree_end[r] {
+                            assert_eq!(d[(r, c)], 0.0, "n = {n} {convention:?}: ({r}, {c}) across trees");
+                        }
+                    }
+                }
             }
         }
     }

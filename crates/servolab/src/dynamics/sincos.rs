@@ -26,26 +26,50 @@ const PIO2_3: f64 = 2.02226624871116645580e-21;
 // (|x 2/π| < 2²⁰), where `f64::round` is a call into libm
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
 
-/// (sin x, cos x).
+/// (sin x, cos x), without a branch on x's value: the quadrant is applied by selects and
+/// sign-bit flips, as [`sin_cos_x4`] does lane by lane (the same numbers bit for bit). A
+/// branch per quadrant (a `match`, a jump table) missed about one call in two on the random
+/// states of `servolab bench`, about 15 cycles each.
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if x.abs() <= std::f64::consts::FRAC_PI_4 {
-        return (kernel_sin(x), kernel_cos(x));
-    }
     if x.is_nan() || x.abs() >= MEDIUM {
         return x.sin_cos();
     }
-    let k = (x * INV_PIO2 + ROUNDER) - ROUNDER;
+    // t = k + 1.5 · 2⁵² has ulp 1: its low mantissa bits are those of k + 2⁵¹, so
+    // t's bits & 3 = k mod 4, without a conversion
+    let t = x * INV_PIO2 + ROUNDER;
+    let k = t - ROUNDER;
     // k < 2²⁰ and 33-bit constants: k PIO2_1 and k PIO2_2 are exact, and so is x − k PIO2_1
     // (Sterbenz: the two are within a factor 2)
+    // |x| ≤ π/4 (fdlibm's first case, no reduction) needs no case of its own: then
+    // |x 2/π| ≤ ½ (π/4 · 2/π rounds to ½ exactly) and a tie rounds to even, so k = 0,
+    // r = x exactly and t's bits & 3 = 0
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let (s, c) = (kernel_sin(r), kernel_cos(r));
-    match (k as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    quadrant_of(t.to_bits() & 3, s, c)
+}
+
+/// All ones if `b`, else all zeros: for [`select`].
+#[inline(always)]
+fn mask(b: bool) -> u64 {
+    (b as u64).wrapping_neg()
+}
+
+/// `a` where `m` is all ones, `b` where it is zero, in bits (an `if` on the data may become a
+/// branch, which random joint angles miss).
+#[inline(always)]
+fn select(m: u64, a: f64, b: f64) -> f64 {
+    f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
+
+/// (sin, cos) of k π/2 + r from (sin r, cos r) and k mod 4: quadrant 0: (s, c), 1: (c, −s),
+/// 2: (−s, −c), 3: (−c, s); odd quadrants swap, sin is negated in 2 and 3, cos in 1 and 2
+/// (the sign bit flipped, which is what `-x` does).
+#[inline(always)]
+fn quadrant_of(quadrant: u64, s: f64, c: f64) -> (f64, f64) {
+    let odd = mask(quadrant & 1 == 1);
+    let (a, b) = (select(odd, c, s), select(odd, s, c));
+    (f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62)), f64::from_bits(b.to_bits() ^ (((quadrant + 1) & 2) << 62)))
 }
 
 /// sin r for |r| ≤ π/4 (fdlibm's `__kernel_sin` with no tail), in every lane.
@@ -83,9 +107,8 @@ fn kernel_cos<T: Real>(x: T) -> T {
     w + (((k(1.0) - w) - hz) + z * r)
 }
 
-/// [`sin_cos`] in each of four lanes, bit for bit: its branches become per-lane selects (a
-/// lane with |x| ≤ π/4 takes r = x and quadrant 0, as the scalar's first branch), and when a
-/// lane needs the C library (NaN, |x| ≥ 2²⁰) all four take the scalar path.
+/// [`sin_cos`] in each of four lanes, bit for bit: its steps lane by lane, and when a lane
+/// needs the C library (NaN, |x| ≥ 2²⁰) all four take the scalar path.
 #[inline(always)]
 pub(crate) fn sin_cos_x4(x: F64x4) -> (F64x4, F64x4) {
     let xs = x.0;
@@ -101,27 +124,17 @@ pub(crate) fn sin_cos_x4(x: F64x4) -> (F64x4, F64x4) {
     let mut quadrant = [0u64; 4];
     for l in 0..4 {
         let x = xs[l];
-        // t = k + 1.5 · 2⁵² has ulp 1: its low mantissa bits are those of k + 2⁵¹, so
-        // t's bits & 3 = k mod 4 = the scalar's `(k as i64) & 3`, without a conversion
         let t = x * INV_PIO2 + ROUNDER;
         let k = t - ROUNDER;
-        let rl = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-        let small = x.abs() <= std::f64::consts::FRAC_PI_4;
-        r[l] = if small { x } else { rl };
-        quadrant[l] = if small { 0 } else { t.to_bits() & 3 };
+        r[l] = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+        quadrant[l] = t.to_bits() & 3;
     }
     let r = F64x4(r);
     let (s, c) = (kernel_sin(r).0, kernel_cos(r).0);
     let mut so = [0.0; 4];
     let mut co = [0.0; 4];
     for l in 0..4 {
-        // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s), as the scalar's match:
-        // odd quadrants swap, sin is negated in 2 and 3, cos in 1 and 2 (the sign bit flipped,
-        // which is what `-x` does)
-        let q = quadrant[l];
-        let (a, b) = if q & 1 == 1 { (c[l], s[l]) } else { (s[l], c[l]) };
-        so[l] = f64::from_bits(a.to_bits() ^ ((q & 2) << 62));
-        co[l] = f64::from_bits(b.to_bits() ^ (((q + 1) & 2) << 62));
+        (so[l], co[l]) = quadrant_of(quadrant[l], s[l], c[l]);
     }
     (F64x4(so), F64x4(co))
 }
