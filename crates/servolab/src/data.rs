@@ -32,8 +32,6 @@ pub struct Data {
     pub jacobian: DMatrix<f64>,
 
     pub(crate) local_pose: Vec<Transform>,
-    /// (sin q_i, cos q_i) of each joint (`dynamics::joint_sin_cos`)
-    pub(crate) joint_sc: Vec<(f64, f64)>,
     pub(crate) s: Vec<Motion>,
     pub(crate) v: Vec<Motion>,
     pub(crate) a: Vec<Motion>,
@@ -95,7 +93,6 @@ impl Data {
             frame_pose: vec![Transform::identity(); nf],
             jacobian: DMatrix::zeros(6, n),
             local_pose: vec![Transform::identity(); n],
-            joint_sc: vec![(0.0, 1.0); n],
             s: vec![Motion::zero(); n],
             v: vec![Motion::zero(); n],
             a: vec![Motion::zero(); n],

@@ -1,9 +1,7 @@
 //! Composite rigid-body algorithm: the joint-space inertia matrix D(q).
 
 use super::lanes::F64x4;
-use super::{
-    axis_component, body_pose_and_axis, check_len, has_avx2, joint_sin_cos, joint_transform, joint_transform_at,
-};
+use super::{axis_component, body_pose_and_axis, check_len, has_avx2, joint_transform};
 use crate::model::{JointKind, Model, NO_PARENT};
 use crate::spatial::{Force, Inertia, Mat3, Transform, Vec3};
 use crate::Data;
@@ -111,26 +109,14 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
     let n = model.nv();
     let w = n + PAD;
     // forward: q => joint transforms; composites start as the bodies' own inertias
-    joint_sin_cos(q, &mut data.joint_sc);
-    let mass = data.mass.as_mut_slice(); // column-major: (r, c) at c n + r
     for i in 0..n {
-        data.local_pose[i] = joint_transform_at(model, i, q[i], data.joint_sc[i]);
-        let y = model.inertias[i];
-        data.ycrb[i] = y;
-        if model.parents[i] == NO_PARENT {
-            // a root's composite is wanted only as D_ii = S_iᵀ Yᶜ_i S_i: summed there
-            mass[i * n + i] = axis_inertia(model, i, &y);
-        }
+        data.local_pose[i] = joint_transform(model, i, q[i]);
+        data.ycrb[i] = model.inertias[i];
     }
     // backward: composite inertias; row and column i of D from the block of i's subtree
+    let mass = data.mass.as_mut_slice(); // column-major: (r, c) at c n + r
     let rows = &mut data.crb_rows[..6 * w];
     for i in (0..n).rev() {
-        let p = model.parents[i];
-        if p == NO_PARENT {
-            // a root: its row and column came straight from its children's carries
-            continue;
-        }
-        let end = model.subtree_end[i];
         let y = data.ycrb[i];
         let f = match model.kinds[i] {
             // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
@@ -138,10 +124,18 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
             // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
             JointKind::Prismatic => [y.h.y, -y.h.x, 0.0, 0.0, 0.0, y.mass],
         };
+        let axis = axis_row(model, i);
+        let p = model.parents[i];
+        if p == NO_PARENT {
+            // a root: the rest of its row and column came straight from its children's carries
+            mass[i * n + i] = f[axis];
+            continue;
+        }
         for (r, x) in f.into_iter().enumerate() {
             rows[r * w + PAD + i] = x;
         }
-        let row = &rows[axis_row(model, i) * w + PAD..][i..end];
+        let end = model.subtree_end[i];
+        let row = &rows[axis * w + PAD..][i..end];
         for (k, d) in (i..end).zip(row) {
             mass[i * n + k] = *d;
             mass[k * n + i] = *d;
@@ -149,22 +143,12 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
         let x = &data.local_pose[i];
         if model.parents[p] == NO_PARENT {
             carry_block_to_root(model, p, x, rows, w, i, end, mass);
-            // of the carried inertia only S_pᵀ Y S_p is used (the rest is not computed)
-            mass[p * n + p] += axis_inertia(model, p, &carry_inertia(x, &y));
         } else {
             let len = (end - i).div_ceil(LANES) * LANES;
             carry_block(x, rows, w, PAD + end - len, len);
-            data.ycrb[p] += carry_inertia(x, &y);
         }
-    }
-}
-
-/// S_iᵀ Y S_i for joint i's axis in its own frame: I_zz (revolute) or the mass (prismatic).
-#[inline(always)]
-fn axis_inertia(model: &Model, i: usize, y: &Inertia) -> f64 {
-    match model.kinds[i] {
-        JointKind::Revolute => y.rot[(2, 2)],
-        JointKind::Prismatic => y.mass,
+        let yp = carry_inertia(x, &y);
+        data.ycrb[p] += yp;
     }
 }
 

@@ -49,16 +49,11 @@ use crate::Data;
 /// Pose of joint i's body in its parent's body frame at joint position `qi`.
 #[inline(always)]
 pub(crate) fn joint_transform(model: &Model, i: usize, qi: f64) -> Transform {
-    joint_transform_at(model, i, qi, sincos::sin_cos(qi))
-}
-
-/// [`joint_transform`] with (sin q_i, cos q_i) already had ([`joint_sin_cos`]).
-#[inline(always)]
-pub(crate) fn joint_transform_at(model: &Model, i: usize, qi: f64, (s, c): (f64, f64)) -> Transform {
     let x = &model.placements[i];
     match model.kinds[i] {
         JointKind::Revolute => {
             // X = P · Rz(q): mix the first two columns of P's rotation
+            let (s, c) = sincos::sin_cos(qi);
             let r = &x.rot;
             let c0 = r.column(0);
             let c1 = r.column(1);
@@ -68,22 +63,6 @@ pub(crate) fn joint_transform_at(model: &Model, i: usize, qi: f64, (s, c): (f64,
             Transform { rot, trans: x.trans }
         }
         JointKind::Prismatic => Transform { rot: x.rot, trans: x.trans + x.rot.column(2) * qi },
-    }
-}
-
-/// (sin q_i, cos q_i) of every joint into `out` (len q.len()), four joints to a call of
-/// [`sincos::sin_cos_x4`] (the last group filled with zeros): the scalar's numbers bit for
-/// bit, in about a third of its instructions per joint where the lanes are vectors.
-#[inline(always)]
-pub(crate) fn joint_sin_cos(q: &[f64], out: &mut [(f64, f64)]) {
-    let out = &mut out[..q.len()];
-    for (x, o) in q.chunks(4).zip(out.chunks_mut(4)) {
-        let mut lanes = [0.0; 4];
-        lanes[..x.len()].copy_from_slice(x);
-        let (s, c) = sincos::sin_cos_x4(lanes::F64x4(lanes));
-        for (l, o) in o.iter_mut().enumerate() {
-            *o = (s.0[l], c.0[l]);
-        }
     }
 }
 
