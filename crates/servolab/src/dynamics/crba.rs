@@ -170,27 +170,42 @@ fn block_rows(rows: &mut [f64], w: usize, start: usize, len: usize) -> [&mut [f6
 
 /// The block's columns `start..start + len` (a whole number of [`LANES`]) carried by the force
 /// transform `x` (f ↦ (R f_ω + t × R f_v, R f_v), as [`Transform::act_force`]), in place.
+/// A block of one group of lanes (every block of the UR5, most of the Panda's) takes the
+/// transform's entries straight from memory; a loop over several holds them in registers.
 #[inline(always)]
 fn carry_block(x: &Transform, rows: &mut [f64], w: usize, start: usize, len: usize) {
-    let k = |v: f64| F64x4([v; LANES]);
-    let r: [[F64x4; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| k(x.rot[(i, j)])));
-    let (tx, ty, tz) = (k(x.trans.x), k(x.trans.y), k(x.trans.z));
-    let rot = |r: &[F64x4; 3], v0: F64x4, v1: F64x4, v2: F64x4| r[0] * v0 + r[1] * v1 + r[2] * v2;
     let [ax, ay, az, lx, ly, lz] = block_rows(rows, w, start, len);
     fn lanes(s: &mut [f64]) -> impl Iterator<Item = &mut [f64; LANES]> {
         s.chunks_exact_mut(LANES).map(|c| <&mut [f64; LANES]>::try_from(c).expect("a lane"))
     }
+    fn lane(s: &mut [f64]) -> &mut [f64; LANES] {
+        s.try_into().expect("one group of lanes")
+    }
+    if len == LANES {
+        carry_lanes(x, [lane(ax), lane(ay), lane(az), lane(lx), lane(ly), lane(lz)]);
+        return;
+    }
     let angular = lanes(ax).zip(lanes(ay)).zip(lanes(az));
     let linear = lanes(lx).zip(lanes(ly)).zip(lanes(lz));
     for (((ax, ay), az), ((lx, ly), lz)) in angular.zip(linear) {
-        let (a0, a1, a2) = (F64x4(*ax), F64x4(*ay), F64x4(*az));
-        let (l0, l1, l2) = (F64x4(*lx), F64x4(*ly), F64x4(*lz));
-        let (m0, m1, m2) = (rot(&r[0], l0, l1, l2), rot(&r[1], l0, l1, l2), rot(&r[2], l0, l1, l2));
-        *ax = (rot(&r[0], a0, a1, a2) + (ty * m2 - tz * m1)).0;
-        *ay = (rot(&r[1], a0, a1, a2) + (tz * m0 - tx * m2)).0;
-        *az = (rot(&r[2], a0, a1, a2) + (tx * m1 - ty * m0)).0;
-        (*lx, *ly, *lz) = (m0.0, m1.0, m2.0);
+        carry_lanes(x, [ax, ay, az, lx, ly, lz]);
     }
+}
+
+/// Four columns (ω, f) of the block, one per lane, carried by the force transform `x`.
+#[inline(always)]
+fn carry_lanes(x: &Transform, [ax, ay, az, lx, ly, lz]: [&mut [f64; LANES]; 6]) {
+    let k = |v: f64| F64x4([v; LANES]);
+    let r = |i: usize, j: usize| k(x.rot[(i, j)]);
+    let rot = |i: usize, v0: F64x4, v1: F64x4, v2: F64x4| r(i, 0) * v0 + r(i, 1) * v1 + r(i, 2) * v2;
+    let (tx, ty, tz) = (k(x.trans.x), k(x.trans.y), k(x.trans.z));
+    let (a0, a1, a2) = (F64x4(*ax), F64x4(*ay), F64x4(*az));
+    let (l0, l1, l2) = (F64x4(*lx), F64x4(*ly), F64x4(*lz));
+    let (m0, m1, m2) = (rot(0, l0, l1, l2), rot(1, l0, l1, l2), rot(2, l0, l1, l2));
+    *ax = (rot(0, a0, a1, a2) + (ty * m2 - tz * m1)).0;
+    *ay = (rot(1, a0, a1, a2) + (tz * m0 - tx * m2)).0;
+    *az = (rot(2, a0, a1, a2) + (tx * m1 - ty * m0)).0;
+    (*lx, *ly, *lz) = (m0.0, m1.0, m2.0);
 }
 
 /// Row and column p (a root) of D over the block's columns `i..end`: S_pᵀ (X F_k) without the
