@@ -1,9 +1,9 @@
 //! Composite rigid-body algorithm: the joint-space inertia matrix D(q).
 
 use super::lanes::F64x4;
-use super::{axis_component, body_pose_and_axis, check_len, has_avx2, joint_transform};
+use super::{body_pose_and_axis, check_len, has_avx2, joint_transform};
 use crate::model::{JointKind, Model, NO_PARENT};
-use crate::spatial::{Force, Inertia, Mat3, Transform, Vec3};
+use crate::spatial::{Inertia, Mat3, Transform};
 use crate::Data;
 use nalgebra::DMatrix;
 
@@ -44,29 +44,30 @@ pub fn crba_in<'a>(model: &Model, data: &'a mut Data, q: &[f64], convention: Con
         // SAFETY: the CPU has AVX2, the one feature the function is compiled for
         #[cfg(target_arch = "x86_64")]
         unsafe {
-            crba_upper_avx2(model, data, q, convention)
+            crba_triangles_avx2(model, data, q, convention)
         };
     } else {
-        crba_upper(model, data, q, convention);
+        crba_triangles(model, data, q, convention);
     }
     complete(model, convention, data.mass.as_mut_slice());
     &data.mass
 }
 
-/// The upper triangle of D in `convention`.
+/// D in `convention` but for what [`complete`] does: both triangles in body coordinates, the
+/// upper one in world coordinates.
 #[inline(always)]
-fn crba_upper(model: &Model, data: &mut Data, q: &[f64], convention: Convention) {
+fn crba_triangles(model: &Model, data: &mut Data, q: &[f64], convention: Convention) {
     match convention {
         Convention::Local => crba_body(model, data, q),
         Convention::World => crba_world(model, data, q),
     }
 }
 
-/// [`crba_upper`] built for AVX2 ([`super::has_avx2`]).
+/// [`crba_triangles`] built for AVX2 ([`super::has_avx2`]).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn crba_upper_avx2(model: &Model, data: &mut Data, q: &[f64], convention: Convention) {
-    crba_upper(model, data, q, convention)
+unsafe fn crba_triangles_avx2(model: &Model, data: &mut Data, q: &[f64], convention: Convention) {
+    crba_triangles(model, data, q, convention)
 }
 
 /// Past this many (ancestor, descendant) pairs per joint, [`crba_world`] is the faster: the
@@ -118,12 +119,7 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
     let rows = &mut data.crb_rows[..6 * w];
     for i in (0..n).rev() {
         let y = data.ycrb[i];
-        let f = match model.kinds[i] {
-            // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
-            JointKind::Revolute => [y.rot[(0, 2)], y.rot[(1, 2)], y.rot[(2, 2)], -y.h.y, y.h.x, 0.0],
-            // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
-            JointKind::Prismatic => [y.h.y, -y.h.x, 0.0, 0.0, 0.0, y.mass],
-        };
+        let f = axis_force(model, i, &y);
         let axis = axis_row(model, i);
         let p = model.parents[i];
         if p == NO_PARENT {
@@ -149,6 +145,17 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
         }
         let yp = carry_inertia(x, &y);
         data.ycrb[p] += yp;
+    }
+}
+
+/// Y S_i for joint i's axis in its own frame, as the six rows (ω, f) of the block.
+#[inline(always)]
+fn axis_force(model: &Model, i: usize, y: &Inertia) -> [f64; 6] {
+    match model.kinds[i] {
+        // S = (ω = e_z, v = 0): Y S = (I_O e_z, −h × e_z)
+        JointKind::Revolute => [y.rot[(0, 2)], y.rot[(1, 2)], y.rot[(2, 2)], -y.h.y, y.h.x, 0.0],
+        // S = (ω = 0, v = e_z): Y S = (h × e_z, m e_z)
+        JointKind::Prismatic => [y.h.y, -y.h.x, 0.0, 0.0, 0.0, y.mass],
     }
 }
 
@@ -296,7 +303,7 @@ fn crba_world(model: &Model, data: &mut Data, q: &[f64]) {
     }
 }
 
-/// The rest of D after [`crba_upper`] in `convention`: in body coordinates it wrote both
+/// The rest of D after [`crba_triangles`] in `convention`: in body coordinates it wrote both
 /// triangles, in world coordinates the upper one.
 fn complete(model: &Model, convention: Convention, mass: &mut [f64]) {
     match convention {
@@ -414,11 +421,7 @@ fn diagonal(model: &Model, data: &mut Data, q: &[f64], out: &mut [f64]) {
     }
     for i in (0..n).rev() {
         let y = data.ycrb[i];
-        let f = match model.kinds[i] {
-            JointKind::Revolute => Force { ang: y.rot.column(2).into(), lin: Vec3::new(-y.h.y, y.h.x, 0.0) },
-            JointKind::Prismatic => Force { ang: Vec3::new(y.h.y, -y.h.x, 0.0), lin: Vec3::new(0.0, 0.0, y.mass) },
-        };
-        out[i] = axis_component(model, i, &f);
+        out[i] = axis_force(model, i, &y)[axis_row(model, i)];
         let p = model.parents[i];
         if p != NO_PARENT {
             let yp = carry_inertia(&data.local_pose[i], &y);
@@ -441,6 +444,7 @@ pub fn crba_with_drives<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a
 mod tests {
     use super::*;
     use crate::model::urdf::{load_urdf, UrdfOptions};
+    use crate::spatial::Vec3;
 
     /// [`carry_inertia`] is [`Transform::act_inertia`] to rounding, for a general rotation
     /// and translation and a full (non-diagonal) inertia.
@@ -514,12 +518,12 @@ mod tests {
             let q: Vec<f64> = (0..n).map(|i| 0.4 - 0.23 * i as f64).collect();
             let mut data = Data::new(&model);
             for convention in [Convention::Local, Convention::World] {
-                crba_upper(&model, &mut data, &q, convention);
+                crba_triangles(&model, &mut data, &q, convention);
                 complete(&model, convention, data.mass.as_mut_slice());
                 let plain = data.mass.clone();
                 data.mass.fill(f64::NAN);
                 // SAFETY: the CPU has AVX2 (checked above)
-                unsafe { crba_upper_avx2(&model, &mut data, &q, convention) };
+                unsafe { crba_triangles_avx2(&model, &mut data, &q, convention) };
                 complete(&model, convention, data.mass.as_mut_slice());
                 for c in 0..n {
                     for r in 0..n {

@@ -43,7 +43,7 @@ pub use gravity::gravity;
 pub use rnea::{nonlinear_effects, rnea, rnea_with_drives};
 
 use crate::model::{JointKind, Model, NO_PARENT};
-use crate::spatial::{Force, Motion, Transform, Vec3};
+use crate::spatial::{Motion, Transform, Vec3};
 use crate::Data;
 
 /// Pose of joint i's body in its parent's body frame at joint position `qi`.
@@ -91,15 +91,6 @@ pub(crate) fn has_avx2() -> bool {
     return std::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
     false
-}
-
-/// S_jᵀ f for a force f in joint j's body frame (S = e_z, angular or linear).
-#[inline(always)]
-pub(crate) fn axis_component(model: &Model, j: usize, f: &Force) -> f64 {
-    match model.kinds[j] {
-        JointKind::Revolute => f.ang.z,
-        JointKind::Prismatic => f.lin.z,
-    }
 }
 
 /// The spatial acceleration that stands for gravity at the base: (0, −g).

@@ -173,11 +173,19 @@ impl RneaScratch<f64> for Data {
 
 #[cfg(test)]
 pub(crate) mod tests {
-    use super::super::{axis_component, base_acceleration, joint_transform};
+    use super::super::{base_acceleration, joint_transform};
     use super::*;
     use crate::model::{JointSpec, ModelBuilder};
     use crate::rng::SplitMix64;
     use crate::spatial::{rot_rpy, Inertia};
+
+    /// S_jᵀ f for a force f in joint j's body frame (S = e_z, angular or linear).
+    fn axis_component(model: &Model, j: usize, f: &Force) -> f64 {
+        match model.kinds[j] {
+            JointKind::Revolute => f.ang.z,
+            JointKind::Prismatic => f.lin.z,
+        }
+    }
 
     /// The RNEA as it was written on `nalgebra`'s types before [`rnea_kernel`] (the same
     /// steps; `nalgebra`'s own order of operations in every product).

@@ -37,6 +37,15 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= MEDIUM {
         return x.sin_cos();
     }
+    let (r, quadrant) = reduce(x);
+    let (s, c) = (kernel_sin(r), kernel_cos(r));
+    quadrant_of(quadrant, s, c)
+}
+
+/// x = k π/2 + r with |r| ≤ π/4, for |x| < 2²⁰: (r, k mod 4); for |x| ≤ π/4 (fdlibm's first
+/// case) r = x and quadrant 0, without the reduction.
+#[inline(always)]
+fn reduce(x: f64) -> (f64, u64) {
     // t = k + 1.5 · 2⁵² has ulp 1: its low mantissa bits are those of k + 2⁵¹, so
     // t's bits & 3 = k mod 4, without a conversion
     let t = x * INV_PIO2 + ROUNDER;
@@ -45,10 +54,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     // (Sterbenz: the two are within a factor 2)
     let reduced = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let small = x.abs() <= std::f64::consts::FRAC_PI_4;
-    let r = if small { x } else { reduced };
-    let quadrant = if small { 0 } else { t.to_bits() & 3 };
-    let (s, c) = (kernel_sin(r), kernel_cos(r));
-    quadrant_of(quadrant, s, c)
+    (if small { x } else { reduced }, if small { 0 } else { t.to_bits() & 3 })
 }
 
 /// (sin, cos) of k π/2 + r from (sin r, cos r) and k mod 4: quadrant 0: (s, c), 1: (c, −s),
@@ -111,13 +117,7 @@ pub(crate) fn sin_cos_x4(x: F64x4) -> (F64x4, F64x4) {
     let mut r = [0.0; 4];
     let mut quadrant = [0u64; 4];
     for l in 0..4 {
-        let x = xs[l];
-        let t = x * INV_PIO2 + ROUNDER;
-        let k = t - ROUNDER;
-        let rl = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-        let small = x.abs() <= std::f64::consts::FRAC_PI_4;
-        r[l] = if small { x } else { rl };
-        quadrant[l] = if small { 0 } else { t.to_bits() & 3 };
+        (r[l], quadrant[l]) = reduce(xs[l]);
     }
     let r = F64x4(r);
     let (s, c) = (kernel_sin(r).0, kernel_cos(r).0);
