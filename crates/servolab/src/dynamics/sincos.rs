@@ -31,7 +31,7 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 /// (a `match`, a jump table) missed about one call in two on the random states of
 /// `servolab bench`, about 15 cycles each. For |x| ≤ π/4 (fdlibm's first case) r = x
 /// without the reduction; the compiler makes that one select a branch, which the
-/// latency-bound closed-loop step gains by (3 to 5 % against no branch at all).
+/// latency-bound ABA and closed-loop step gain by (4–5 % and 6–10 % against no branch).
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= MEDIUM {
