@@ -4,7 +4,9 @@ side by side in one process on the same arrays (UR5):
 - ``servolab.rnea(model, data, q, v, a)`` in a Python loop vs ``pinocchio.rnea(...)`` in the
   same loop: the ratio servolab/Pinocchio (the issue's bar: ≤ 1.0);
 - ``servolab.rnea_batch`` on 100,000 states vs that Python loop of Pinocchio calls (bar:
-  at least 10× faster).
+  at least 10× faster);
+- ``servolab.aba_batch`` on the same states (the third array as τ) vs a Python loop of
+  ``pinocchio.aba`` (reported, no bar).
 
 Rounds alternate between the two and the median of each is kept (this machine's clock is
 noisy). Prints one JSON object; exits 1 when a bar is missed with --check.
@@ -52,13 +54,19 @@ def main():
     # the same numbers first (so the loops time the same work)
     assert np.allclose(servolab.rnea(sm, sd, Q[0], V[0], A[0]), pin.rnea(pm, pd, Q[0], V[0], A[0]), rtol=1e-9, atol=1e-9)
 
-    s_loop, p_loop, s_batch, p_full = [], [], [], []
+    assert np.allclose(servolab.aba(sm, sd, Q[0], V[0], A[0]), pin.aba(pm, pd, Q[0], V[0], A[0]), rtol=1e-9, atol=1e-9)
+
+    s_loop, p_loop, s_batch, p_aba_loop, s_aba_batch = [], [], [], [], []
     for _ in range(a.rounds):
         s_loop.append(loop(servolab.rnea, sm, sd, Q[:L], V[:L], A[:L]) / L)
         p_loop.append(loop(pin.rnea, pm, pd, Q[:L], V[:L], A[:L]) / L)
         t = time.perf_counter()
         servolab.rnea_batch(sm, Q, V, A)
         s_batch.append(time.perf_counter() - t)
+        p_aba_loop.append(loop(pin.aba, pm, pd, Q[:L], V[:L], A[:L]) / L)
+        t = time.perf_counter()
+        servolab.aba_batch(sm, Q, V, A)
+        s_aba_batch.append(time.perf_counter() - t)
     p_total = statistics.median(p_loop) * a.states  # the Python loop of Pinocchio over every state
     out = {
         "model": "ur5",
@@ -69,6 +77,9 @@ def main():
         "servolab_rnea_batch_s": statistics.median(s_batch),
         "pinocchio_python_loop_s": p_total,
         "batch_speedup": p_total / statistics.median(s_batch),
+        "servolab_aba_batch_s": statistics.median(s_aba_batch),
+        "pinocchio_aba_python_loop_s": statistics.median(p_aba_loop) * a.states,
+        "aba_batch_speedup": statistics.median(p_aba_loop) * a.states / statistics.median(s_aba_batch),
     }
     print(json.dumps(out, indent=2))
     if a.check and (out["call_ratio"] > 1.0 or out["batch_speedup"] < 10.0):

@@ -397,7 +397,8 @@ fn rnea_batch<'py>(
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 
-/// ``aba`` over the rows of Q, V, TAU (each N × nv): an N × nv array of q̈.
+/// ``aba`` over the rows of Q, V, TAU (each N × nv) on every core, four rows at a time, the
+/// GIL released: an N × nv array of q̈, each row bit for bit the single call's.
 #[pyfunction]
 #[pyo3(signature = (model, q, v, tau, drives=false))]
 fn aba_batch<'py>(
@@ -411,10 +412,12 @@ fn aba_batch<'py>(
     let n = model.inner.nv();
     let ((nq, q), (nv_, v), (nt, t)) = (rows2("Q", &q, n)?, rows2("V", &v, n)?, rows2("TAU", &tau, n)?);
     let rows = same_rows(&["Q", "V", "TAU"], &[nq, nv_, nt])?;
-    let out = batch_rows(py, model, (&["Q", "V", "TAU"], &[&q, &v, &t]), rows, n, &|m, d, x, o| {
-        let qdd =
-            if drives { dyn_::aba_with_drives(m, d, x[0], x[1], x[2]) } else { dyn_::aba(m, d, x[0], x[1], x[2]) };
-        o.copy_from_slice(qdd);
+    let out = batch(py, model, (&["Q", "V", "TAU"], &[&q, &v, &t]), rows, n, &dyn_::BatchData::new, &|m, bd, x, o| {
+        if drives {
+            dyn_::aba_batch_with_drives(m, bd, x[0], x[1], x[2], o)
+        } else {
+            dyn_::aba_batch(m, bd, x[0], x[1], x[2], o)
+        }
     })?;
     PyArray1::from_vec(py, out).reshape([rows, n])
 }

@@ -118,8 +118,8 @@ def test_batches_equal_the_single_calls_bit_for_bit(urdf):
 
 @pytest.mark.parametrize("source", ["builtin:planar2", "builtin:puma560", str(UR5), str(PANDA)],
                          ids=["planar2", "puma560", "ur5", "panda"])
-def test_rnea_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_bit(source):
-    # the batch runs four rows at a time (the library's rnea_batch): every row count modulo
+def test_rnea_aba_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_bit(source):
+    # the batch runs four rows at a time (the library's rnea_batch, aba_batch): every row count modulo
     # 4, rows past a block of 512, angles in every branch of the inline sin/cos (|q| <= pi/4,
     # the reduced range, multiples of pi/4, past 2**20), with and without drives
     m = servolab.load(source)
@@ -136,6 +136,11 @@ def test_rnea_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_bit(s
             for i in range(N):
                 one = servolab.rnea(m, d, Q[i], V[i], A[i], drives=drives)
                 assert T[i].tobytes() == one.tobytes(), (source, N, i, drives)
+            # the ABA on the same rows, with torques that are not those of any q̈ in particular
+            QDD = servolab.aba_batch(m, Q, V, 0.5 * T + A, drives=drives)
+            for i in range(N):
+                one = servolab.aba(m, d, Q[i], V[i], 0.5 * T[i] + A[i], drives=drives)
+                assert QDD[i].tobytes() == one.tobytes(), ("aba", source, N, i, drives)
         G = servolab.gravity_batch(m, Q)
         assert all(G[i].tobytes() == servolab.gravity(m, d, Q[i]).tobytes() for i in range(N)), (source, N)
     # a strided (non-contiguous) batch is the same
@@ -170,6 +175,8 @@ def test_wrong_lengths_and_nan_name_the_argument():
     Q[2999, 0] = np.nan
     with pytest.raises(servolab.InputError, match=r"^Q\[2999, 0\]: expected a finite number, found NaN$"):
         servolab.rnea_batch(m, Q, V, A)
+    with pytest.raises(servolab.InputError, match=r"^Q\[2999, 0\]: expected a finite number, found NaN$"):
+        servolab.aba_batch(m, Q, V, A)
     with pytest.raises(servolab.InputError, match="no frame 'hand'"):
         servolab.fk(m, d, z, "hand")
     other = servolab.load("builtin:planar2")

@@ -10,8 +10,8 @@
 //!
 //! ALGO: rnea, crba (crba_local, crba_world: either convention; crba_diagonal: the composites
 //! without the carries up the ancestors), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
-//! sim_step (the closed-loop step of `servolab bench`), rnea_batch (one `rnea_batch` over
-//! CALLS rows: the difference of the two runs over CALLS is the cost of a row).
+//! sim_step (the closed-loop step of `servolab bench`), rnea_batch and aba_batch (one batch call
+//! over CALLS rows: the difference of the two runs over CALLS is the cost of a row).
 
 use servolab::dynamics::*;
 use servolab::model::InertiaCheck;
@@ -44,13 +44,27 @@ fn main() {
     let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
     let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
     let qdd: Vec<f64> = (0..n).map(|i| -0.2 + 0.07 * i as f64).collect();
-    if algo == "rnea_batch" {
-        let rows = |x: &[f64]| x.iter().cycle().take(calls * n).copied().collect::<Vec<f64>>();
+    if algo == "rnea_batch" || algo == "aba_batch" {
+        // CALLS rows in one call; with BATCH_NS set, blocks of 1024 rows (in cache) called
+        // until CALLS rows are done, and the time per row printed
+        let timed = std::env::var_os("BATCH_NS").is_some();
+        let (len, reps) = if timed { (1024.min(calls), calls.div_ceil(1024)) } else { (calls, 1) };
+        let rows = |x: &[f64]| x.iter().cycle().take(len * n).copied().collect::<Vec<f64>>();
         let (q, qd, qdd) = (rows(&q), rows(&qd), rows(&qdd));
-        let mut tau = vec![0.0; calls * n];
+        let mut out = vec![0.0; len * n];
         let mut batch = BatchData::new(&model);
-        rnea_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut tau);
-        black_box(&tau);
+        let start = std::time::Instant::now();
+        for _ in 0..reps {
+            if algo == "rnea_batch" {
+                rnea_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut out);
+            } else {
+                aba_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut out);
+            }
+            black_box(&out);
+        }
+        if timed {
+            println!("{:.1} ns per row", start.elapsed().as_nanos() as f64 / (len * reps) as f64);
+        }
         return;
     }
     let mut diagonal = vec![0.0; n];

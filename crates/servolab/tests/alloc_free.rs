@@ -51,6 +51,8 @@ fn exercise(model: &Model) {
             rnea_batch(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             rnea_batch_with_drives(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             gravity_batch(model, &mut batch, &bq, &mut btau);
+            aba_batch(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
+            aba_batch_with_drives(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             // the independent-joint model's per-state pieces
             std::hint::black_box(servolab::joint::disturbance(model, &mut data, n - 1, &q, &qd, &qdd));
             std::hint::black_box(servolab::joint::effective_inertia(model, &mut data, 0, &q));

@@ -10,7 +10,8 @@ use common::{random_model, Rng};
 use proptest::prelude::*;
 use servolab::actuator::Drive;
 use servolab::dynamics::{
-    gravity, gravity_batch, rnea, rnea_batch, rnea_batch_with_drives, rnea_with_drives, BatchData,
+    aba, aba_batch, aba_batch_with_drives, aba_with_drives, gravity, gravity_batch, rnea, rnea_batch,
+    rnea_batch_with_drives, rnea_with_drives, BatchData,
 };
 use servolab::model::urdf::{load_urdf, UrdfOptions};
 use servolab::{Data, Model};
@@ -77,6 +78,23 @@ fn check(model: &Model, rows: usize, seed: u64) {
             assert_eq!(bits(&tau[row]), bits(one), "{}: row {r} of {rows}, drives {drives}", model.name());
         }
     }
+    // the ABA with the third array as τ (scaled to torques the size of the model's)
+    let tau_in: Vec<f64> = qdd.iter().map(|x| 3.0 * x).collect();
+    let mut acc = vec![f64::NAN; rows * n];
+    for drives in [false, true] {
+        if drives {
+            aba_batch_with_drives(model, &mut batch, &q, &qd, &tau_in, &mut acc);
+        } else {
+            aba_batch(model, &mut batch, &q, &qd, &tau_in, &mut acc);
+        }
+        for r in 0..rows {
+            let row = r * n..(r + 1) * n;
+            let (q, qd, t) = (&q[row.clone()], &qd[row.clone()], &tau_in[row.clone()]);
+            let one =
+                if drives { aba_with_drives(model, &mut data, q, qd, t) } else { aba(model, &mut data, q, qd, t) };
+            assert_eq!(bits(&acc[row]), bits(one), "{}: aba row {r} of {rows}, drives {drives}", model.name());
+        }
+    }
     let mut g = vec![f64::NAN; rows * n];
     gravity_batch(model, &mut batch, &q, &mut g);
     for r in 0..rows {
@@ -90,7 +108,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     #[test]
-    fn rnea_and_gravity_batch_rows_are_the_single_calls_to_the_bit(
+    fn rnea_aba_and_gravity_batch_rows_are_the_single_calls_to_the_bit(
         seed in any::<u64>(), n in 1usize..=20, rows in 0usize..=23, tree in any::<bool>(), drives in any::<bool>()
     ) {
         let model = random_model(seed, n.max(if tree { 2 } else { 1 }), tree);
@@ -117,15 +135,21 @@ fn a_nan_stays_in_its_row() {
     let [mut q, qd, qdd] = states(&model, 8, 5);
     q[2 * n + 1] = f64::NAN;
     let mut tau = vec![0.0; 8 * n];
-    rnea_batch(&model, &mut BatchData::new(&model), &q, &qd, &qdd, &mut tau);
+    let mut acc = vec![0.0; 8 * n];
+    let mut batch = BatchData::new(&model);
+    rnea_batch(&model, &mut batch, &q, &qd, &qdd, &mut tau);
+    aba_batch(&model, &mut batch, &q, &qd, &qdd, &mut acc);
     let mut data = Data::new(&model);
     for r in 0..8 {
         let row = r * n..(r + 1) * n;
         if r == 2 {
-            assert!(tau[row].iter().any(|t| t.is_nan()));
+            assert!(tau[row.clone()].iter().any(|t| t.is_nan()));
+            assert!(acc[row].iter().any(|t| t.is_nan()));
         } else {
             let one = rnea(&model, &mut data, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
-            assert_eq!(bits(&tau[row]), bits(one), "row {r}");
+            assert_eq!(bits(&tau[row.clone()]), bits(one), "row {r}");
+            let one = aba(&model, &mut data, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
+            assert_eq!(bits(&acc[row]), bits(one), "aba row {r}");
         }
     }
 }

@@ -1,7 +1,9 @@
 //! Articulated-body algorithm: forward dynamics q̈ = D⁻¹ (τ − C q̇ − g) in O(n).
 
+use super::lanes::{add, col3, cross, dot, dot6, mat_vec, scale, sub, v3, Real, Sv, Xf, V3, V6};
+use super::rnea::joint_transform_of;
 use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, has_avx2, DerivativeData};
-use crate::model::{Model, NO_PARENT};
+use crate::model::{JointKind, Model, NO_PARENT};
 use crate::spatial::{BodyInertia, Inertia, Mat3, Motion, Transform, Vec3};
 use crate::Data;
 use nalgebra::Vector6;
@@ -268,6 +270,240 @@ pub(super) fn backward_sweep(
         }
         data.pa[p] += pa;
     }
+}
+
+/// The articulated-body algorithm's per-body quantities for [`aba_kernel`], in its numbers
+/// (four lanes for [`super::aba_batch`]): world poses, joint axes, velocities,
+/// velocity-product accelerations, packed articulated inertias ([`at`]) and bias forces,
+/// U_i, D_i⁻¹, u_i, accelerations and q̈.
+#[derive(Clone, Debug)]
+pub(crate) struct AbaScratch<T> {
+    x: Vec<Xf<T>>,
+    s: Vec<Sv<T>>,
+    v: Vec<Sv<T>>,
+    c: Vec<Sv<T>>,
+    ia: Vec<[T; 21]>,
+    pa: Vec<V6<T>>,
+    u: Vec<V6<T>>,
+    dinv: Vec<T>,
+    uu: Vec<T>,
+    a: Vec<V6<T>>,
+    /// q̈, the result.
+    pub qdd: Vec<T>,
+}
+
+impl<T: Real> AbaScratch<T> {
+    /// Buffers for `n` joints.
+    pub fn new(n: usize) -> Self {
+        let z = T::splat(0.0);
+        let sv = Sv::zero();
+        let x = Xf { cols: [[z; 3]; 3], trans: [z; 3] };
+        Self {
+            x: vec![x; n],
+            s: vec![sv; n],
+            v: vec![sv; n],
+            c: vec![sv; n],
+            ia: vec![[z; 21]; n],
+            pa: vec![[z; 6]; n],
+            u: vec![[z; 6]; n],
+            dinv: vec![z; n],
+            uu: vec![z; n],
+            a: vec![[z; 6]; n],
+            qdd: vec![z; n],
+        }
+    }
+}
+
+/// [`aba`] (and with `drives` [`aba_with_drives`]) over [`Real`]: the same operations in the
+/// same order as [`aba_run`] without locked joints — `nalgebra`'s for every product, the
+/// packed triangles of [`packed_mul`] and the rank-1 update — so each lane of the
+/// [`F64x4`](super::lanes::F64x4) instance is the single call's q̈ for that lane's state, bit
+/// for bit (`tests` below and `tests/batch.rs`). q̈ in `out.qdd`.
+#[inline(always)]
+pub(crate) fn aba_kernel<T: Real>(
+    model: &Model,
+    out: &mut AbaScratch<T>,
+    q: impl Fn(usize) -> T,
+    qd: impl Fn(usize) -> T,
+    tau: impl Fn(usize) -> T,
+    drives: bool,
+) {
+    let n = model.nv();
+    let zero = T::splat(0.0);
+    // forward: poses, axes, velocities, c_i, the bodies' inertias and bias forces (world)
+    for i in 0..n {
+        let local = joint_transform_of(model, i, q(i));
+        let p = model.parents[i];
+        let pose = if p == NO_PARENT { local } else { out.x[p].compose(&local) };
+        let axis = pose.cols[2];
+        let s = match model.kinds[i] {
+            JointKind::Revolute => Sv { ang: axis, lin: cross(pose.trans, axis) },
+            JointKind::Prismatic => Sv { ang: [zero; 3], lin: axis },
+        };
+        let vj = s.scaled(qd(i));
+        let vp = if p == NO_PARENT { Sv::zero() } else { out.v[p] };
+        let v = vp.plus(&vj);
+        let c = if p == NO_PARENT { Sv::zero() } else { v.cross_motion(&vj) };
+        let (mass, h, rot) = world_inertia_of(&model.body_inertias[i], &pose);
+        // Inertia::apply, then v ×* (Y v)
+        let momentum =
+            Sv { ang: add(mat_vec(&rot, v.ang), cross(h, v.lin)), lin: sub(scale(v.lin, mass), cross(h, v.ang)) };
+        out.pa[i] = v.cross_force(&momentum).to_v6();
+        let [r0, r1, r2] = rot;
+        #[rustfmt::skip]
+        let packed = [
+            mass,
+            zero, mass,
+            zero, zero, mass,
+            zero, -h[2], h[1], r0[0],
+            h[2], zero, -h[0], r0[1], r1[1],
+            -h[1], h[0], zero, r0[2], r1[2], r2[2],
+        ];
+        out.ia[i] = packed;
+        out.x[i] = pose;
+        out.s[i] = s;
+        out.v[i] = v;
+        out.c[i] = c;
+    }
+    // backward: as backward_sweep, no joint locked
+    for i in (0..n).rev() {
+        let s = out.s[i].to_v6();
+        let u = packed_mul_of(&out.ia[i], &s);
+        let mut d = dot6(&s, &u);
+        let mut taui = tau(i);
+        if drives {
+            d = d + T::splat(model.armature[i]);
+            taui = taui - qd(i).map(|w| drive_friction(model, i, w));
+        }
+        let dinv = T::splat(1.0) / d;
+        let uu = taui - dot6(&s, &out.pa[i]);
+        (out.u[i], out.dinv[i], out.uu[i]) = (u, dinv, uu);
+        let p = model.parents[i];
+        if p == NO_PARENT {
+            continue;
+        }
+        let c = out.c[i].to_v6();
+        // Ia = IA − U D⁻¹ Uᵀ, entry (row, col) less u_row (u_col D⁻¹)
+        let k = [u[0] * dinv, u[1] * dinv, u[2] * dinv, u[3] * dinv, u[4] * dinv, u[5] * dinv];
+        let mut ia = out.ia[i];
+        each21(|e| {
+            let (row, col) = ROW_COL[e];
+            ia[e] = ia[e] - u[row] * k[col];
+        });
+        let (m, w) = (packed_mul_of(&ia, &c), uu * dinv);
+        let pa = out.pa[i];
+        let pa: V6<T> = six(|k| pa[k] + m[k] + u[k] * w);
+        let iap = &mut out.ia[p];
+        each21(|e| iap[e] = iap[e] + ia[e]);
+        let pap = &mut out.pa[p];
+        *pap = six(|k| pap[k] + pa[k]);
+    }
+    // forward: accelerations from the root out
+    let g = v3::<T>(&-model.gravity);
+    let a0 = [g[0], g[1], g[2], zero, zero, zero];
+    for i in 0..n {
+        let p = model.parents[i];
+        let ap = if p == NO_PARENT { a0 } else { out.a[p] };
+        let c = out.c[i].to_v6();
+        let a: V6<T> = six(|k| ap[k] + c[k]);
+        let qddi = out.dinv[i] * (out.uu[i] - dot6(&out.u[i], &a));
+        let s = out.s[i].to_v6();
+        out.qdd[i] = qddi;
+        out.a[i] = six(|k| a[k] + s[k] * qddi);
+    }
+}
+
+/// [`world_inertia`] over [`Real`], the same arithmetic: (m, h, I_O by columns).
+#[inline(always)]
+fn world_inertia_of<T: Real>(b: &BodyInertia, x: &Xf<T>) -> (T, V3<T>, [V3<T>; 3]) {
+    let r = &x.cols;
+    let c = add(mat_vec(r, v3(&b.com)), x.trans);
+    let mass = T::splat(b.mass);
+    let h = scale(c, mass);
+    let icom = [col3::<T>(&b.icom, 0), col3::<T>(&b.icom, 1), col3::<T>(&b.icom, 2)];
+    // a = R I_C, by columns
+    let a = [mat_vec(r, icom[0]), mat_vec(r, icom[1]), mat_vec(r, icom[2])];
+    let cc = dot(h, c);
+    let e = |i: usize, j: usize| a[0][i] * r[0][j] + a[1][i] * r[1][j] + a[2][i] * r[2][j] - h[i] * c[j];
+    let (xx, yy, zz) = (e(0, 0) + cc, e(1, 1) + cc, e(2, 2) + cc);
+    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+    (mass, h, [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+}
+
+/// [`packed_mul`] over [`Real`], the same sums: y_r = Σ_c M_rc x_c from 0 in the order
+/// c = 0‥5, each row written out so that the lanes' loops unroll (`SYM`: constant indices).
+#[inline(always)]
+fn packed_mul_of<T: Real>(m: &[T; 21], x: &V6<T>) -> V6<T> {
+    let row = |r: usize| {
+        let e = |c: usize| m[SYM[r][c]] * x[c];
+        (((((T::splat(0.0) + e(0)) + e(1)) + e(2)) + e(3)) + e(4)) + e(5)
+    };
+    [row(0), row(1), row(2), row(3), row(4), row(5)]
+}
+
+/// [`at`] for every (row, col) of the symmetric 6 × 6: the packed index of (row, col) or
+/// (col, row).
+const SYM: [[usize; 6]; 6] = {
+    let mut t = [[0; 6]; 6];
+    let mut r = 0;
+    while r < 6 {
+        let mut c = 0;
+        while c < 6 {
+            t[r][c] = if c <= r { at(r, c) } else { at(c, r) };
+            c += 1;
+        }
+        r += 1;
+    }
+    t
+};
+
+/// (row, col) of each packed index ([`at`]'s inverse).
+const ROW_COL: [(usize, usize); 21] = {
+    let mut t = [(0, 0); 21];
+    let mut r = 0;
+    while r < 6 {
+        let mut c = 0;
+        while c <= r {
+            t[at(r, c)] = (r, c);
+            c += 1;
+        }
+        r += 1;
+    }
+    t
+};
+
+/// [f(0), …, f(5)] written out (`array::map` is a loop that does not always inline).
+#[inline(always)]
+fn six<T>(f: impl Fn(usize) -> T) -> [T; 6] {
+    [f(0), f(1), f(2), f(3), f(4), f(5)]
+}
+
+/// `f(k)` for k = 0‥20 written out, so that a body over four lanes unrolls with constant
+/// indices (a loop over the 21 packed entries of [`F64x4`](super::lanes::F64x4)s stays a
+/// loop, its indices bounds-checked).
+#[inline(always)]
+fn each21(mut f: impl FnMut(usize)) {
+    f(0);
+    f(1);
+    f(2);
+    f(3);
+    f(4);
+    f(5);
+    f(6);
+    f(7);
+    f(8);
+    f(9);
+    f(10);
+    f(11);
+    f(12);
+    f(13);
+    f(14);
+    f(15);
+    f(16);
+    f(17);
+    f(18);
+    f(19);
+    f(20);
 }
 
 #[cfg(test)]

@@ -2,15 +2,19 @@
 //!
 //! The kernel is the single call's own source ([`super::rnea`] is generic over
 //! [`Real`](super::lanes::Real)), instantiated for four lanes of `f64`: each row's result is
-//! bit for bit the single call's on that row (README, Speed). On x86-64 the lanes compile to
+//! bit for bit the single call's on that row (README, Speed). The ABA's single call keeps its
+//! tuned `nalgebra` form (its locked joints and derivatives share that backward sweep); the
+//! batch runs `aba::aba_kernel`, the same operations in the same order over
+//! [`Real`](super::lanes::Real), held to the single call's bits by `tests/batch.rs`. On x86-64 the lanes compile to
 //! AVX2 when the CPU has it (detected at run time), to SSE2 otherwise; the rows past the
 //! last multiple of four take the single call. Single-threaded: a front end splits a large
 //! batch into blocks of rows, one [`BatchData`] per worker.
 
+use super::aba::{aba_kernel, AbaScratch};
 use super::gravity::{gravity_kernel, GravityScratch};
 use super::lanes::{F64x4, Sv, Xf, V3};
 use super::rnea::{rnea_kernel, RneaScratch};
-use super::{drive_friction, gravity, rnea};
+use super::{aba, aba_with_drives, drive_friction, gravity, rnea};
 use crate::model::Model;
 use crate::Data;
 
@@ -23,6 +27,7 @@ const LANES: usize = 4;
 pub struct BatchData {
     data: Data,
     lanes: Lanes,
+    aba: AbaScratch<F64x4>,
 }
 
 impl BatchData {
@@ -32,6 +37,7 @@ impl BatchData {
         let (z, x) = (Sv::zero(), Xf { cols: [[F64x4([0.0; 4]); 3]; 3], trans: [F64x4([0.0; 4]); 3] });
         Self {
             data: Data::without_matrices(model),
+            aba: AbaScratch::new(n),
             lanes: Lanes {
                 v: vec![z; n],
                 a: vec![z; n],
@@ -150,6 +156,92 @@ pub fn rnea_batch_with_drives(
             let k = r * n + i;
             t[i] += model.armature[i] * qdd[k] + drive_friction(model, i, qd[k]);
         }
+    }
+}
+
+/// [`aba`] over the rows of `q`, `qd`, `tau` (each N × nv, row-major: len N · nv): row r of
+/// `qdd` (N × nv) is q̈ of row r, bit for bit the single call's (the kernel is the single
+/// call's operations in its order, four rows at a time). Allocation-free.
+pub fn aba_batch(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f64], qdd: &mut [f64]) {
+    aba_rows(model, data, q, qd, tau, qdd, false);
+}
+
+/// [`super::aba_with_drives`] over the rows, as [`aba_batch`]: each row bit for bit the
+/// single call's. Allocation-free.
+pub fn aba_batch_with_drives(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f64], qdd: &mut [f64]) {
+    aba_rows(model, data, q, qd, tau, qdd, true);
+}
+
+fn aba_rows(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f64], qdd: &mut [f64], drives: bool) {
+    let rows = rows(model, &[("q", q.len()), ("qd", qd.len()), ("tau", tau.len()), ("qdd", qdd.len())]);
+    let n = model.nv();
+    let full = rows / LANES * LANES;
+    let f = full * n;
+    aba_lanes(model, &mut data.aba, &q[..f], &qd[..f], &tau[..f], &mut qdd[..f], drives);
+    for r in full..rows {
+        let row = r * n..(r + 1) * n;
+        let (q, qd, tau) = (&q[row.clone()], &qd[row.clone()], &tau[row.clone()]);
+        let out = if drives {
+            aba_with_drives(model, &mut data.data, q, qd, tau)
+        } else {
+            aba(model, &mut data.data, q, qd, tau)
+        };
+        qdd[row].copy_from_slice(out);
+    }
+}
+
+/// [`aba_kernel`] over rows in groups of four (`q.len()` a multiple of 4 nv), AVX2 when the
+/// CPU has it.
+fn aba_lanes(
+    model: &Model,
+    s: &mut AbaScratch<F64x4>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    qdd: &mut [f64],
+    drives: bool,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, the one feature the function is compiled for
+        return unsafe { aba_lanes_avx2(model, s, q, qd, tau, qdd, drives) };
+    }
+    aba_groups(model, s, q, qd, tau, qdd, drives)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn aba_lanes_avx2(
+    model: &Model,
+    s: &mut AbaScratch<F64x4>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    qdd: &mut [f64],
+    drives: bool,
+) {
+    aba_groups(model, s, q, qd, tau, qdd, drives)
+}
+
+#[inline(always)]
+fn aba_groups(
+    model: &Model,
+    s: &mut AbaScratch<F64x4>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    qdd: &mut [f64],
+    drives: bool,
+) {
+    let n = model.nv();
+    if n == 0 {
+        return;
+    }
+    for (g, out) in qdd.chunks_exact_mut(LANES * n).enumerate() {
+        let at = g * LANES * n..(g + 1) * LANES * n;
+        let (q, qd, tau) = (&q[at.clone()], &qd[at.clone()], &tau[at]);
+        aba_kernel(model, s, |i| gather(q, n, i), |i| gather(qd, n, i), |i| gather(tau, n, i), drives);
+        scatter(&s.qdd, n, out);
     }
 }
 

@@ -127,8 +127,9 @@ fn crba_body(model: &Model, data: &mut Data, q: &[f64]) {
             mass[i * n + i] = f[axis];
             continue;
         }
-        for (r, x) in f.into_iter().enumerate() {
-            rows[r * w + PAD + i] = x;
+        // the six rows have the one length w: one bounds check for all six stores
+        for (row, x) in rows.chunks_exact_mut(w).zip(f) {
+            row[PAD + i] = x;
         }
         let end = model.subtree_end[i];
         let row = &rows[axis * w + PAD..][i..end];

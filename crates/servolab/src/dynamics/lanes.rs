@@ -3,21 +3,23 @@
 //! a time ([`super::batch`]).
 //!
 //! Bit for bit: every [`F64x4`] operation is the `f64` one lane by lane (IEEE 754 rounds each
-//! `+ − ×` the same in any lane; Rust never fuses a multiply and an add on its own, and no
+//! `+ − × ÷` the same in any lane; Rust never fuses a multiply and an add on its own, and no
 //! `mul_add` is used), and [`Real::sin_cos`] turns the scalar algorithm's branches into
 //! per-lane selects. A kernel written once over [`Real`] thus gives in each lane exactly what
 //! its `f64` instance gives for that lane's state.
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// `f64` or four of them: what the generic kernels compute with.
 pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
 {
     /// The same number in every lane.
     fn splat(x: f64) -> Self;
     /// (sin x, cos x) as [`super::sincos::sin_cos`], in every lane.
     fn sin_cos(self) -> (Self, Self);
+    /// `f` of each lane.
+    fn map(self, f: impl Fn(f64) -> f64) -> Self;
 }
 
 impl Real for f64 {
@@ -28,6 +30,10 @@ impl Real for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         super::sincos::sin_cos(self)
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        f(self)
     }
 }
 
@@ -54,6 +60,7 @@ macro_rules! lane_op {
 lane_op!(Add, add, +);
 lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
 
 impl Neg for F64x4 {
     type Output = F64x4;
@@ -72,6 +79,10 @@ impl Real for F64x4 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         super::sincos::sin_cos_x4(self)
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        F64x4(self.0.map(f))
     }
 }
 
@@ -200,4 +211,37 @@ pub(crate) fn apply_inertia<T: Real>(y: &crate::spatial::Inertia, v: &Sv<T>) -> 
     let cols = [col3::<T>(r, 0), col3::<T>(r, 1), col3::<T>(r, 2)];
     let h = v3::<T>(&y.h);
     Sv { ang: add(mat_vec(&cols, v.ang), cross(h, v.lin)), lin: sub(scale(v.lin, T::splat(y.mass)), cross(h, v.ang)) }
+}
+
+/// A 6-vector `[lin; ang]` of [`Real`]s, as the articulated-body algorithm's `Vector6`.
+pub(crate) type V6<T> = [T; 6];
+
+/// `nalgebra`'s dot product of two 6-vectors: from 0, each product added in turn.
+#[inline(always)]
+pub(crate) fn dot6<T: Real>(a: &V6<T>, b: &V6<T>) -> T {
+    let mut sum = T::splat(0.0);
+    for k in 0..6 {
+        sum = sum + a[k] * b[k];
+    }
+    sum
+}
+
+impl<T: Real> Sv<T> {
+    /// `Motion::cross`: self × m.
+    #[inline(always)]
+    pub fn cross_motion(&self, m: &Sv<T>) -> Sv<T> {
+        Sv { ang: cross(self.ang, m.ang), lin: add(cross(self.ang, m.lin), cross(self.lin, m.ang)) }
+    }
+
+    /// `Motion::scaled`: self s.
+    #[inline(always)]
+    pub fn scaled(&self, s: T) -> Sv<T> {
+        Sv { ang: scale(self.ang, s), lin: scale(self.lin, s) }
+    }
+
+    /// As `[lin; ang]` (`Motion::to_vector`).
+    #[inline(always)]
+    pub fn to_v6(self) -> V6<T> {
+        [self.lin[0], self.lin[1], self.lin[2], self.ang[0], self.ang[1], self.ang[2]]
+    }
 }

@@ -11,7 +11,8 @@
 //!
 //! [`rnea_batch`] and [`gravity_batch`] run the kernels of [`rnea`] and [`gravity`] (written
 //! once, generic over the number type) on four states at a time, each row bit for bit the
-//! single call's.
+//! single call's; [`aba_batch`] runs a generic twin of [`aba`]'s sweeps, the single call's
+//! operations in its order, so its rows too are the single call's bit for bit.
 //!
 //! The rigid-body functions ([`rnea`], [`crba`], [`aba`], [`coriolis`], [`gravity`]) leave
 //! out the drives and the URDF joint friction, as Pinocchio does; the `*_with_drives`
@@ -31,7 +32,7 @@ mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
-pub use batch::{gravity_batch, rnea_batch, rnea_batch_with_drives, BatchData};
+pub use batch::{aba_batch, aba_batch_with_drives, gravity_batch, rnea_batch, rnea_batch_with_drives, BatchData};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_diagonal, crba_in, crba_with_drives, Convention};
 pub use derivatives::{
