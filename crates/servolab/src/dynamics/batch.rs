@@ -177,7 +177,7 @@ fn aba_rows(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f
     let n = model.nv();
     let full = rows / LANES * LANES;
     let f = full * n;
-    aba_lanes(model, &mut data.aba, &q[..f], &qd[..f], &tau[..f], &mut qdd[..f], drives);
+    aba_lanes(model, &mut data.aba, [&q[..f], &qd[..f], &tau[..f]], &mut qdd[..f], drives);
     for r in full..rows {
         let row = r * n..(r + 1) * n;
         let (q, qd, tau) = (&q[row.clone()], &qd[row.clone()], &tau[row.clone()]);
@@ -190,49 +190,25 @@ fn aba_rows(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f
     }
 }
 
-/// [`aba_kernel`] over rows in groups of four (`q.len()` a multiple of 4 nv), AVX2 when the
-/// CPU has it.
-fn aba_lanes(
-    model: &Model,
-    s: &mut AbaScratch<F64x4>,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-    qdd: &mut [f64],
-    drives: bool,
-) {
+/// [`aba_kernel`] over rows in groups of four (each of `x` = q, q̇, τ of len a multiple of
+/// 4 nv), AVX2 when the CPU has it.
+fn aba_lanes(model: &Model, s: &mut AbaScratch<F64x4>, x: [&[f64]; 3], qdd: &mut [f64], drives: bool) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, the one feature the function is compiled for
-        return unsafe { aba_lanes_avx2(model, s, q, qd, tau, qdd, drives) };
+        return unsafe { aba_lanes_avx2(model, s, x, qdd, drives) };
     }
-    aba_groups(model, s, q, qd, tau, qdd, drives)
+    aba_groups(model, s, x, qdd, drives)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn aba_lanes_avx2(
-    model: &Model,
-    s: &mut AbaScratch<F64x4>,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-    qdd: &mut [f64],
-    drives: bool,
-) {
-    aba_groups(model, s, q, qd, tau, qdd, drives)
+unsafe fn aba_lanes_avx2(model: &Model, s: &mut AbaScratch<F64x4>, x: [&[f64]; 3], qdd: &mut [f64], drives: bool) {
+    aba_groups(model, s, x, qdd, drives)
 }
 
 #[inline(always)]
-fn aba_groups(
-    model: &Model,
-    s: &mut AbaScratch<F64x4>,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-    qdd: &mut [f64],
-    drives: bool,
-) {
+fn aba_groups(model: &Model, s: &mut AbaScratch<F64x4>, [q, qd, tau]: [&[f64]; 3], qdd: &mut [f64], drives: bool) {
     let n = model.nv();
     if n == 0 {
         return;
