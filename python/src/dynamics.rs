@@ -336,34 +336,6 @@ fn batch<W>(
     Ok(out)
 }
 
-/// A [`batch`] of one single call per row: `f(model, data, row_inputs, out_row)`, the same
-/// algorithm as the single call, so bit for bit equal; rows that are not finite are skipped.
-fn batch_rows(
-    py: Python<'_>,
-    model: &Model,
-    inputs: (&[&str], &[&[f64]]),
-    rows: usize,
-    out_len: usize,
-    f: &BlockFn<'_, servolab::Data>,
-) -> PyResult<Vec<f64>> {
-    let n = model.inner.nv();
-    let width = out_len.max(1);
-    batch(py, model, inputs, rows, out_len, &servolab::Data::new, &|m, data, x, o| {
-        for (r, out_row) in o.chunks_mut(width).enumerate() {
-            let mut row: [&[f64]; 3] = [&[]; 3];
-            let mut finite = true;
-            for (ri, xi) in row.iter_mut().zip(x) {
-                *ri = &xi[r * n..(r + 1) * n];
-                finite &= ri.iter().all(|x| x.is_finite());
-            }
-            // a row with a NaN or an infinity is skipped ([`batch`] reports it)
-            if finite {
-                f(m, data, &row[..x.len()], out_row);
-            }
-        }
-    })
-}
-
 /// Checks that every batch input has the same number of rows.
 fn same_rows(names: &[&str], rows: &[usize]) -> PyResult<usize> {
     match rows.iter().position(|&r| r != rows[0]) {
@@ -422,7 +394,9 @@ fn aba_batch<'py>(
     PyArray1::from_vec(py, out).reshape([rows, n])
 }
 
-/// ``crba`` over the rows of Q (N × nv): an N × nv × nv array.
+/// ``crba`` over the rows of Q (N × nv) on every core, four rows at a time where the CRBA takes
+/// body coordinates, the GIL released: an N × nv × nv array, each D bit for bit the single
+/// call's.
 #[pyfunction]
 #[pyo3(signature = (model, q, drives=false))]
 fn crba_batch<'py>(
@@ -433,12 +407,11 @@ fn crba_batch<'py>(
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let n = model.inner.nv();
     let (rows, q) = rows2("Q", &q, n)?;
-    let out = batch_rows(py, model, (&["Q"], &[&q]), rows, n * n, &|m, d, x, o| {
-        let mm = if drives { dyn_::crba_with_drives(m, d, x[0]) } else { dyn_::crba(m, d, x[0]) };
-        for i in 0..n {
-            for j in 0..n {
-                o[i * n + j] = mm[(i, j)];
-            }
+    let out = batch(py, model, (&["Q"], &[&q]), rows, n * n, &dyn_::BatchData::new, &|m, bd, x, o| {
+        if drives {
+            dyn_::crba_batch_with_drives(m, bd, x[0], o)
+        } else {
+            dyn_::crba_batch(m, bd, x[0], o)
         }
     })?;
     PyArray1::from_vec(py, out).reshape([rows, n, n])

@@ -118,8 +118,8 @@ def test_batches_equal_the_single_calls_bit_for_bit(urdf):
 
 @pytest.mark.parametrize("source", ["builtin:planar2", "builtin:puma560", str(UR5), str(PANDA)],
                          ids=["planar2", "puma560", "ur5", "panda"])
-def test_rnea_aba_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_bit(source):
-    # the batch runs four rows at a time (the library's rnea_batch, aba_batch): every row count modulo
+def test_batches_on_four_lanes_are_the_single_calls_bit_for_bit(source):
+    # the batch runs four rows at a time (the library's rnea_batch, aba_batch, crba_batch): every row count modulo
     # 4, rows past a block of 512, angles in every branch of the inline sin/cos (|q| <= pi/4,
     # the reduced range, multiples of pi/4, past 2**20), with and without drives
     m = servolab.load(source)
@@ -141,6 +141,10 @@ def test_rnea_aba_and_gravity_batch_on_four_lanes_are_the_single_calls_bit_for_b
             for i in range(N):
                 one = servolab.aba(m, d, Q[i], V[i], 0.5 * T[i] + A[i], drives=drives)
                 assert QDD[i].tobytes() == one.tobytes(), ("aba", source, N, i, drives)
+            M = servolab.crba_batch(m, Q, drives=drives)
+            for i in range(N):
+                one = servolab.crba(m, d, Q[i], drives=drives)
+                assert M[i].tobytes() == one.tobytes(), ("crba", source, N, i, drives)
         G = servolab.gravity_batch(m, Q)
         assert all(G[i].tobytes() == servolab.gravity(m, d, Q[i]).tobytes() for i in range(N)), (source, N)
     # a strided (non-contiguous) batch is the same

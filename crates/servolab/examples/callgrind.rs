@@ -10,7 +10,7 @@
 //!
 //! ALGO: rnea, crba (crba_local, crba_world: either convention; crba_diagonal: the composites
 //! without the carries up the ancestors), aba, aba_drives, coriolis, gravity, rnea_derivatives, aba_derivatives,
-//! sim_step (the closed-loop step of `servolab bench`), rnea_batch and aba_batch (one batch call
+//! sim_step (the closed-loop step of `servolab bench`), rnea_batch, aba_batch and crba_batch (one batch call
 //! over CALLS rows: the difference of the two runs over CALLS is the cost of a row).
 
 use servolab::dynamics::*;
@@ -44,21 +44,23 @@ fn main() {
     let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64).collect();
     let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.11 * i as f64).collect();
     let qdd: Vec<f64> = (0..n).map(|i| -0.2 + 0.07 * i as f64).collect();
-    if algo == "rnea_batch" || algo == "aba_batch" {
+    if algo == "rnea_batch" || algo == "aba_batch" || algo == "crba_batch" {
         // CALLS rows in one call; with BATCH_NS set, blocks of 1024 rows (in cache) called
         // until CALLS rows are done, and the time per row printed
         let timed = std::env::var_os("BATCH_NS").is_some();
         let (len, reps) = if timed { (1024.min(calls), calls.div_ceil(1024)) } else { (calls, 1) };
         let rows = |x: &[f64]| x.iter().cycle().take(len * n).copied().collect::<Vec<f64>>();
         let (q, qd, qdd) = (rows(&q), rows(&qd), rows(&qdd));
-        let mut out = vec![0.0; len * n];
+        let mut out = vec![0.0; len * n * if algo == "crba_batch" { n } else { 1 }];
         let mut batch = BatchData::new(&model);
         let start = std::time::Instant::now();
         for _ in 0..reps {
             if algo == "rnea_batch" {
                 rnea_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut out);
-            } else {
+            } else if algo == "aba_batch" {
                 aba_batch(&model, &mut batch, black_box(&q), black_box(&qd), black_box(&qdd), &mut out);
+            } else {
+                crba_batch(&model, &mut batch, black_box(&q), &mut out);
             }
             black_box(&out);
         }

@@ -25,6 +25,7 @@ fn exercise(model: &Model) {
     let rows = |x: &[f64]| x.iter().cycle().take(7 * n).copied().collect::<Vec<f64>>();
     let (bq, bqd, bqdd) = (rows(&q), rows(&qd), rows(&qdd));
     let mut btau = vec![0.0; 7 * n];
+    let mut bmass = vec![0.0; 7 * n * n];
     let count = allocations(|| {
         for _ in 0..3 {
             rnea(model, &mut data, &q, &qd, &qdd);
@@ -53,6 +54,8 @@ fn exercise(model: &Model) {
             gravity_batch(model, &mut batch, &bq, &mut btau);
             aba_batch(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
             aba_batch_with_drives(model, &mut batch, &bq, &bqd, &bqdd, &mut btau);
+            crba_batch(model, &mut batch, &bq, &mut bmass);
+            crba_batch_with_drives(model, &mut batch, &bq, &mut bmass);
             // the independent-joint model's per-state pieces
             std::hint::black_box(servolab::joint::disturbance(model, &mut data, n - 1, &q, &qd, &qdd));
             std::hint::black_box(servolab::joint::effective_inertia(model, &mut data, 0, &q));

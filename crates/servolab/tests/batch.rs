@@ -10,8 +10,8 @@ use common::{random_model, Rng};
 use proptest::prelude::*;
 use servolab::actuator::Drive;
 use servolab::dynamics::{
-    aba, aba_batch, aba_batch_with_drives, aba_with_drives, gravity, gravity_batch, rnea, rnea_batch,
-    rnea_batch_with_drives, rnea_with_drives, BatchData,
+    aba, aba_batch, aba_batch_with_drives, aba_with_drives, crba, crba_batch, crba_batch_with_drives, crba_with_drives,
+    gravity, gravity_batch, rnea, rnea_batch, rnea_batch_with_drives, rnea_with_drives, BatchData,
 };
 use servolab::model::urdf::{load_urdf, UrdfOptions};
 use servolab::{Data, Model};
@@ -95,6 +95,26 @@ fn check(model: &Model, rows: usize, seed: u64) {
             assert_eq!(bits(&acc[row]), bits(one), "{}: aba row {r} of {rows}, drives {drives}", model.name());
         }
     }
+    // D: each block row-major (D is symmetric, both triangles stored, so also the column-major)
+    let mut mass = vec![f64::NAN; rows * n * n];
+    for drives in [false, true] {
+        if drives {
+            crba_batch_with_drives(model, &mut batch, &q, &mut mass);
+        } else {
+            crba_batch(model, &mut batch, &q, &mut mass);
+        }
+        for r in 0..rows {
+            let q = &q[r * n..(r + 1) * n];
+            let one = if drives { crba_with_drives(model, &mut data, q) } else { crba(model, &mut data, q) };
+            let one: Vec<f64> = (0..n * n).map(|k| one[(k / n, k % n)]).collect();
+            assert_eq!(
+                bits(&mass[r * n * n..(r + 1) * n * n]),
+                bits(&one),
+                "{}: crba row {r} of {rows}, drives {drives}",
+                model.name()
+            );
+        }
+    }
     let mut g = vec![f64::NAN; rows * n];
     gravity_batch(model, &mut batch, &q, &mut g);
     for r in 0..rows {
@@ -108,7 +128,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     #[test]
-    fn rnea_aba_and_gravity_batch_rows_are_the_single_calls_to_the_bit(
+    fn every_batch_row_is_the_single_call_to_the_bit(
         seed in any::<u64>(), n in 1usize..=20, rows in 0usize..=23, tree in any::<bool>(), drives in any::<bool>()
     ) {
         let model = random_model(seed, n.max(if tree { 2 } else { 1 }), tree);
@@ -125,6 +145,9 @@ fn the_batches_on_the_ur5_and_the_panda_are_the_single_calls() {
         check(&model, 1001, i as u64);
         check(&with_drives(model, 3), 37, 3);
     }
+    // a 60-joint chain: 1770 ancestor pairs, past the CRBA's switch to world coordinates
+    // (24 a joint), where crba_batch makes one single call per row
+    check(&with_drives(random_model(7, 60, false), 7), 6, 7);
 }
 
 /// A NaN in one row leaves the others exact (the lanes do not mix) and makes that row NaN.

@@ -5,16 +5,19 @@
 //! bit for bit the single call's on that row (README, Speed). The ABA's single call keeps its
 //! tuned `nalgebra` form (its locked joints and derivatives share that backward sweep); the
 //! batch runs `aba::aba_kernel`, the same operations in the same order over
-//! [`Real`](super::lanes::Real), held to the single call's bits by `tests/batch.rs`. On x86-64 the lanes compile to
+//! [`Real`](super::lanes::Real), held to the single call's bits by `tests/batch.rs`; the
+//! CRBA's likewise (`crba::crba_kernel`, a twin of its body-coordinate form; on trees deep
+//! enough for the world form, one single call per row). On x86-64 the lanes compile to
 //! AVX2 when the CPU has it (detected at run time), to SSE2 otherwise; the rows past the
 //! last multiple of four take the single call. Single-threaded: a front end splits a large
 //! batch into blocks of rows, one [`BatchData`] per worker.
 
 use super::aba::{aba_kernel, AbaScratch};
+use super::crba::{crba_kernel, takes_body_coordinates, zero_across_branches, CrbaScratch};
 use super::gravity::{gravity_kernel, GravityScratch};
 use super::lanes::{F64x4, Sv, Xf, V3};
 use super::rnea::{rnea_kernel, RneaScratch};
-use super::{aba, aba_with_drives, drive_friction, gravity, rnea};
+use super::{aba, aba_with_drives, crba, drive_friction, gravity, rnea};
 use crate::model::Model;
 use crate::Data;
 
@@ -28,16 +31,23 @@ pub struct BatchData {
     data: Data,
     lanes: Lanes,
     aba: AbaScratch<F64x4>,
+    crba: CrbaScratch<F64x4>,
+    crba_one: CrbaScratch<f64>,
 }
 
 impl BatchData {
-    /// Buffers sized for `model` (O(nv) memory: no n × n matrices).
+    /// Buffers sized for `model` (O(nv) memory: no n × n matrices, except D for [`crba_batch`]
+    /// on a tree deep enough for the CRBA to take world coordinates).
     pub fn new(model: &Model) -> Self {
         let n = model.nv();
+        // the CRBA of deep trees (world coordinates) runs the single call, on D(q) in `data`
+        let data = if takes_body_coordinates(model) { Data::without_matrices(model) } else { Data::new(model) };
         let (z, x) = (Sv::zero(), Xf { cols: [[F64x4([0.0; 4]); 3]; 3], trans: [F64x4([0.0; 4]); 3] });
         Self {
-            data: Data::without_matrices(model),
+            data,
             aba: AbaScratch::new(n),
+            crba: CrbaScratch::new(n),
+            crba_one: CrbaScratch::new(n),
             lanes: Lanes {
                 v: vec![z; n],
                 a: vec![z; n],
@@ -187,6 +197,87 @@ fn aba_rows(model: &Model, data: &mut BatchData, q: &[f64], qd: &[f64], tau: &[f
             aba(model, &mut data.data, q, qd, tau)
         };
         qdd[row].copy_from_slice(out);
+    }
+}
+
+/// [`crba`] over the rows of `q` (N × nv, row-major): block r of `mass` (N × nv × nv, each
+/// D row-major, `mass[r nv² + i nv + j]` = D_ij) is D of row r, bit for bit the single
+/// call's. Where [`crba`] takes body coordinates (the UR5, the Panda, chains of up to 49
+/// joints) four rows go at a time through a twin of its sweeps; on deeper trees each row is
+/// one single call. Allocation-free.
+pub fn crba_batch(model: &Model, data: &mut BatchData, q: &[f64], mass: &mut [f64]) {
+    let n = model.nv();
+    let rows = rows(model, &[("q", q.len())]);
+    assert!(mass.len() == rows * n * n, "mass: wrong length: expected {} (N nv²), got {}", rows * n * n, mass.len());
+    let nn = n * n;
+    if !takes_body_coordinates(model) {
+        for (q, out) in q.chunks_exact(n).zip(mass.chunks_exact_mut(nn)) {
+            out.copy_from_slice(crba(model, &mut data.data, q).as_slice());
+        }
+        return;
+    }
+    let full = rows / LANES * LANES;
+    crba_lanes(model, &mut data.crba, &q[..full * n], &mut mass[..full * nn]);
+    // the rows past the last four: the kernel's f64 instance (the single call's numbers
+    // without its n × n matrix)
+    for r in full..rows {
+        let out = &mut mass[r * nn..(r + 1) * nn];
+        crba_kernel(model, &mut data.crba_one, |i| q[r * n + i], |k, d| out[k] = d);
+        zero_across_branches(model, out);
+    }
+}
+
+/// [`super::crba_with_drives`] over the rows, as [`crba_batch`]: N² J_m added to each
+/// diagonal, each block bit for bit the single call's. Allocation-free.
+pub fn crba_batch_with_drives(model: &Model, data: &mut BatchData, q: &[f64], mass: &mut [f64]) {
+    crba_batch(model, data, q, mass);
+    let n = model.nv();
+    for d in mass.chunks_exact_mut((n * n).max(1)) {
+        for i in 0..n {
+            d[i * n + i] += model.armature[i];
+        }
+    }
+}
+
+/// [`crba_kernel`] over rows in groups of four, AVX2 when the CPU has it.
+fn crba_lanes(model: &Model, s: &mut CrbaScratch<F64x4>, q: &[f64], mass: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, the one feature the function is compiled for
+        return unsafe { crba_lanes_avx2(model, s, q, mass) };
+    }
+    crba_groups(model, s, q, mass)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn crba_lanes_avx2(model: &Model, s: &mut CrbaScratch<F64x4>, q: &[f64], mass: &mut [f64]) {
+    crba_groups(model, s, q, mass)
+}
+
+#[inline(always)]
+fn crba_groups(model: &Model, s: &mut CrbaScratch<F64x4>, q: &[f64], mass: &mut [f64]) {
+    let n = model.nv();
+    if n == 0 {
+        return;
+    }
+    let nn = n * n;
+    for (g, out) in mass.chunks_exact_mut(LANES * nn).enumerate() {
+        let q = &q[g * LANES * n..(g + 1) * LANES * n];
+        // D is symmetric with both triangles stored: the column-major index is the row-major one's twin
+        crba_kernel(
+            model,
+            s,
+            |i| gather(q, n, i),
+            |k, d| {
+                for (l, x) in d.0.iter().enumerate() {
+                    out[l * nn + k] = *x;
+                }
+            },
+        );
+        for d in out.chunks_exact_mut(nn) {
+            zero_across_branches(model, d);
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 //! Composite rigid-body algorithm: the joint-space inertia matrix D(q).
 
-use super::lanes::F64x4;
+use super::lanes::{add, dot, mat_vec, scale, v3, F64x4, Real, Xf, V3};
+use super::rnea::joint_transform_of;
 use super::{body_pose_and_axis, check_len, has_avx2, joint_transform};
 use crate::model::{JointKind, Model, NO_PARENT};
 use crate::spatial::{Inertia, Mat3, Transform};
@@ -22,8 +23,7 @@ use nalgebra::DMatrix;
 ///   transform per body, then one 6-vector product per (ancestor, descendant) pair where the
 ///   body form needs a force transform; the upper triangle, mirrored once.
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {
-    let convention =
-        if ancestor_pairs(model) > WORLD_PAIRS_PER_JOINT * model.nv() { Convention::World } else { Convention::Local };
+    let convention = if takes_body_coordinates(model) { Convention::Local } else { Convention::World };
     crba_in(model, data, q, convention)
 }
 
@@ -315,7 +315,7 @@ fn complete(model: &Model, convention: Convention, mass: &mut [f64]) {
 
 /// The entries of D between joints on different branches, zero (none on a chain: every pair
 /// of joints is then an ancestor and a descendant).
-fn zero_across_branches(model: &Model, mass: &mut [f64]) {
+pub(crate) fn zero_across_branches(model: &Model, mass: &mut [f64]) {
     let n = model.nv();
     if 2 * ancestor_pairs(model) == n * n.saturating_sub(1) {
         return;
@@ -385,6 +385,156 @@ fn carry_inertia(x: &Transform, y: &Inertia) -> Inertia {
     let (xx, yy, zz) = (xx + diag - t(0, 0), yy + diag - t(1, 1), zz2 + diag - t(2, 2));
     let (xy, xz, yz) = (yx - t(0, 1), zx - t(0, 2), zy - t(1, 2));
     Inertia { mass: y.mass, h: u + mp, rot: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
+}
+
+/// A composite inertia in [`crba_kernel`]'s numbers: m, h and I_O as [`Inertia`] holds them
+/// (all nine entries of I_O, read where [`crba_body`] reads them).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Composite<T> {
+    mass: T,
+    h: V3<T>,
+    /// I_O, `rot[r][c]` the entry (r, c).
+    rot: [V3<T>; 3],
+}
+
+/// [`crba_kernel`]'s per-body quantities: joint transforms, composites and the block's six
+/// rows (stride nv). O(nv): D goes straight to the caller's rows.
+#[derive(Clone, Debug)]
+pub(crate) struct CrbaScratch<T> {
+    x: Vec<Xf<T>>,
+    y: Vec<Composite<T>>,
+    rows: Vec<T>,
+}
+
+impl<T: Real> CrbaScratch<T> {
+    /// Buffers for `n` joints.
+    pub fn new(n: usize) -> Self {
+        let z = T::splat(0.0);
+        let x = Xf { cols: [[z; 3]; 3], trans: [z; 3] };
+        Self { x: vec![x; n], y: vec![Composite { mass: z, h: [z; 3], rot: [[z; 3]; 3] }; n], rows: vec![z; 6 * n] }
+    }
+}
+
+/// Whether [`crba`] takes body coordinates on `model` ([`crba_body`]), the form
+/// [`crba_kernel`] twins.
+pub(crate) fn takes_body_coordinates(model: &Model) -> bool {
+    ancestor_pairs(model) <= WORLD_PAIRS_PER_JOINT * model.nv()
+}
+
+/// [`crba_body`] over [`Real`]: the same operations in the same order for every entry of D
+/// (the joint transforms, [`axis_force`], [`carry_inertia`], each column's carry as
+/// [`carry_lanes`] and the root's as [`carry_block_to_root`]), so each lane's D is the single
+/// call's bit for bit where [`takes_body_coordinates`]. `store(k, d)` puts entry k of D
+/// (column-major, k = c nv + r) for every lane; the entries across branches are left to the
+/// caller ([`zero_across_branches`]).
+#[inline(always)]
+pub(crate) fn crba_kernel<T: Real>(
+    model: &Model,
+    out: &mut CrbaScratch<T>,
+    q: impl Fn(usize) -> T,
+    mut store: impl FnMut(usize, T),
+) {
+    let n = model.nv();
+    let zero = T::splat(0.0);
+    for i in 0..n {
+        out.x[i] = joint_transform_of(model, i, q(i));
+        let y = &model.inertias[i];
+        let r = |a: usize, b: usize| T::splat(y.rot[(a, b)]);
+        out.y[i] = Composite {
+            mass: T::splat(y.mass),
+            h: v3(&y.h),
+            rot: [[r(0, 0), r(0, 1), r(0, 2)], [r(1, 0), r(1, 1), r(1, 2)], [r(2, 0), r(2, 1), r(2, 2)]],
+        };
+    }
+    let rows = &mut out.rows;
+    for i in (0..n).rev() {
+        let y = out.y[i];
+        let f = match model.kinds[i] {
+            JointKind::Revolute => [y.rot[0][2], y.rot[1][2], y.rot[2][2], -y.h[1], y.h[0], zero],
+            JointKind::Prismatic => [y.h[1], -y.h[0], zero, zero, zero, y.mass],
+        };
+        let axis = axis_row(model, i);
+        let p = model.parents[i];
+        if p == NO_PARENT {
+            store(i * n + i, f[axis]);
+            continue;
+        }
+        for (r, x) in f.into_iter().enumerate() {
+            rows[r * n + i] = x;
+        }
+        let end = model.subtree_end[i];
+        for k in i..end {
+            let d = rows[axis * n + k];
+            store(i * n + k, d);
+            store(k * n + i, d);
+        }
+        let x = out.x[i];
+        let rot = |k: usize, v0: T, v1: T, v2: T| x.cols[0][k] * v0 + x.cols[1][k] * v1 + x.cols[2][k] * v2;
+        let [tx, ty, tz] = x.trans;
+        if model.parents[p] == NO_PARENT {
+            let revolute = model.kinds[p] == JointKind::Revolute;
+            for k in i..end {
+                let [a0, a1, a2, l0, l1, l2] = [0, 1, 2, 3, 4, 5].map(|r| rows[r * n + k]);
+                let d = if revolute {
+                    rot(2, a0, a1, a2) + (tx * rot(1, l0, l1, l2) - ty * rot(0, l0, l1, l2))
+                } else {
+                    rot(2, l0, l1, l2)
+                };
+                store(p * n + k, d);
+                store(k * n + p, d);
+            }
+        } else {
+            for k in i..end {
+                let [a0, a1, a2, l0, l1, l2] = [0, 1, 2, 3, 4, 5].map(|r| rows[r * n + k]);
+                let (m0, m1, m2) = (rot(0, l0, l1, l2), rot(1, l0, l1, l2), rot(2, l0, l1, l2));
+                rows[k] = rot(0, a0, a1, a2) + (ty * m2 - tz * m1);
+                rows[n + k] = rot(1, a0, a1, a2) + (tz * m0 - tx * m2);
+                rows[2 * n + k] = rot(2, a0, a1, a2) + (tx * m1 - ty * m0);
+                (rows[3 * n + k], rows[4 * n + k], rows[5 * n + k]) = (m0, m1, m2);
+            }
+        }
+        let yp = carry_composite(&x, &y);
+        let c = &mut out.y[p];
+        c.mass = c.mass + yp.mass;
+        c.h = add(c.h, yp.h);
+        for (a, b) in c.rot.iter_mut().zip(&yp.rot) {
+            *a = add(*a, *b);
+        }
+    }
+}
+
+/// [`carry_inertia`] over [`Real`], line for line.
+#[inline(always)]
+fn carry_composite<T: Real>(x: &Xf<T>, y: &Composite<T>) -> Composite<T> {
+    let r = |a: usize, b: usize| x.cols[b][a];
+    let p = x.trans;
+    let i = &y.rot;
+    let two = T::splat(2.0);
+    let zz = i[2][2];
+    let (a, b, d) = (i[0][0] - zz, i[1][0], i[1][1] - zz);
+    let (c2, e2) = (two * i[2][0], two * i[2][1]);
+    let k10 = r(1, 0) * a + r(1, 1) * b + r(1, 2) * c2;
+    let k11 = r(1, 0) * b + r(1, 1) * d + r(1, 2) * e2;
+    let k20 = r(2, 0) * a + r(2, 1) * b + r(2, 2) * c2;
+    let k21 = r(2, 0) * b + r(2, 1) * d + r(2, 2) * e2;
+    let (wy, wx) = (i[2][1], i[2][0]);
+    let rw0 = r(0, 0) * wy - r(0, 1) * wx;
+    let rw1 = r(1, 0) * wy - r(1, 1) * wx;
+    let rw2 = r(2, 0) * wy - r(2, 1) * wx;
+    let yx = k10 * r(0, 0) + k11 * r(0, 1) - rw2;
+    let yy = k10 * r(1, 0) + k11 * r(1, 1);
+    let zx = k20 * r(0, 0) + k21 * r(0, 1) + rw1;
+    let zy = k20 * r(1, 0) + k21 * r(1, 1) - rw0;
+    let zz2 = k20 * r(2, 0) + k21 * r(2, 1);
+    let xx = a + d - yy - zz2;
+    let u = mat_vec(&x.cols, y.h);
+    let mp = scale(p, y.mass);
+    let w = add(u, scale(mp, T::splat(0.5)));
+    let diag = two * dot(w, p) + zz;
+    let t = |k: usize, l: usize| w[k] * p[l] + p[k] * w[l];
+    let (xx, yy, zz) = (xx + diag - t(0, 0), yy + diag - t(1, 1), zz2 + diag - t(2, 2));
+    let (xy, xz, yz) = (yx - t(0, 1), zx - t(0, 2), zy - t(1, 2));
+    Composite { mass: y.mass, h: add(u, mp), rot: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]] }
 }
 
 /// The diagonal of D(q), d_kk(q) for every joint, into `out` (len `model.nv()`): the CRBA's

@@ -11,8 +11,9 @@
 //!
 //! [`rnea_batch`] and [`gravity_batch`] run the kernels of [`rnea`] and [`gravity`] (written
 //! once, generic over the number type) on four states at a time, each row bit for bit the
-//! single call's; [`aba_batch`] runs a generic twin of [`aba`]'s sweeps, the single call's
-//! operations in its order, so its rows too are the single call's bit for bit.
+//! single call's; [`aba_batch`] and [`crba_batch`] run generic twins of [`aba`]'s sweeps and
+//! of [`crba`]'s body-coordinate form, the single calls' operations in their order, so their
+//! rows too are the single calls' bit for bit.
 //!
 //! The rigid-body functions ([`rnea`], [`crba`], [`aba`], [`coriolis`], [`gravity`]) leave
 //! out the drives and the URDF joint friction, as Pinocchio does; the `*_with_drives`
@@ -32,7 +33,10 @@ mod sincos;
 pub mod states;
 
 pub use aba::{aba, aba_locked_with_drives, aba_with_drives};
-pub use batch::{aba_batch, aba_batch_with_drives, gravity_batch, rnea_batch, rnea_batch_with_drives, BatchData};
+pub use batch::{
+    aba_batch, aba_batch_with_drives, crba_batch, crba_batch_with_drives, gravity_batch, rnea_batch,
+    rnea_batch_with_drives, BatchData,
+};
 pub use coriolis::coriolis;
 pub use crba::{crba, crba_diagonal, crba_in, crba_with_drives, Convention};
 pub use derivatives::{
