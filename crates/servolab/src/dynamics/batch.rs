@@ -9,7 +9,8 @@
 //! CRBA's likewise (`crba::crba_kernel`, a twin of its body-coordinate form; on trees deep
 //! enough for the world form, one single call per row). On x86-64 the lanes compile to
 //! AVX2 when the CPU has it (detected at run time), to SSE2 otherwise; the rows past the
-//! last multiple of four take the single call. Single-threaded: a front end splits a large
+//! last multiple of four take the single call (the CRBA's, its kernel's `f64` instance: the
+//! same numbers without an n × n matrix in [`BatchData`]). Single-threaded: a front end splits a large
 //! batch into blocks of rows, one [`BatchData`] per worker.
 
 use super::aba::{aba_kernel, AbaScratch};
