@@ -47,8 +47,8 @@ pub struct Data {
     /// crba in world coordinates on chains: S_i's six components (ω, v), row k at k nv + i
     pub(crate) s_rows: Vec<f64>,
     // articulated-body algorithm
-    /// the ABA's articulated inertias, lower triangles packed row by row
-    pub(crate) ia_sym: Vec<[f64; 21]>,
+    /// the ABA's articulated inertias, by columns (`dynamics::aba`)
+    pub(crate) ia: Vec<[[f64; 6]; 6]>,
     pub(crate) pa: Vec<Vector6<f64>>,
     pub(crate) u: Vec<Vector6<f64>>,
     pub(crate) dinv: Vec<f64>,
@@ -102,7 +102,7 @@ impl Data {
             ycrb: vec![Inertia::zero(); n],
             crb_rows: vec![0.0; 6 * (n + 3)],
             s_rows: vec![0.0; 6 * n],
-            ia_sym: vec![[0.0; 21]; n],
+            ia: vec![[[0.0; 6]; 6]; n],
             pa: vec![Vector6::zeros(); n],
             u: vec![Vector6::zeros(); n],
             dinv: vec![0.0; n],

@@ -92,7 +92,7 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
     let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     let n = model.nv();
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
-    // (packed lower triangles) and bias forces, all in world coordinates
+    // (by columns, [`Sym6`]) and bias forces, all in world coordinates
     for i in 0..n {
         body_pose_and_axis(model, data, i, q[i]);
         let vj = data.s[i].scaled(qd[i]);
@@ -106,7 +106,7 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
         data.v[i] = v;
     }
     // backward: the articulated inertias, each body's handed to its parent (Featherstone,
-    // Table 7.1), on the packed lower triangles
+    // Table 7.1), a column at a time
     backward_sweep(model, data, qd, tau, drives, locked, |_, _, _, _, _| {});
     // forward: accelerations from the root out
     let a0 = base_acceleration(model).to_vector();
@@ -131,12 +131,12 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
 }
 
 /// The articulated-body algorithm's start at body i (its per-joint forward step, shared by
-/// [`aba`] and [`super::aba_derivatives`]): the articulated inertia (packed, [`at`]) and
+/// [`aba`] and [`super::aba_derivatives`]): the articulated inertia ([`Sym6`]) and
 /// bias force begin as the body's own, Y_i and v_i ×* h_i (`bias`), and c_i = v_i × S_i q̇_i
 /// is the velocity-product acceleration.
 #[inline(always)]
 pub(super) fn articulated_body(data: &mut Data, i: usize, y: &Inertia, bias: &Vector6<f64>, c: Motion) {
-    data.ia_sym[i] = packed(y);
+    data.ia[i] = sym6(y);
     data.pa[i] = *bias;
     data.c[i] = c;
 }
@@ -149,44 +149,46 @@ pub(super) fn joint_acceleration(dinv: f64, uu: f64, u: &Vector6<f64>, a: &Vecto
 }
 
 /// Index of entry (row, col), col ≤ row, of a symmetric 6 × 6 matrix stored as its lower
-/// triangle row by row ([`Data`]'s `ia_sym`: 21 numbers where a `Matrix6` holds 36).
+/// triangle row by row ([`aba_kernel`]'s articulated inertias: 21 numbers where a
+/// [`Sym6`] holds 36).
 #[inline(always)]
 const fn at(row: usize, col: usize) -> usize {
     row * (row + 1) / 2 + col
 }
 
-/// M x for a symmetric 6 × 6 M stored as its lower triangle ([`at`]): y_r = Σ_c M_rc x_c,
-/// summed in the order c = 0‥5 (the order of a column-major product, so the same numbers).
+/// A symmetric 6 × 6 by columns, both triangles held and each entry (r, c) the same number
+/// as (c, r): what the ABA's articulated inertias are kept in ([`Data`]'s `ia`), so that a
+/// column is a vector of contiguous numbers.
+pub(crate) type Sym6 = [[f64; 6]; 6];
+
+/// M x for a [`Sym6`] M: y_r = Σ_c M_rc x_c, summed from 0 in the order c = 0‥5 (the order
+/// of a column-major product), a column at a time.
 #[inline(always)]
-fn packed_mul(m: &[f64; 21], x: &Vector6<f64>) -> Vector6<f64> {
-    let mut y = Vector6::zeros();
-    for col in 0..6 {
-        y[col] += m[at(col, col)] * x[col];
-        for row in col + 1..6 {
-            let a = m[at(row, col)];
-            y[row] += a * x[col];
-            y[col] += a * x[row];
+fn sym_mul(m: &Sym6, x: &Vector6<f64>) -> Vector6<f64> {
+    let mut y = [0.0; 6];
+    for (col, xc) in m.iter().zip(x.iter()) {
+        for r in 0..6 {
+            y[r] += col[r] * xc;
         }
     }
-    y
+    Vector6::from(y)
 }
 
-/// The lower triangle of a rigid-body inertia's 6 × 6 matrix in `[lin; ang]` order
-/// ([`Inertia::to_matrix`]): m 1 | [h]× | I_O.
+/// A rigid-body inertia's 6 × 6 matrix in `[lin; ang]` order ([`Inertia::to_matrix`]),
+/// m 1 | [h]×ᵀ over [h]× | I_O, by columns.
 #[inline(always)]
-fn packed(y: &Inertia) -> [f64; 21] {
+fn sym6(y: &Inertia) -> Sym6 {
     let (m, h, i) = (y.mass, &y.h, &y.rot);
     // rows 3‥5, columns 0‥2: [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]]
-    #[rustfmt::skip]
-    let packed = [
-        m,
-        0.0, m,
-        0.0, 0.0, m,
-        0.0, -h.z, h.y, i[(0, 0)],
-        h.z, 0.0, -h.x, i[(1, 0)], i[(1, 1)],
-        -h.y, h.x, 0.0, i[(2, 0)], i[(2, 1)], i[(2, 2)],
-    ];
-    packed
+    let (ixy, ixz, iyz) = (i[(1, 0)], i[(2, 0)], i[(2, 1)]);
+    [
+        [m, 0.0, 0.0, 0.0, h.z, -h.y],
+        [0.0, m, 0.0, -h.z, 0.0, h.x],
+        [0.0, 0.0, m, h.y, -h.x, 0.0],
+        [0.0, -h.z, h.y, i[(0, 0)], ixy, ixz],
+        [h.z, 0.0, -h.x, ixy, i[(1, 1)], iyz],
+        [-h.y, h.x, 0.0, ixz, iyz, i[(2, 2)]],
+    ]
 }
 
 /// [`BodyInertia::transformed`] inline, the same arithmetic: c' = R c + p,
@@ -211,8 +213,8 @@ pub(super) fn motion(a: &Vector6<f64>) -> Motion {
 }
 
 /// The articulated-body backward sweep (Featherstone, Table 7.1) in world coordinates, shared
-/// by [`aba`] and [`super::aba_derivatives`]. In: the body inertias in `data.ia_sym` (packed
-/// lower triangles, [`articulated_body`]), the bias forces in `data.pa`, S_i in `data.s`, the
+/// by [`aba`] and [`super::aba_derivatives`]. In: the body inertias in `data.ia` ([`Sym6`],
+/// [`articulated_body`]), the bias forces in `data.pa`, S_i in `data.s`, the
 /// velocity-product accelerations in `data.c`. Out: U_i = IA_i S_i in `data.u`, D_i⁻¹
 /// (D_i = S_iᵀ U_i, + N² J_m with `drives`) in `data.dinv`, u_i = τ_i − S_iᵀ pA_i (− the
 /// drive friction) in `data.uu`; each body's articulated inertia and bias force handed to its
@@ -232,7 +234,7 @@ pub(super) fn backward_sweep(
     let n = model.nv();
     for i in (0..n).rev() {
         let s = data.s[i].to_vector();
-        let u = packed_mul(&data.ia_sym[i], &s);
+        let u = sym_mul(&data.ia[i], &s);
         let mut d = s.dot(&u);
         let mut taui = tau[i];
         if drives {
@@ -250,26 +252,36 @@ pub(super) fn backward_sweep(
             continue;
         }
         let c = data.c[i].to_vector();
-        let mut ia = data.ia_sym[i];
-        let pa = if locked.is_some_and(|l| l[i]) {
-            // welded: the parent carries the whole articulated body, accelerating with it
-            data.pa[i] + packed_mul(&ia, &c)
-        } else {
-            // Ia = IA − U D⁻¹ Uᵀ (symmetric rank-1 update)
-            for col in 0..6 {
-                let k = u[col] * dinv;
-                for row in col..6 {
-                    ia[at(row, col)] -= u[row] * k;
+        let welded = locked.is_some_and(|l| l[i]);
+        // the parent takes Ia = IA − U D⁻¹ Uᵀ (entry (r, c) less (u_r u_c) D⁻¹, the same
+        // number in both triangles) or, welded, IA whole, column by column; Ia c with it
+        let (ia, iap) = pair(&mut data.ia, i, p);
+        let mut m = [0.0; 6];
+        for col in 0..6 {
+            let mut a = ia[col];
+            if !welded {
+                let uc = u[col];
+                for r in 0..6 {
+                    a[r] -= (u[r] * uc) * dinv;
                 }
             }
-            data.pa[i] + packed_mul(&ia, &c) + u * (uu * dinv)
-        };
-        let iap = &mut data.ia_sym[p];
-        for (a, b) in iap.iter_mut().zip(&ia) {
-            *a += b;
+            for r in 0..6 {
+                m[r] += a[r] * c[col];
+                iap[col][r] += a[r];
+            }
         }
+        let m = Vector6::from(m);
+        // welded: the parent carries the whole articulated body, accelerating with it
+        let pa = if welded { data.pa[i] + m } else { data.pa[i] + m + u * (uu * dinv) };
         data.pa[p] += pa;
     }
+}
+
+/// Body i's and its parent p's entries of `v` (p < i, as parents come first).
+#[inline(always)]
+fn pair<T>(v: &mut [T], i: usize, p: usize) -> (&T, &mut T) {
+    let (head, tail) = v.split_at_mut(i);
+    (&tail[0], &mut head[p])
 }
 
 /// The articulated-body algorithm's per-body quantities for [`aba_kernel`], in its numbers
@@ -316,7 +328,7 @@ impl<T: Real> AbaScratch<T> {
 
 /// [`aba`] (and with `drives` [`aba_with_drives`]) over [`Real`]: the same operations in the
 /// same order as [`aba_run`] without locked joints — `nalgebra`'s for every product, the
-/// packed triangles of [`packed_mul`] and the rank-1 update — so each lane of the
+/// sums of [`sym_mul`] and the rank-1 update, on packed lower triangles — so each lane of the
 /// [`F64x4`](super::lanes::F64x4) instance is the single call's q̈ for that lane's state, bit
 /// for bit (`tests` below and `tests/batch.rs`). q̈ in `out.qdd`.
 #[inline(always)]
@@ -383,12 +395,11 @@ pub(crate) fn aba_kernel<T: Real>(
             continue;
         }
         let c = out.c[i].to_v6();
-        // Ia = IA − U D⁻¹ Uᵀ, entry (row, col) less u_row (u_col D⁻¹)
-        let k = [u[0] * dinv, u[1] * dinv, u[2] * dinv, u[3] * dinv, u[4] * dinv, u[5] * dinv];
+        // Ia = IA − U D⁻¹ Uᵀ, entry (row, col) less (u_row u_col) D⁻¹
         let mut ia = out.ia[i];
         each21(|e| {
             let (row, col) = ROW_COL[e];
-            ia[e] = ia[e] - u[row] * k[col];
+            ia[e] = ia[e] - (u[row] * u[col]) * dinv;
         });
         let (m, w) = (packed_mul_of(&ia, &c), uu * dinv);
         let pa = out.pa[i];
@@ -430,7 +441,7 @@ fn world_inertia_of<T: Real>(b: &BodyInertia, x: &Xf<T>) -> (T, V3<T>, [V3<T>; 3
     (mass, h, [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
 }
 
-/// [`packed_mul`] over [`Real`], the same sums: y_r = Σ_c M_rc x_c from 0 in the order
+/// [`sym_mul`] over [`Real`] on a packed lower triangle ([`at`]), the same sums: y_r = Σ_c M_rc x_c from 0 in the order
 /// c = 0‥5, each row written out so that the lanes' loops unroll (`SYM`: constant indices).
 #[inline(always)]
 fn packed_mul_of<T: Real>(m: &[T; 21], x: &V6<T>) -> V6<T> {
@@ -553,9 +564,8 @@ mod tests {
                 data.pa[i] + sym_mul(&a, &c)
             } else {
                 for col in 0..6 {
-                    let k = u[col] * dinv;
                     for row in col..6 {
-                        a[(row, col)] -= u[row] * k;
+                        a[(row, col)] -= (u[row] * u[col]) * dinv;
                     }
                 }
                 data.pa[i] + sym_mul(&a, &c) + u * (uu * dinv)
@@ -569,8 +579,8 @@ mod tests {
         }
     }
 
-    /// The ABA as it was before the packed storage (world coordinates, `Matrix6` inertias):
-    /// the reference the packed one must give bit for bit.
+    /// The ABA on `Matrix6` inertias (world coordinates, lower triangles updated, summed and
+    /// read): the reference the column-stored one must give bit for bit.
     fn aba_matrix6(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], locked: Option<&[bool]>) {
         let n = model.nv();
         let mut ia = vec![Matrix6::zeros(); n];
@@ -607,12 +617,12 @@ mod tests {
         }
     }
 
-    /// Packed lower triangles, the inline inertia transform and the fused hand-over to the
-    /// parent change where the numbers are kept, not how they are computed: q̈ and the lock
+    /// Inertias kept by columns ([`Sym6`]), the inline inertia transform and the fused
+    /// hand-over to the parent change where the numbers are kept, not how they are computed: q̈ and the lock
     /// torques are the `Matrix6` sweep's bit for bit, on a chain, a tree (the Panda's
     /// fingers), with drives, with locked joints.
     #[test]
-    fn packed_aba_is_the_matrix6_aba_bit_for_bit() {
+    fn column_aba_is_the_matrix6_aba_bit_for_bit() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/urdf/");
         for name in ["ur5_robot.urdf", "panda.urdf"] {
             let model = load(&format!("{dir}{name}"), &LoadOptions::default()).unwrap();
