@@ -2,7 +2,7 @@
 
 use super::lanes::{add, col3, cross, dot, dot6, mat_vec, scale, sub, v3, Real, Sv, Xf, V3, V6};
 use super::rnea::joint_transform_of;
-use super::{base_acceleration, body_pose_and_axis, check_len, drive_friction, has_avx2, DerivativeData};
+use super::{base_acceleration, check_len, drive_friction, has_avx2, DerivativeData};
 use crate::model::{JointKind, Model, NO_PARENT};
 use crate::spatial::{BodyInertia, Inertia, Mat3, Motion, Transform, Vec3};
 use crate::Data;
@@ -94,16 +94,7 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
     // (by columns, [`Sym6`]) and bias forces, all in world coordinates
     for i in 0..n {
-        body_pose_and_axis(model, data, i, q[i]);
-        let vj = data.s[i].scaled(qd[i]);
-        let p = model.parents[i];
-        let vp = if p == NO_PARENT { Motion::zero() } else { data.v[p] };
-        let v = vp + vj;
-        // at a root, v = v_J and v × v_J = 0 (each product cancels its twin exactly)
-        let c = if p == NO_PARENT { Motion::zero() } else { v.cross(&vj) };
-        let y = world_inertia(&model.body_inertias[i], &data.body_pose[i]);
-        articulated_body(data, i, &y, &v.cross_force(&y.apply(&v)).to_vector(), c);
-        data.v[i] = v;
+        forward_body(model, data, i, q[i], qd[i]);
     }
     // backward: the articulated inertias, each body's handed to its parent (Featherstone,
     // Table 7.1), a column at a time
@@ -128,6 +119,131 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
         data.qdd[i] = qddi;
         data.a[i] = motion(&a) + data.s[i].scaled(qddi);
     }
+}
+
+/// The ABA's forward step at body i: its world pose and S_i (into `data.body_pose`,
+/// `data.s`, as [`super::body_pose_and_axis`]), v_i, c_i = v_i × S_i q̇_i, and Y_i and
+/// v_i ×* Y_i v_i as [`articulated_body`] takes them (Y_i as [`BodyInertia::transformed`]).
+/// Each number is the one `nalgebra`'s products give, in their order, computed on 3-vectors
+/// padded to four lanes ([`P3`]): the compiler keeps them in pairs and single lanes, about
+/// 3 % faster on the UR5 than the same steps on `nalgebra`'s types. (Written with AVX2
+/// intrinsics, one register a vector, the step ran 15 % fewer instructions and took 5 %
+/// longer: a lane permute for each broadcast and cross product.)
+#[inline(always)]
+fn forward_body(model: &Model, data: &mut Data, i: usize, qi: f64, qdi: f64) {
+    let x = &model.placements[i];
+    let pc = [p3(&x.rot.column(0)), p3(&x.rot.column(1)), p3(&x.rot.column(2))];
+    let (lrot, ltrans) = match model.kinds[i] {
+        JointKind::Revolute => {
+            // X = P · Rz(q): mix the first two columns of P's rotation
+            let (sn, cs) = super::sincos::sin_cos(qi);
+            ([add4(mul4(pc[0], cs), mul4(pc[1], sn)), sub4(mul4(pc[1], cs), mul4(pc[0], sn)), pc[2]], p3(&x.trans))
+        }
+        JointKind::Prismatic => (pc, add4(p3(&x.trans), mul4(pc[2], qi))),
+    };
+    let p = model.parents[i];
+    let (rot, trans) = if p == NO_PARENT {
+        (lrot, ltrans)
+    } else {
+        let xp = &data.body_pose[p];
+        let rp = [p3(&xp.rot.column(0)), p3(&xp.rot.column(1)), p3(&xp.rot.column(2))];
+        let rot = [mat_vec4(&rp, lrot[0]), mat_vec4(&rp, lrot[1]), mat_vec4(&rp, lrot[2])];
+        (rot, add4(mat_vec4(&rp, ltrans), p3(&xp.trans)))
+    };
+    let axis = rot[2];
+    let (s_ang, s_lin) = match model.kinds[i] {
+        JointKind::Revolute => (axis, cross4(trans, axis)),
+        JointKind::Prismatic => ([0.0; 4], axis),
+    };
+    // v = v_λ + S q̇ and, past a root, c = v × v_J (at a root v = v_J and each product of
+    // v × v_J cancels its twin exactly)
+    let (wj, vj) = (mul4(s_ang, qdi), mul4(s_lin, qdi));
+    let (w, vl, c) = if p == NO_PARENT {
+        (add4([0.0; 4], wj), add4([0.0; 4], vj), Motion::zero())
+    } else {
+        let vp = &data.v[p];
+        let (w, vl) = (add4(p3(&vp.ang), wj), add4(p3(&vp.lin), vj));
+        (w, vl, Motion { ang: vec3(cross4(w, wj)), lin: vec3(add4(cross4(w, vj), cross4(vl, wj))) })
+    };
+    // Y_i in the world: c' = R c + p, h = m c', I_O = R I_C Rᵀ + m (|c'|² 1 − c' c'ᵀ), its
+    // rows e_r − h_r c' (e_r: row r of R I_C Rᵀ) and the diagonal plus h·c'
+    let b = &model.body_inertias[i];
+    let com = add4(mat_vec4(&rot, p3(&b.com)), trans);
+    let h = mul4(com, b.mass);
+    let a = [
+        mat_vec4(&rot, p3(&b.icom.column(0))),
+        mat_vec4(&rot, p3(&b.icom.column(1))),
+        mat_vec4(&rot, p3(&b.icom.column(2))),
+    ];
+    let cc = (h[0] * com[0] + h[1] * com[1]) + h[2] * com[2];
+    let row = |r: usize| sub4(mat_vec4(&rot, [a[0][r], a[1][r], a[2][r], 0.0]), mul4(com, h[r]));
+    let (e0, e1, e2) = (row(0), row(1), row(2));
+    let ic = [[e0[0] + cc, e0[1], e0[2], 0.0], [e0[1], e1[1] + cc, e1[2], 0.0], [e0[2], e1[2], e2[2] + cc, 0.0]];
+    // momentum Y v (Inertia::apply) and the bias force v ×* (Y v)
+    let f_ang = add4(mat_vec4(&ic, w), cross4(h, vl));
+    let f_lin = sub4(mul4(vl, b.mass), cross4(h, w));
+    let bias_ang = add4(cross4(w, f_ang), cross4(vl, f_lin));
+    let bias_lin = cross4(w, f_lin);
+    let m = b.mass;
+    data.ia[i] = [
+        [m, 0.0, 0.0, 0.0, h[2], -h[1]],
+        [0.0, m, 0.0, -h[2], 0.0, h[0]],
+        [0.0, 0.0, m, h[1], -h[0], 0.0],
+        [0.0, -h[2], h[1], ic[0][0], ic[0][1], ic[0][2]],
+        [h[2], 0.0, -h[0], ic[1][0], ic[1][1], ic[1][2]],
+        [-h[1], h[0], 0.0, ic[2][0], ic[2][1], ic[2][2]],
+    ];
+    data.pa[i] = Vector6::new(bias_lin[0], bias_lin[1], bias_lin[2], bias_ang[0], bias_ang[1], bias_ang[2]);
+    data.c[i] = c;
+    data.s[i] = Motion { ang: vec3(s_ang), lin: vec3(s_lin) };
+    data.v[i] = Motion { ang: vec3(w), lin: vec3(vl) };
+    data.body_pose[i] =
+        Transform { rot: Mat3::from_columns(&[vec3(rot[0]), vec3(rot[1]), vec3(rot[2])]), trans: vec3(trans) };
+}
+
+/// A 3-vector padded to four lanes (the last 0), for [`forward_body`]'s column operations.
+type P3 = [f64; 4];
+
+#[inline(always)]
+fn p3<S: nalgebra::storage::Storage<f64, nalgebra::U3, nalgebra::U1>>(
+    v: &nalgebra::Matrix<f64, nalgebra::U3, nalgebra::U1, S>,
+) -> P3 {
+    [v[0], v[1], v[2], 0.0]
+}
+
+#[inline(always)]
+fn vec3(v: P3) -> Vec3 {
+    Vec3::new(v[0], v[1], v[2])
+}
+
+#[inline(always)]
+fn add4(a: P3, b: P3) -> P3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]
+}
+
+#[inline(always)]
+fn sub4(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+}
+
+#[inline(always)]
+fn mul4(a: P3, s: f64) -> P3 {
+    [a[0] * s, a[1] * s, a[2] * s, a[3] * s]
+}
+
+/// a × b as `nalgebra`'s: (a₁b₂ − a₂b₁, a₂b₀ − a₀b₂, a₀b₁ − a₁b₀), lane by lane of the
+/// rotated vectors.
+#[inline(always)]
+fn cross4(a: P3, b: P3) -> P3 {
+    let (a1, b2) = ([a[1], a[2], a[0], a[3]], [b[2], b[0], b[1], b[3]]);
+    let (a2, b1) = ([a[2], a[0], a[1], a[3]], [b[1], b[2], b[0], b[3]]);
+    [a1[0] * b2[0] - a2[0] * b1[0], a1[1] * b2[1] - a2[1] * b1[1], a1[2] * b2[2] - a2[2] * b1[2], 0.0]
+}
+
+/// M x for M by columns in `nalgebra`'s order: (m₀ x₀ + m₁ x₁) + m₂ x₂.
+#[inline(always)]
+fn mat_vec4(m: &[P3; 3], x: P3) -> P3 {
+    add4(add4(mul4(m[0], x[0]), mul4(m[1], x[1])), mul4(m[2], x[2]))
 }
 
 /// The articulated-body algorithm's start at body i (its per-joint forward step, shared by
@@ -189,21 +305,6 @@ fn sym6(y: &Inertia) -> Sym6 {
         [h.z, 0.0, -h.x, ixy, i[(1, 1)], iyz],
         [-h.y, h.x, 0.0, ixz, iyz, i[(2, 2)]],
     ]
-}
-
-/// [`BodyInertia::transformed`] inline, the same arithmetic: c' = R c + p,
-/// I_O' = R I_C Rᵀ + m (|c'|² 1 − c' c'ᵀ), h' = m c'.
-#[inline(always)]
-fn world_inertia(b: &BodyInertia, x: &Transform) -> Inertia {
-    let r = &x.rot;
-    let c = r * b.com + x.trans;
-    let h = b.mass * c;
-    let a = r * b.icom;
-    let cc = h.dot(&c);
-    let e = |i: usize, j: usize| a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)] - h[i] * c[j];
-    let (xx, yy, zz) = (e(0, 0) + cc, e(1, 1) + cc, e(2, 2) + cc);
-    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
-    Inertia { mass: b.mass, h, rot: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
 }
 
 /// A `[lin; ang]` 6-vector as a motion.
@@ -424,7 +525,8 @@ pub(crate) fn aba_kernel<T: Real>(
     }
 }
 
-/// [`world_inertia`] over [`Real`], the same arithmetic: (m, h, I_O by columns).
+/// [`BodyInertia::transformed`] over [`Real`] as [`forward_body`] computes it, the same
+/// arithmetic: (m, h, I_O by columns).
 #[inline(always)]
 fn world_inertia_of<T: Real>(b: &BodyInertia, x: &Xf<T>) -> (T, V3<T>, [V3<T>; 3]) {
     let r = &x.cols;
@@ -519,6 +621,7 @@ fn each21(mut f: impl FnMut(usize)) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::body_pose_and_axis;
     use super::*;
     use crate::model::{load, LoadOptions};
     use nalgebra::Matrix6;
