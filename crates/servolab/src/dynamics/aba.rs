@@ -754,6 +754,42 @@ mod tests {
         }
     }
 
+    /// Every articulated inertia the sweep leaves ([`Sym6`], the root's with all its
+    /// descendants' shares) holds the same number in (r, c) and (c, r): what lets
+    /// [`sym_mul`] read whole columns and still give the lower triangle's products. On the
+    /// arms and the 30-joint random chain (revolute and prismatic), free and with locked joints.
+    #[test]
+    fn articulated_inertias_are_symmetric_to_the_bit() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/");
+        let files =
+            ["../../examples/urdf/ur5_robot.urdf", "../../examples/urdf/panda.urdf", "tests/data/random/chain30.urdf"];
+        let models: Vec<Model> =
+            files.iter().map(|f| load(&format!("{root}{f}"), &LoadOptions::default()).unwrap()).collect();
+        let mut rng = crate::rng::SplitMix64::new(17);
+        for model in &models {
+            let n = model.nv();
+            let mut data = Data::new(model);
+            for trial in 0..20 {
+                let mut v = || (0..n).map(|_| rng.range(-2.0, 2.0)).collect::<Vec<f64>>();
+                let (q, qd, tau) = (v(), v(), v());
+                let locked: Vec<bool> = (0..n).map(|k| (trial + k) % 4 == 0).collect();
+                for lock in [None, Some(&locked[..])] {
+                    match lock {
+                        None => drop(aba_with_drives(model, &mut data, &q, &qd, &tau)),
+                        Some(l) => drop(aba_locked_with_drives(model, &mut data, &q, &qd, &tau, l)),
+                    }
+                    for (i, ia) in data.ia.iter().enumerate() {
+                        for r in 0..6 {
+                            for c in 0..r {
+                                assert_eq!(ia[c][r].to_bits(), ia[r][c].to_bits(), "body {i} ({r}, {c})");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// The AVX2 build of the ABA ([`aba_avx2`], what [`aba`] runs on a CPU that has it) gives
     /// the plain build's q̈, D⁻¹ and lock torques bit for bit: the same operations in the same
     /// order, no fused multiply-adds. Rigid body and with drives, free and with locked joints,
