@@ -640,6 +640,14 @@ mod tests {
         y
     }
 
+    /// [`aba_with_drives`], or with `lock` [`aba_locked_with_drives`].
+    fn aba_maybe_locked(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], lock: Option<&[bool]>) {
+        match lock {
+            None => drop(aba_with_drives(model, data, q, qd, tau)),
+            Some(l) => drop(aba_locked_with_drives(model, data, q, qd, tau, l)),
+        }
+    }
+
     /// The backward sweep as it was on `Matrix6` inertias (lower triangles updated, summed
     /// and read), inertias in `ia`.
     fn backward_sweep_matrix6(
@@ -737,10 +745,7 @@ mod tests {
                 let (q, qd, tau) = (v(), v(), v());
                 let locked: Vec<bool> = (0..n).map(|k| (trial + k) % 3 == 0).collect();
                 for lock in [None, Some(&locked[..])] {
-                    match lock {
-                        None => drop(aba_with_drives(&model, &mut d1, &q, &qd, &tau)),
-                        Some(l) => drop(aba_locked_with_drives(&model, &mut d1, &q, &qd, &tau, l)),
-                    }
+                    aba_maybe_locked(&model, &mut d1, &q, &qd, &tau, lock);
                     aba_matrix6(&model, &mut d2, &q, &qd, &tau, lock);
                     for k in 0..n {
                         assert_eq!(d1.qdd[k].to_bits(), d2.qdd[k].to_bits(), "{name} q̈_{k}");
@@ -774,10 +779,7 @@ mod tests {
                 let (q, qd, tau) = (v(), v(), v());
                 let locked: Vec<bool> = (0..n).map(|k| (trial + k) % 4 == 0).collect();
                 for lock in [None, Some(&locked[..])] {
-                    match lock {
-                        None => drop(aba_with_drives(model, &mut data, &q, &qd, &tau)),
-                        Some(l) => drop(aba_locked_with_drives(model, &mut data, &q, &qd, &tau, l)),
-                    }
+                    aba_maybe_locked(model, &mut data, &q, &qd, &tau, lock);
                     for (i, ia) in data.ia.iter().enumerate() {
                         for r in 0..6 {
                             for c in 0..r {
