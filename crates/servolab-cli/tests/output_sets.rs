@@ -261,8 +261,10 @@ fn sigint_during_a_sweeps_plotting_stops_promptly_with_a_consistent_set() {
 #[test]
 fn sigint_and_sigterm_on_run_keep_the_trace_so_far() {
     let d = tmpdir("run-signal");
-    // 200 s at dt = 1e-4: far longer than the wait
-    let f = write(&d, "long.toml", &single(&[("duration = 1.0", "duration = 200.0")]));
+    // 200 s at dt = 1e-5 (20 million RK4 steps, the trace still at 1000 Hz): far longer than
+    // the wait. At dt = 1e-4 the optimised test build simulated it in under the 1.5 s wait,
+    // and the signal came while the finished run was being written.
+    let f = write(&d, "long.toml", &single(&[("duration = 1.0", "duration = 200.0"), ("dt = 1e-4", "dt = 1e-5")]));
     for signal in ["-INT", "-TERM"] {
         let out = d.join(format!("out{signal}"));
         let (code, _, err) = signalled(&d, &["run", &f, "--out", &s(&out)], Duration::from_millis(1500), signal);
