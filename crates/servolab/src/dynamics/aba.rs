@@ -184,15 +184,8 @@ fn forward_body(model: &Model, data: &mut Data, i: usize, qi: f64, qdi: f64) {
     let f_lin = sub4(mul4(vl, b.mass), cross4(h, w));
     let bias_ang = add4(cross4(w, f_ang), cross4(vl, f_lin));
     let bias_lin = cross4(w, f_lin);
-    let m = b.mass;
-    data.ia[i] = [
-        [m, 0.0, 0.0, 0.0, h[2], -h[1]],
-        [0.0, m, 0.0, -h[2], 0.0, h[0]],
-        [0.0, 0.0, m, h[1], -h[0], 0.0],
-        [0.0, -h[2], h[1], ic[0][0], ic[0][1], ic[0][2]],
-        [h[2], 0.0, -h[0], ic[1][0], ic[1][1], ic[1][2]],
-        [-h[1], h[0], 0.0, ic[2][0], ic[2][1], ic[2][2]],
-    ];
+    let col = |v: P3| [v[0], v[1], v[2]];
+    data.ia[i] = sym6_of(b.mass, col(h), [col(ic[0]), col(ic[1]), col(ic[2])]);
     data.pa[i] = Vector6::new(bias_lin[0], bias_lin[1], bias_lin[2], bias_ang[0], bias_ang[1], bias_ang[2]);
     data.c[i] = c;
     data.s[i] = Motion { ang: vec3(s_ang), lin: vec3(s_lin) };
@@ -294,16 +287,26 @@ fn sym_mul(m: &Sym6, x: &Vector6<f64>) -> Vector6<f64> {
 /// m 1 | [h]×ᵀ over [h]× | I_O, by columns.
 #[inline(always)]
 fn sym6(y: &Inertia) -> Sym6 {
-    let (m, h, i) = (y.mass, &y.h, &y.rot);
-    // rows 3‥5, columns 0‥2: [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]]
+    let i = &y.rot;
+    // I_O from its lower triangle
     let (ixy, ixz, iyz) = (i[(1, 0)], i[(2, 0)], i[(2, 1)]);
+    let io = [[i[(0, 0)], ixy, ixz], [ixy, i[(1, 1)], iyz], [ixz, iyz, i[(2, 2)]]];
+    sym6_of(y.mass, [y.h.x, y.h.y, y.h.z], io)
+}
+
+/// [`sym6`] from m, h and I_O by columns.
+#[inline(always)]
+fn sym6_of(m: f64, h: [f64; 3], io: [[f64; 3]; 3]) -> Sym6 {
+    // rows 3‥5, columns 0‥2: [h]× = [[0, −h_z, h_y], [h_z, 0, −h_x], [−h_y, h_x, 0]]
+    let [x, y, z] = h;
+    let [i0, i1, i2] = io;
     [
-        [m, 0.0, 0.0, 0.0, h.z, -h.y],
-        [0.0, m, 0.0, -h.z, 0.0, h.x],
-        [0.0, 0.0, m, h.y, -h.x, 0.0],
-        [0.0, -h.z, h.y, i[(0, 0)], ixy, ixz],
-        [h.z, 0.0, -h.x, ixy, i[(1, 1)], iyz],
-        [-h.y, h.x, 0.0, ixz, iyz, i[(2, 2)]],
+        [m, 0.0, 0.0, 0.0, z, -y],
+        [0.0, m, 0.0, -z, 0.0, x],
+        [0.0, 0.0, m, y, -x, 0.0],
+        [0.0, -z, y, i0[0], i0[1], i0[2]],
+        [z, 0.0, -x, i1[0], i1[1], i1[2]],
+        [-y, x, 0.0, i2[0], i2[1], i2[2]],
     ]
 }
 
