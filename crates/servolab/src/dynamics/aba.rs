@@ -107,7 +107,7 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
         let a = ap + data.c[i].to_vector();
         if is_locked(i) {
             // U·a is the torque that keeps q̈_i = 0; the lock takes up the rest of τ
-            data.lock_torque[i] = data.uu[i] - data.u[i].dot(&a);
+            data.lock_torque[i] = data.uu[i] - dot6v(&data.u[i], &a);
             data.qdd[i] = 0.0;
             data.a[i] = motion(&a);
             continue;
@@ -254,7 +254,15 @@ pub(super) fn articulated_body(data: &mut Data, i: usize, y: &Inertia, bias: &Ve
 /// a = a_λ(i) + c_i (`[lin; ang]`), shared by [`aba`] and [`super::aba_derivatives`].
 #[inline(always)]
 pub(super) fn joint_acceleration(dinv: f64, uu: f64, u: &Vector6<f64>, a: &Vector6<f64>) -> f64 {
-    dinv * (uu - u.dot(a))
+    dinv * (uu - dot6v(u, a))
+}
+
+/// a · b summed as a tree, ((a₀b₀ + a₁b₁) + (a₂b₂ + a₃b₃)) + (a₄b₄ + a₅b₅) ([`dot6`]'s order):
+/// three additions deep where the running sum is five. Every dot product of the ABA's
+/// sweeps lies on the chain from one body to the next, so its depth is the sweep's.
+#[inline(always)]
+pub(super) fn dot6v(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
+    dot6(&a.data.0[0], &b.data.0[0])
 }
 
 /// Index of entry (row, col), col ≤ row, of a symmetric 6 × 6 matrix stored as its lower
@@ -270,16 +278,16 @@ const fn at(row: usize, col: usize) -> usize {
 /// column is a vector of contiguous numbers.
 pub(crate) type Sym6 = [[f64; 6]; 6];
 
-/// M x for a [`Sym6`] M: y_r = Σ_c M_rc x_c, summed from 0 in the order c = 0‥5 (the order
-/// of a column-major product), a column at a time.
+/// M x for a [`Sym6`] M: y_r = Σ_c M_rc x_c summed as a tree over the columns,
+/// ((c₀ + c₁) + (c₂ + c₃)) + (c₄ + c₅) ([`dot6`]'s order), column pairs at a time. U = I^A S
+/// is on the backward sweep's chain from a body to its parent: the tree is three additions
+/// deep where the running sum was five (with the tree dot products, the UR5's ABA about 5 %
+/// faster).
 #[inline(always)]
 fn sym_mul(m: &Sym6, x: &Vector6<f64>) -> Vector6<f64> {
-    let mut y = [0.0; 6];
-    for (col, xc) in m.iter().zip(x.iter()) {
-        for r in 0..6 {
-            y[r] += col[r] * xc;
-        }
-    }
+    let term = |c: usize| -> [f64; 6] { std::array::from_fn(|r| m[c][r] * x[c]) };
+    let pair = |a: [f64; 6], b: [f64; 6]| -> [f64; 6] { std::array::from_fn(|r| a[r] + b[r]) };
+    let y = pair(pair(pair(term(0), term(1)), pair(term(2), term(3))), pair(term(4), term(5)));
     Vector6::from(y)
 }
 
@@ -339,14 +347,14 @@ pub(super) fn backward_sweep(
     for i in (0..n).rev() {
         let s = data.s[i].to_vector();
         let u = sym_mul(&data.ia[i], &s);
-        let mut d = s.dot(&u);
+        let mut d = dot6v(&s, &u);
         let mut taui = tau[i];
         if drives {
             d += model.armature[i];
             taui -= drive_friction(model, i, qd[i]);
         }
         let dinv = 1.0 / d;
-        let uu = taui - s.dot(&data.pa[i]);
+        let uu = taui - dot6v(&s, &data.pa[i]);
         data.u[i] = u;
         data.dinv[i] = dinv;
         data.uu[i] = uu;
@@ -505,7 +513,7 @@ pub(crate) fn aba_kernel<T: Real>(
             let (row, col) = ROW_COL[e];
             ia[e] = ia[e] - (u[row] * u[col]) * dinv;
         });
-        let (m, w) = (packed_mul_of(&ia, &c), uu * dinv);
+        let (m, w) = (packed_mul_running(&ia, &c), uu * dinv);
         let pa = out.pa[i];
         let pa: V6<T> = six(|k| pa[k] + m[k] + u[k] * w);
         let iap = &mut out.ia[p];
@@ -546,10 +554,22 @@ fn world_inertia_of<T: Real>(b: &BodyInertia, x: &Xf<T>) -> (T, V3<T>, [V3<T>; 3
     (mass, h, [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
 }
 
-/// [`sym_mul`] over [`Real`] on a packed lower triangle ([`at`]), the same sums: y_r = Σ_c M_rc x_c from 0 in the order
-/// c = 0‥5, each row written out so that the lanes' loops unroll (`SYM`: constant indices).
+/// [`sym_mul`] over [`Real`] on a packed lower triangle ([`at`]), the same sums: y_r = Σ_c M_rc x_c
+/// as the tree ((c₀ + c₁) + (c₂ + c₃)) + (c₄ + c₅), each row written out so that the lanes'
+/// loops unroll (`SYM`: constant indices).
 #[inline(always)]
 fn packed_mul_of<T: Real>(m: &[T; 21], x: &V6<T>) -> V6<T> {
+    let row = |r: usize| {
+        let e = |c: usize| m[SYM[r][c]] * x[c];
+        ((e(0) + e(1)) + (e(2) + e(3))) + (e(4) + e(5))
+    };
+    [row(0), row(1), row(2), row(3), row(4), row(5)]
+}
+
+/// M x as [`backward_sweep`] sums I^a c for the parent's bias force (off the chain from body
+/// to body, so in the running order of its column pass): y_r = Σ_c M_rc x_c from 0, c = 0‥5.
+#[inline(always)]
+fn packed_mul_running<T: Real>(m: &[T; 21], x: &V6<T>) -> V6<T> {
     let row = |r: usize| {
         let e = |c: usize| m[SYM[r][c]] * x[c];
         (((((T::splat(0.0) + e(0)) + e(1)) + e(2)) + e(3)) + e(4)) + e(5)
@@ -629,18 +649,27 @@ mod tests {
     use crate::model::{load, LoadOptions};
     use nalgebra::Matrix6;
 
-    /// M x for a symmetric 6 × 6 M of which only the lower triangle is read.
+    /// M x for a symmetric 6 × 6 M of which only the lower triangle is read, each row's
+    /// sum as a tree ((c₀ + c₁) + (c₂ + c₃)) + (c₄ + c₅).
     fn sym_mul(m: &Matrix6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
+        let e = |r: usize, c: usize| m[(r.max(c), r.min(c))] * x[c];
+        Vector6::from_fn(|r, _| ((e(r, 0) + e(r, 1)) + (e(r, 2) + e(r, 3))) + (e(r, 4) + e(r, 5)))
+    }
+
+    /// M x as the sweep sums I^a c: the running sum over c = 0‥5 from 0.
+    fn sym_mul_running(m: &Matrix6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
         let mut y = Vector6::zeros();
-        for col in 0..6 {
-            y[col] += m[(col, col)] * x[col];
-            for row in col + 1..6 {
-                let a = m[(row, col)];
-                y[row] += a * x[col];
-                y[col] += a * x[row];
+        for c in 0..6 {
+            for r in 0..6 {
+                y[r] += m[(r.max(c), r.min(c))] * x[c];
             }
         }
         y
+    }
+
+    /// a · b as a tree, written out ((a₀b₀ + a₁b₁) + (a₂b₂ + a₃b₃)) + (a₄b₄ + a₅b₅).
+    fn dot(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
+        ((a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3])) + (a[4] * b[4] + a[5] * b[5])
     }
 
     /// [`aba_with_drives`], or with `lock` [`aba_locked_with_drives`].
@@ -664,9 +693,9 @@ mod tests {
         for i in (0..model.nv()).rev() {
             let s = data.s[i].to_vector();
             let u = sym_mul(&ia[i], &s);
-            let d = s.dot(&u) + model.armature[i];
+            let d = dot(&s, &u) + model.armature[i];
             let dinv = 1.0 / d;
-            let uu = tau[i] - drive_friction(model, i, qd[i]) - s.dot(&data.pa[i]);
+            let uu = tau[i] - drive_friction(model, i, qd[i]) - dot(&s, &data.pa[i]);
             (data.u[i], data.dinv[i], data.uu[i]) = (u, dinv, uu);
             let p = model.parents[i];
             if p == NO_PARENT {
@@ -675,14 +704,14 @@ mod tests {
             let c = data.c[i].to_vector();
             let mut a = ia[i];
             let pa = if locked.is_some_and(|l| l[i]) {
-                data.pa[i] + sym_mul(&a, &c)
+                data.pa[i] + sym_mul_running(&a, &c)
             } else {
                 for col in 0..6 {
                     for row in col..6 {
                         a[(row, col)] -= (u[row] * u[col]) * dinv;
                     }
                 }
-                data.pa[i] + sym_mul(&a, &c) + u * (uu * dinv)
+                data.pa[i] + sym_mul_running(&a, &c) + u * (uu * dinv)
             };
             for col in 0..6 {
                 for row in col..6 {
@@ -717,7 +746,7 @@ mod tests {
             let ap = if p == NO_PARENT { a0 } else { data.a[p].to_vector() };
             let a = ap + data.c[i].to_vector();
             if locked.is_some_and(|l| l[i]) {
-                data.lock_torque[i] = data.uu[i] - data.u[i].dot(&a);
+                data.lock_torque[i] = data.uu[i] - dot(&data.u[i], &a);
                 data.qdd[i] = 0.0;
                 data.a[i] = motion(&a);
                 continue;
@@ -725,7 +754,7 @@ mod tests {
             if locked.is_some() {
                 data.lock_torque[i] = 0.0;
             }
-            let qddi = data.dinv[i] * (data.uu[i] - data.u[i].dot(&a));
+            let qddi = data.dinv[i] * (data.uu[i] - dot(&data.u[i], &a));
             data.qdd[i] = qddi;
             data.a[i] = motion(&a) + data.s[i].scaled(qddi);
         }

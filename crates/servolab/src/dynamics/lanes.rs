@@ -216,14 +216,12 @@ pub(crate) fn apply_inertia<T: Real>(y: &crate::spatial::Inertia, v: &Sv<T>) -> 
 /// A 6-vector `[lin; ang]` of [`Real`]s, as the articulated-body algorithm's `Vector6`.
 pub(crate) type V6<T> = [T; 6];
 
-/// `nalgebra`'s dot product of two 6-vectors: from 0, each product added in turn.
+/// The dot product of two 6-vectors as a tree, ((a₀b₀ + a₁b₁) + (a₂b₂ + a₃b₃)) + (a₄b₄ + a₅b₅):
+/// the ABA's order (`aba::dot6v`), three additions deep.
 #[inline(always)]
 pub(crate) fn dot6<T: Real>(a: &V6<T>, b: &V6<T>) -> T {
-    let mut sum = T::splat(0.0);
-    for k in 0..6 {
-        sum = sum + a[k] * b[k];
-    }
-    sum
+    let e = |k: usize| a[k] * b[k];
+    ((e(0) + e(1)) + (e(2) + e(3))) + (e(4) + e(5))
 }
 
 impl<T: Real> Sv<T> {
