@@ -462,8 +462,9 @@ impl<T: Real> AbaScratch<T> {
 }
 
 /// [`aba`] (and with `drives` [`aba_with_drives`]) over [`Real`]: the same operations in the
-/// same order as [`aba_run`] without locked joints — `nalgebra`'s for every product, the
-/// sums of [`sym_mul`] and the rank-1 update, on packed lower triangles — so each lane of the
+/// same order as [`aba_run`] without locked joints — `nalgebra`'s for the forward step's
+/// products, the tree sums of [`sym_mul`] and [`dot6v`], the rank-1 update and the last sweep
+/// one joint ahead ([`residual`]), on packed lower triangles — so each lane of the
 /// [`F64x4`](super::lanes::F64x4) instance is the single call's q̈ for that lane's state, bit
 /// for bit (`tests` below and `tests/batch.rs`). q̈ in `out.qdd`.
 #[inline(always)]
