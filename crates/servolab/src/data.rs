@@ -34,6 +34,8 @@ pub struct Data {
     pub(crate) local_pose: Vec<Transform>,
     pub(crate) s: Vec<Motion>,
     pub(crate) v: Vec<Motion>,
+    /// the ABA's a_λ(i) + c_i: body i's acceleration without its own joint's q̈_i term
+    /// (`dynamics::aba`'s last sweep adds it for the children)
     pub(crate) a: Vec<Motion>,
     /// rnea's body forces, in each body's frame
     pub(crate) f: Vec<Force>,
