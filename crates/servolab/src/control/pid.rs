@@ -188,8 +188,11 @@ impl Controller for IndependentPid {
     }
 
     fn update(&mut self, input: &ControlInput, dt: f64, u: &mut [f64]) {
-        for (k, pid) in self.joints.iter_mut().enumerate() {
-            u[k] = pid.update(input.q[k], input.qd[k], input.q_ref[k], dt);
+        // one length check per slice, not one per joint and slice
+        let n = self.joints.len();
+        let (q, qd, q_ref) = (&input.q[..n], &input.qd[..n], &input.q_ref[..n]);
+        for ((((pid, u), &q), &qd), &q_ref) in self.joints.iter_mut().zip(&mut u[..n]).zip(q).zip(qd).zip(q_ref) {
+            *u = pid.update(q, qd, q_ref, dt);
         }
     }
 

@@ -291,11 +291,46 @@ fn substeps_libm(r: f64) -> f64 {
     }
 }
 
+/// The substeps of the last span a fixed-step method covered, its count n and length h: the
+/// simulator advances by the same control period at every sample, so [`substeps`] (a
+/// division and two conversions to an integer and back, with their checks) runs once.
+#[derive(Clone, Copy, Debug)]
+struct Substeps {
+    span: f64,
+    n: usize,
+    h: f64,
+}
+
+impl Default for Substeps {
+    fn default() -> Self {
+        // a NaN span equals no span
+        Self { span: f64::NAN, n: 0, h: 0.0 }
+    }
+}
+
+impl Substeps {
+    /// (n, h) for `span` > 0 with the method's options (whose `dt` and `max_steps` do not
+    /// change); [`IntegratorError::TooManySteps`] (at `t0`) past `max_steps`.
+    #[inline]
+    fn of(&mut self, span: f64, opts: &IntegratorOptions, t0: f64) -> Result<(usize, f64), IntegratorError> {
+        if span != self.span {
+            let n = substeps(span, opts.dt);
+            if n > opts.max_steps as f64 {
+                return Err(IntegratorError::TooManySteps { t: t0 });
+            }
+            let n = n as usize;
+            *self = Self { span, n, h: span / n as f64 };
+        }
+        Ok((self.n, self.h))
+    }
+}
+
 /// The loop of the fixed-step methods: `step(sys, t, h, x, x_new)` writes the state after one substep of
 /// length h from (t, x) into `x_new`; the loop checks it, copies it into x and calls `on_step`.
 #[allow(clippy::too_many_arguments)]
 fn advance_fixed(
     opts: &IntegratorOptions,
+    last: &mut Substeps,
     stats: &mut StepStats,
     evals_per_step: usize,
     sys: &mut dyn OdeSystem,
@@ -308,12 +343,7 @@ fn advance_fixed(
     if span == 0.0 {
         return Ok(());
     }
-    let n = substeps(span, opts.dt);
-    if n > opts.max_steps as f64 {
-        return Err(IntegratorError::TooManySteps { t: t0 });
-    }
-    let n = n as usize;
-    let h = span / n as f64;
+    let (n, h) = last.of(span, opts, t0)?;
     let t_end = t0 + span;
     let mut t = t0;
     for k in 1..=n {

@@ -139,7 +139,6 @@ pub struct RobotPlant<'m> {
     tau: Vec<f64>,
     /// The net torques without Coulomb friction (scratch of the friction solve).
     tau_free: Vec<f64>,
-    accel: Vec<f64>,
     /// Scratch of the friction solve: joints locked, at rest, their bound and λ.
     locked: Vec<bool>,
     at_rest: Vec<bool>,
@@ -154,6 +153,8 @@ pub struct RobotPlant<'m> {
     quiet: bool,
     /// Every actuator is an ideal torque source (no motor, no current state).
     torque_sources: bool,
+    /// With `torque_sources`, each source's limit on |τ| (∞ for none); empty otherwise.
+    source_limits: Vec<f64>,
     /// The last non-finite derivative seen by [`OdeSystem::rhs`], until taken.
     fault: Option<PlantFault>,
     n: usize,
@@ -192,6 +193,13 @@ impl<'m> RobotPlant<'m> {
             });
         let quiet = disturbance.is_zero();
         let torque_sources = actuators.iter().all(|a| matches!(a, ActuatorSpec::Torque(_)));
+        let source_limits = actuators
+            .iter()
+            .filter_map(|a| match a {
+                ActuatorSpec::Torque(source) if torque_sources => Some(source.limit.unwrap_or(f64::INFINITY)),
+                _ => None,
+            })
+            .collect();
         Self {
             model,
             data: Data::new(model),
@@ -205,7 +213,6 @@ impl<'m> RobotPlant<'m> {
             friction: vec![0.0; n],
             tau: vec![0.0; n],
             tau_free: vec![0.0; n],
-            accel: vec![0.0; n],
             locked: vec![false; n],
             at_rest: vec![false; n],
             bound: vec![Bound::Inside; n],
@@ -215,6 +222,7 @@ impl<'m> RobotPlant<'m> {
             plain,
             quiet,
             torque_sources,
+            source_limits,
             fault: None,
             n,
             dim,
@@ -349,11 +357,17 @@ impl<'m> RobotPlant<'m> {
         let n = self.n;
         if self.plain && self.quiet && self.torque_sources {
             // ideal torque sources, no Coulomb friction, no disturbance, no current state:
-            // τ_k is the source's torque (+ 0: the general path's τ − 0 + 0, the same bits)
-            for (k, a) in self.actuators.iter().enumerate() {
-                if let ActuatorSpec::Torque(source) = a {
-                    self.tau[k] = source.joint_torque(self.u[k], x[n + k]) + 0.0;
-                }
+            // τ_k is the source's torque, u_k limited to ±limit as `f64::clamp` does it (u_k
+            // itself without a limit, a NaN kept), + 0: the general path's τ − 0 + 0, the
+            // same bits; one pass over three arrays, without a branch
+            for ((tau, &u), &l) in self.tau.iter_mut().zip(&self.u).zip(&self.source_limits) {
+                *tau = (if u < -l {
+                    -l
+                } else if u > l {
+                    l
+                } else {
+                    u
+                }) + 0.0;
             }
             return;
         }
@@ -395,7 +409,7 @@ impl<'m> RobotPlant<'m> {
         }
     }
 
-    /// Accelerations at x (after [`RobotPlant::net_torques`]) into `self.accel` with the
+    /// Accelerations at x (after [`RobotPlant::net_torques`]) into `self.data.qdd` with the
     /// moving joints' kinetic friction and the stuck joints locked; the friction torques,
     /// λ of the stuck joints included, into `self.friction`.
     fn accelerations(&mut self, x: &[f64]) {
@@ -413,16 +427,14 @@ impl<'m> RobotPlant<'m> {
             for k in 0..n {
                 self.locked[k] = self.modes[k] == FrictionMode::Stuck;
             }
-            let qdd = dynamics::aba_locked_with_drives(self.model, &mut self.data, q, qd, &self.tau, &self.locked);
-            self.accel.copy_from_slice(qdd);
+            dynamics::aba_locked_with_drives(self.model, &mut self.data, q, qd, &self.tau, &self.locked);
             for k in 0..n {
                 if self.locked[k] {
                     self.friction[k] = self.data.lock_torque[k];
                 }
             }
         } else {
-            let qdd = dynamics::aba_with_drives(self.model, &mut self.data, q, qd, &self.tau);
-            self.accel.copy_from_slice(qdd);
+            dynamics::aba_with_drives(self.model, &mut self.data, q, qd, &self.tau);
         }
     }
 
@@ -511,17 +523,26 @@ impl<'m> RobotPlant<'m> {
     /// then [`RobotPlant::solve_at_rest`] tells which of the joints at rest hold and which
     /// slip which way; a current reaching ±I_max is held there, a held one is released when
     /// the commanded voltage would drive it back inside. Sets `modes_changed`.
+    #[inline]
     fn decide_modes(&mut self, t: f64, x: &mut [f64]) {
         let n = self.n;
         if self.plain {
             // no friction, no current limit: no joint comes to rest, no mode changes anything
-            for k in 0..n {
-                self.modes[k] = if x[n + k] < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
+            for (mode, &qd) in self.modes.iter_mut().zip(&x[n..2 * n]) {
+                *mode = if qd < 0.0 { FrictionMode::Backward } else { FrictionMode::Forward };
             }
             self.any_stuck = false;
             self.modes_changed = false;
             return;
         }
+        self.decide_modes_with_friction(t, x);
+    }
+
+    /// [`RobotPlant::decide_modes`] for a plant with Coulomb friction or a current limit
+    /// (kept out of line, so that the plain plant's call stays small).
+    #[inline(never)]
+    fn decide_modes_with_friction(&mut self, t: f64, x: &mut [f64]) {
+        let n = self.n;
         let mut changed = self.decide_current_modes(x);
         let mut any_rest = false;
         for k in 0..n {
@@ -603,7 +624,7 @@ impl OdeSystem for RobotPlant<'_> {
         self.net_torques(t, x, Some(dx));
         self.accelerations(x);
         dx[..n].copy_from_slice(&x[n..2 * n]);
-        dx[n..2 * n].copy_from_slice(&self.accel);
+        dx[n..2 * n].copy_from_slice(self.data.qdd.as_slice());
         if self.any_stuck {
             for k in 0..n {
                 if self.modes[k] == FrictionMode::Stuck {

@@ -138,6 +138,9 @@ pub struct Simulator<'m> {
     qdd_ref: Vec<f64>,
     dx: Vec<f64>,
     d_buf: Vec<f64>,
+    /// Per joint, the positions past which a run counts as diverged: the limits widened by
+    /// [`LIMIT_MARGIN`], ±`f64::MAX` where a limit is missing (so an infinite q is outside).
+    bounds: Vec<(f64, f64)>,
 }
 
 impl<'m> Simulator<'m> {
@@ -183,6 +186,15 @@ impl<'m> Simulator<'m> {
             qdd_ref: vec![0.0; n],
             dx: vec![0.0; dim],
             d_buf: vec![0.0; n],
+            bounds: s
+                .model
+                .joints()
+                .iter()
+                .map(|j| {
+                    let (lo, hi) = (j.limits.lower - LIMIT_MARGIN, j.limits.upper + LIMIT_MARGIN);
+                    (lo.max(-f64::MAX), hi.min(f64::MAX))
+                })
+                .collect(),
         }
     }
 
@@ -371,6 +383,25 @@ impl<'m> Simulator<'m> {
     fn check(&self) -> Result<(), Failure> {
         let model = self.plant.model();
         let n = model.nv();
+        // one pass without a branch per joint for the common case, every joint within its
+        // bounds at a finite speed below the limit (a NaN fails each comparison); only then
+        // the joint and the cause are searched for
+        let (q, qd) = (&self.x[..n], &self.x[n..2 * n]);
+        let mut outside = false;
+        for ((&q, &qd), &(lo, hi)) in q.iter().zip(qd).zip(&self.bounds) {
+            outside |= !(q >= lo && q <= hi && qd.abs() <= SPEED_LIMIT);
+        }
+        if !outside {
+            return Ok(());
+        }
+        self.divergence()
+    }
+
+    /// [`Simulator::check`]'s search: the first joint not finite, too fast or too far past
+    /// its limits, and why.
+    fn divergence(&self) -> Result<(), Failure> {
+        let model = self.plant.model();
+        let n = model.nv();
         for k in 0..n {
             let (q, qd) = (self.x[k], self.x[n + k]);
             if !(q.is_finite() && qd.is_finite()) {
@@ -520,5 +551,47 @@ impl StepFailure {
         match self {
             Self::Sample(f) | Self::Plant(f) => f,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::InertiaCheck;
+    use crate::rng::SplitMix64;
+    use crate::sim::IntegratorKind;
+    use crate::study::bench::SimBench;
+
+    /// The divergence check's one pass finds what its search finds, on joints with limits
+    /// (the UR5) and without (a planar DH arm), at random states and at the edges: NaN and
+    /// ±∞ in q and q̇, q̇ at and past the speed limit, q at and past the widened limits.
+    #[test]
+    fn the_one_pass_check_is_the_search() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+        let mut unbounded_seen = false;
+        for model in [format!("{root}/urdf/ur5_robot.urdf"), format!("{root}/planar2.toml")] {
+            let bench = SimBench::new(&model, IntegratorKind::SemiImplicitEuler, InertiaCheck::Warn).unwrap();
+            let mut sim = bench.simulator();
+            let n = sim.model().nv();
+            let unbounded = sim.model().joints().iter().any(|j| !j.limits.lower.is_finite());
+            assert_eq!(unbounded, sim.bounds.iter().any(|&(lo, _)| lo == -f64::MAX), "{model}");
+            let mut rng = SplitMix64::new(3);
+            let mut edges = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, super::SPEED_LIMIT, -super::SPEED_LIMIT];
+            edges.extend([super::SPEED_LIMIT.next_up(), f64::MAX, -f64::MAX, 0.0, -0.0]);
+            for &(lo, hi) in &sim.bounds {
+                edges.extend([lo, hi, lo.next_down(), hi.next_up()]);
+            }
+            for case in 0..20_000 {
+                for v in sim.x.iter_mut().take(2 * n) {
+                    *v = if rng.range(0.0, 1.0) < 0.1 {
+                        edges[(rng.range(0.0, edges.len() as f64) as usize).min(edges.len() - 1)]
+                    } else {
+                        rng.range(-8.0, 8.0)
+                    };
+                }
+                assert_eq!(sim.check(), sim.divergence(), "{model}, case {case}: x = {:?}", &sim.x[..2 * n]);
+            }
+            unbounded_seen |= unbounded;
+        }
+        assert!(unbounded_seen, "a model with a joint without limits");
     }
 }

@@ -2,7 +2,9 @@
 //! system a symplectic map, so its energy error stays bounded instead of drifting (Hairer, Lubich & Wanner,
 //! Geometric Numerical Integration, 2nd ed., §I.1.2 and Theorem VI.3.3).
 
-use super::{advance_fixed, check_call, Integrator, IntegratorError, IntegratorKind, IntegratorOptions, StepStats};
+use super::{
+    advance_fixed, check_call, Integrator, IntegratorError, IntegratorKind, IntegratorOptions, StepStats, Substeps,
+};
 use crate::sim::ode::OdeSystem;
 
 /// Semi-implicit Euler with fixed substeps. With n = [`OdeSystem::positions`] and x = (p, v, z):
@@ -15,12 +17,20 @@ pub struct SemiImplicitEuler {
     dx: Vec<f64>,
     x_new: Vec<f64>,
     stats: StepStats,
+    last: Substeps,
 }
 
 impl SemiImplicitEuler {
     /// The method for states of length `dim`, its scratch allocated.
     pub fn new(dim: usize, opts: &IntegratorOptions) -> Self {
-        Self { opts: *opts, dim, dx: vec![0.0; dim], x_new: vec![0.0; dim], stats: StepStats::default() }
+        Self {
+            opts: *opts,
+            dim,
+            dx: vec![0.0; dim],
+            x_new: vec![0.0; dim],
+            stats: StepStats::default(),
+            last: Substeps::default(),
+        }
     }
 }
 
@@ -35,23 +45,17 @@ impl Integrator for SemiImplicitEuler {
         if 2 * np > self.dim {
             return Err(IntegratorError::InvalidArgument { name: "positions", value: np as f64 });
         }
-        let Self { opts, dx, x_new, stats, .. } = self;
-        advance_fixed(opts, stats, 1, sys, t, x, span, x_new, |sys, t, h, x, out| {
+        let Self { opts, dx, x_new, stats, last, .. } = self;
+        let (dx, out) = (&mut dx[..x.len()], &mut x_new[..x.len()]);
+        advance_fixed(opts, last, stats, 1, sys, t, x, span, out, |sys, t, h, x, out| {
             sys.rhs(t, x, dx);
-            if np == 0 {
-                for ((o, &xi), &di) in out.iter_mut().zip(x).zip(dx.iter()) {
-                    *o = xi + h * di;
-                }
-                return;
+            // (p, v, z) → (v_new, z_new) from the one evaluation, then p from v_new (with
+            // np = 0, plain explicit Euler on the whole state)
+            for k in np..x.len() {
+                out[k] = x[k] + h * dx[k];
             }
-            // (p, v, z) → (v_new, z_new) from the one evaluation, then p from v_new
-            let (xp, xv) = x.split_at(np);
-            let (op, ov) = out.split_at_mut(np);
-            for ((o, &xi), &di) in ov.iter_mut().zip(xv).zip(&dx[np..]) {
-                *o = xi + h * di;
-            }
-            for ((o, &xi), &vi) in op.iter_mut().zip(xp).zip(ov.iter()) {
-                *o = xi + h * vi;
+            for k in 0..np {
+                out[k] = x[k] + h * out[np + k];
             }
         })
     }

@@ -1,7 +1,9 @@
 //! The classic fourth-order Runge–Kutta method (Hairer, Nørsett & Wanner, Solving ODEs I, §II.1, Table 1.2,
 //! left).
 
-use super::{advance_fixed, check_call, Integrator, IntegratorError, IntegratorKind, IntegratorOptions, StepStats};
+use super::{
+    advance_fixed, check_call, Integrator, IntegratorError, IntegratorKind, IntegratorOptions, StepStats, Substeps,
+};
 use crate::sim::ode::OdeSystem;
 
 /// Classic RK4 with fixed substeps: k₁ = f(t, x), k₂ = f(t + h/2, x + h/2·k₁), k₃ = f(t + h/2, x + h/2·k₂),
@@ -14,6 +16,7 @@ pub struct Rk4 {
     y: Vec<f64>,
     x_new: Vec<f64>,
     stats: StepStats,
+    last: Substeps,
 }
 
 impl Rk4 {
@@ -26,6 +29,7 @@ impl Rk4 {
             y: vec![0.0; dim],
             x_new: vec![0.0; dim],
             stats: StepStats::default(),
+            last: Substeps::default(),
         }
     }
 }
@@ -37,9 +41,9 @@ impl Integrator for Rk4 {
 
     fn advance(&mut self, sys: &mut dyn OdeSystem, t: f64, x: &mut [f64], span: f64) -> Result<(), IntegratorError> {
         check_call(self.dim, sys, t, x, span, self.opts.dt)?;
-        let Self { opts, k, y, x_new, stats, .. } = self;
+        let Self { opts, k, y, x_new, stats, last, .. } = self;
         let [k1, k2, k3, k4] = k;
-        advance_fixed(opts, stats, 4, sys, t, x, span, x_new, |sys, t, h, x, out| {
+        advance_fixed(opts, last, stats, 4, sys, t, x, span, x_new, |sys, t, h, x, out| {
             let half = 0.5 * h;
             sys.rhs(t, x, k1);
             for ((yi, &xi), &ki) in y.iter_mut().zip(x).zip(k1.iter()) {
