@@ -91,10 +91,14 @@ unsafe fn aba_avx2(
 fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], drives: bool, locked: Option<&[bool]>) {
     let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     let n = model.nv();
+    fits(data, n);
+    let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
+    let locked = locked.map(|l| &l[..n]);
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
     // (by columns, [`Sym6`]) and bias forces, all in world coordinates
+    let joints = Joints::of(model);
     for i in 0..n {
-        forward_body(model, data, i, q[i], qd[i]);
+        forward_body(&joints, data, i, q[i], qd[i]);
     }
     // backward: the articulated inertias, each body's handed to its parent (Featherstone,
     // Table 7.1), a column at a time
@@ -102,7 +106,7 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
     // forward: accelerations from the root out, one joint ahead (`residual`)
     let a0 = base_acceleration(model).to_vector();
     for i in 0..n {
-        let p = model.parents[i];
+        let p = joints.parents[i];
         let c = data.c[i].to_vector();
         let (a, r) = if p == NO_PARENT {
             let a = a0 + c;
@@ -124,6 +128,49 @@ fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], d
         }
         data.qdd[i] = data.dinv[i] * r;
     }
+}
+
+/// The model's per-joint arrays the ABA's sweeps read, each cut to exactly n entries, so
+/// that an index i < n of a sweep is in bounds without a check.
+struct Joints<'a> {
+    placements: &'a [Transform],
+    kinds: &'a [JointKind],
+    parents: &'a [usize],
+    inertias: &'a [BodyInertia],
+}
+
+impl<'a> Joints<'a> {
+    #[inline(always)]
+    fn of(model: &'a Model) -> Self {
+        let n = model.nv();
+        Joints {
+            placements: &model.placements[..n],
+            kinds: &model.kinds[..n],
+            parents: &model.parents[..n],
+            inertias: &model.body_inertias[..n],
+        }
+    }
+}
+
+/// Every per-joint array of `data` the ABA reads or writes holds at least n entries, and
+/// `data.qdd` (and `lock_torque`) n: checked once, so that the compiler knows each index
+/// i < n of the sweeps is in bounds and checks none of them ([`Joints`] does the same for
+/// the model's arrays). A `Data` made for another model panics here.
+#[inline(always)]
+fn fits(data: &Data, n: usize) {
+    let data_fits = data.body_pose.len() >= n
+        && data.s.len() >= n
+        && data.v.len() >= n
+        && data.c.len() >= n
+        && data.a.len() >= n
+        && data.ia.len() >= n
+        && data.pa.len() >= n
+        && data.u.len() >= n
+        && data.dinv.len() >= n
+        && data.uu.len() >= n
+        && data.qdd.len() == n
+        && data.lock_torque.len() == n;
+    assert!(data_fits, "Data: not made for this model (Data::new(&model)): arrays shorter than its {n} joints");
 }
 
 /// The ABA's last sweep at joint i (parent λ) one joint ahead: a = a_λ + c_i, body i's
@@ -154,7 +201,7 @@ fn residual<T: Real>(uu: T, u: &V6<T>, at: &V6<T>, sp: &V6<T>, qdd_p: T) -> (V6<
 /// intrinsics, one register a vector, the step ran 15 % fewer instructions and took 5 %
 /// longer: a lane permute for each broadcast and cross product.)
 #[inline(always)]
-fn forward_body(model: &Model, data: &mut Data, i: usize, qi: f64, qdi: f64) {
+fn forward_body(model: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
     let x = &model.placements[i];
     let pc = [p3(&x.rot.column(0)), p3(&x.rot.column(1)), p3(&x.rot.column(2))];
     let (lrot, ltrans) = match model.kinds[i] {
@@ -191,7 +238,7 @@ fn forward_body(model: &Model, data: &mut Data, i: usize, qi: f64, qdi: f64) {
     };
     // Y_i in the world: c' = R c + p, h = m c', I_O = R I_C Rᵀ + m (|c'|² 1 − c' c'ᵀ), its
     // rows e_r − h_r c' (e_r: row r of R I_C Rᵀ) and the diagonal plus h·c'
-    let b = &model.body_inertias[i];
+    let b = &model.inertias[i];
     let com = add4(mat_vec4(&rot, p3(&b.com)), trans);
     let h = mul4(com, b.mass);
     let a = [
@@ -369,13 +416,14 @@ pub(super) fn backward_sweep(
     mut each: impl FnMut(&mut DerivativeData, usize, &Vector6<f64>, &Vector6<f64>, f64),
 ) {
     let n = model.nv();
+    let (parents, armature, tau, qd) = (&model.parents[..n], &model.armature[..n], &tau[..n], &qd[..n]);
     for i in (0..n).rev() {
         let s = data.s[i].to_vector();
         let u = sym_mul(&data.ia[i], &s);
         let mut d = dot6v(&s, &u);
         let mut taui = tau[i];
         if drives {
-            d += model.armature[i];
+            d += armature[i];
             taui -= drive_friction(model, i, qd[i]);
         }
         let dinv = 1.0 / d;
@@ -384,7 +432,7 @@ pub(super) fn backward_sweep(
         data.dinv[i] = dinv;
         data.uu[i] = uu;
         each(&mut data.derivatives, i, &s, &u, dinv);
-        let p = model.parents[i];
+        let p = parents[i];
         if p == NO_PARENT {
             continue;
         }
@@ -899,5 +947,18 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A `Data` made for another model (fewer joints) stops the ABA with the reason, before
+    /// any sweep.
+    #[test]
+    #[should_panic(expected = "not made for this model")]
+    fn data_of_a_smaller_model_is_refused() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+        let model = crate::model::load(&format!("{root}/urdf/ur5_robot.urdf"), &Default::default()).unwrap();
+        let small = crate::model::load(&format!("{root}/planar2.toml"), &Default::default()).unwrap();
+        let mut data = Data::new(&small);
+        let x = vec![0.1; model.nv()];
+        aba(&model, &mut data, &x, &x, &x);
     }
 }

@@ -326,7 +326,9 @@ impl Substeps {
 }
 
 /// The loop of the fixed-step methods: `step(sys, t, h, x, x_new)` writes the state after one substep of
-/// length h from (t, x) into `x_new`; the loop checks it, copies it into x and calls `on_step`.
+/// length h from (t, x) into `x_new` and returns the sum of its entries times 0 (0 exactly when every entry
+/// is finite, as [`first_non_finite`] tests it: the check in the same pass); the loop checks it, copies the
+/// state into x and calls `on_step`.
 #[allow(clippy::too_many_arguments)]
 fn advance_fixed(
     opts: &IntegratorOptions,
@@ -338,7 +340,7 @@ fn advance_fixed(
     x: &mut [f64],
     span: f64,
     x_new: &mut [f64],
-    mut step: impl FnMut(&mut dyn OdeSystem, f64, f64, &[f64], &mut [f64]),
+    mut step: impl FnMut(&mut dyn OdeSystem, f64, f64, &[f64], &mut [f64]) -> f64,
 ) -> Result<(), IntegratorError> {
     if span == 0.0 {
         return Ok(());
@@ -347,9 +349,10 @@ fn advance_fixed(
     let t_end = t0 + span;
     let mut t = t0;
     for k in 1..=n {
-        step(sys, t, h, x, x_new);
+        let zero = step(sys, t, h, x, x_new);
         stats.rhs_evals += evals_per_step;
-        if let Some(index) = first_non_finite(x_new) {
+        if zero != 0.0 {
+            let index = first_non_finite(x_new).unwrap_or(0);
             return Err(IntegratorError::NonFinite { t, index });
         }
         x.copy_from_slice(x_new);

@@ -355,22 +355,6 @@ impl<'m> RobotPlant<'m> {
     /// back, for the modes to set), and di/dt of the motors with a current state into `dx`.
     fn net_torques(&mut self, t: f64, x: &[f64], dx: Option<&mut [f64]>) {
         let n = self.n;
-        if self.plain && self.quiet && self.torque_sources {
-            // ideal torque sources, no Coulomb friction, no disturbance, no current state:
-            // τ_k is the source's torque, u_k limited to ±limit as `f64::clamp` does it (u_k
-            // itself without a limit, a NaN kept), + 0: the general path's τ − 0 + 0, the
-            // same bits; one pass over three arrays, without a branch
-            for ((tau, &u), &l) in self.tau.iter_mut().zip(&self.u).zip(&self.source_limits) {
-                *tau = (if u < -l {
-                    -l
-                } else if u > l {
-                    l
-                } else {
-                    u
-                }) + 0.0;
-            }
-            return;
-        }
         let mut dx = dx;
         for k in 0..n {
             let (_, _, tau) = self.actuator_output(k, x);
@@ -621,8 +605,27 @@ impl OdeSystem for RobotPlant<'_> {
 
     fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         let n = self.n;
-        self.net_torques(t, x, Some(dx));
-        self.accelerations(x);
+        if self.plain && self.quiet && self.torque_sources {
+            // ideal torque sources, no Coulomb friction (no joint ever stuck), no
+            // disturbance, no current state: τ_k is the source's torque, u_k limited to
+            // ±limit as `f64::clamp` does it (u_k itself without a limit, a NaN kept), + 0:
+            // [`RobotPlant::net_torques`]'s τ − 0 + 0, the same bits; then the ABA as
+            // [`RobotPlant::accelerations`] calls it
+            for ((tau, &u), &l) in self.tau.iter_mut().zip(&self.u).zip(&self.source_limits) {
+                let limited = if u < -l {
+                    -l
+                } else if u > l {
+                    l
+                } else {
+                    u
+                };
+                *tau = limited + 0.0;
+            }
+            dynamics::aba_with_drives(self.model, &mut self.data, &x[..n], &x[n..2 * n], &self.tau);
+        } else {
+            self.net_torques(t, x, Some(dx));
+            self.accelerations(x);
+        }
         dx[..n].copy_from_slice(&x[n..2 * n]);
         dx[n..2 * n].copy_from_slice(self.data.qdd.as_slice());
         if self.any_stuck {

@@ -51,12 +51,16 @@ impl Integrator for SemiImplicitEuler {
             sys.rhs(t, x, dx);
             // (p, v, z) → (v_new, z_new) from the one evaluation, then p from v_new (with
             // np = 0, plain explicit Euler on the whole state)
+            let mut zero = 0.0;
             for k in np..x.len() {
                 out[k] = x[k] + h * dx[k];
+                zero += out[k] * 0.0;
             }
             for k in 0..np {
                 out[k] = x[k] + h * out[np + k];
+                zero += out[k] * 0.0;
             }
+            zero
         })
     }
 

@@ -59,9 +59,12 @@ impl Integrator for Rk4 {
             }
             sys.rhs(t + h, y, k4);
             let sixth = h / 6.0;
+            let mut zero = 0.0;
             for i in 0..x.len() {
                 out[i] = x[i] + sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+                zero += out[i] * 0.0;
             }
+            zero
         })
     }
 
