@@ -239,16 +239,7 @@ impl<'m> Simulator<'m> {
         // (t) => q_ref, q̇_ref, q̈_ref: every one a number, or the trajectory is broken here
         for (what, v) in [("q_ref", &self.q_ref), ("q̇_ref", &self.qd_ref), ("q̈_ref", &self.qdd_ref)] {
             if let Some(k) = super::first_non_finite(v) {
-                return Err(Failure {
-                    time: self.t,
-                    joint: Some(k),
-                    quantity: FailureKind::Reference,
-                    cause: format!(
-                        "not finite ({what} = {}) — the reference trajectory gives no number here (a move too long or \
-                         too fast to represent)",
-                        v[k]
-                    ),
-                });
+                return Err(reference_failure(self.t, what, k, v[k]));
             }
         }
         // (t, q, q̇, reference) => u, held until the next sample
@@ -264,16 +255,7 @@ impl<'m> Simulator<'m> {
         self.controller.update(&input, dt, &mut self.plant.u);
         self.prev_t = Some(self.t);
         if let Some(k) = super::first_non_finite(&self.plant.u) {
-            return Err(Failure {
-                time: self.t,
-                joint: Some(k),
-                quantity: FailureKind::Command,
-                cause: format!(
-                    "not finite (u = {}) — the controller '{}' returned no number",
-                    self.plant.u[k],
-                    self.controller.name()
-                ),
-            });
+            return Err(command_failure(self.t, k, self.plant.u[k], self.controller.name()));
         }
         // (t, x, new u) => the friction and current modes again: a new command may free a
         // stuck joint or release a held current here, at the sample
@@ -389,7 +371,7 @@ impl<'m> Simulator<'m> {
         let (q, qd) = (&self.x[..n], &self.x[n..2 * n]);
         let mut outside = false;
         for ((&q, &qd), &(lo, hi)) in q.iter().zip(qd).zip(&self.bounds) {
-            outside |= !(q >= lo && q <= hi && qd.abs() <= SPEED_LIMIT);
+            outside |= !((q >= lo) & (q <= hi) & (qd.abs() <= SPEED_LIMIT));
         }
         if !outside {
             return Ok(());
@@ -398,7 +380,9 @@ impl<'m> Simulator<'m> {
     }
 
     /// [`Simulator::check`]'s search: the first joint not finite, too fast or too far past
-    /// its limits, and why.
+    /// its limits, and why (out of line: the step's own code stays small).
+    #[cold]
+    #[inline(never)]
     fn divergence(&self) -> Result<(), Failure> {
         let model = self.plant.model();
         let n = model.nv();
@@ -529,6 +513,35 @@ impl<'m> Simulator<'m> {
             }
         }
         RunOutput { trace: rec.trace, failure, stats: self.integrator.stats(), max_disturbance: rec.max_d }
+    }
+}
+
+/// The failure of a sample whose reference `what` (`q_ref`, …) has no number at joint k
+/// (out of line, as [`command_failure`]: the step's own code stays small).
+#[cold]
+#[inline(never)]
+fn reference_failure(time: f64, what: &str, k: usize, value: f64) -> Failure {
+    Failure {
+        time,
+        joint: Some(k),
+        quantity: FailureKind::Reference,
+        cause: format!(
+            "not finite ({what} = {value}) — the reference trajectory gives no number here (a move too long or too \
+             fast to represent)"
+        ),
+    }
+}
+
+/// The failure of a sample whose command (`value`, of the controller `name`) has no number at
+/// joint k.
+#[cold]
+#[inline(never)]
+fn command_failure(time: f64, k: usize, value: f64, name: &str) -> Failure {
+    Failure {
+        time,
+        joint: Some(k),
+        quantity: FailureKind::Command,
+        cause: format!("not finite (u = {value}) — the controller '{name}' returned no number"),
     }
 }
 
