@@ -75,6 +75,42 @@ fn lab_prints_its_url_serves_the_folder_and_stops_on_ctrl_c() {
     assert!(rest.contains("servolab lab: stopped"), "{rest}");
 }
 
+/// A Ctrl-C right after the URL stops the lab, also when its parent ignores SIGINT, as a
+/// shell does for a background job (the listener used to be made after the URL was
+/// printed, and a signal in between was lost: the lab ran on, 14 times out of 20).
+#[cfg(unix)]
+#[test]
+fn ctrl_c_right_after_the_url_stops_the_lab() {
+    for _ in 0..10 {
+        let mut child = Command::new("bash")
+            .args(["-c", &format!("trap '' INT; exec {} lab --port 0", env!("CARGO_BIN_EXE_servolab"))])
+            .current_dir(repo(""))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut first).unwrap();
+        assert!(first.starts_with("servolab lab: http://127.0.0.1:"), "{first}");
+        // at once (`kill` as a process takes a millisecond to start, longer than the window)
+        let pid = libc::pid_t::try_from(child.id()).unwrap();
+        // SAFETY: a signal to the child this test started and has not yet waited for
+        assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
+        let start = Instant::now();
+        let status = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break s;
+            }
+            if start.elapsed() > Duration::from_secs(10) {
+                child.kill().unwrap();
+                panic!("still running 10 s after a Ctrl-C right after its URL");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        assert!(status.success(), "{status}");
+    }
+}
+
 #[test]
 fn lab_on_another_host_warns() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))

@@ -215,14 +215,26 @@ impl BoundLab {
     }
 }
 
-/// Runs the lab until Ctrl-C: binds, calls `started(addr)` (the CLI prints the URL), serves.
+/// Runs the lab until Ctrl-C: binds, listens for Ctrl-C, calls `started(addr)` (the CLI
+/// prints the URL), serves.
+///
+/// The listener comes before `started`, so a Ctrl-C right after the URL is printed stops the
+/// lab. (Made on the first poll, as `tokio::signal::ctrl_c()` makes it, it left a window in
+/// which the signal took its default action, or none where the parent had it ignored, as a
+/// shell does for a background job: the lab then ran on.)
 pub fn serve(opts: LabOptions, started: impl FnOnce(SocketAddr)) -> Result<(), LabError> {
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().map_err(LabError::Serve)?;
     rt.block_on(async move {
         let bound = bind(opts).await?;
+        #[cfg(unix)]
+        let mut interrupt =
+            tokio::signal::unix::signal(tokio::signal::unix::SignalKind::interrupt()).map_err(LabError::Serve)?;
         started(bound.addr);
         bound
-            .run(async {
+            .run(async move {
+                #[cfg(unix)]
+                interrupt.recv().await;
+                #[cfg(not(unix))]
                 let _ = tokio::signal::ctrl_c().await;
             })
             .await
