@@ -13,19 +13,19 @@ use std::time::{Duration, Instant};
 /// `servolab lab ARGS… --port 0` started in the repository; its child and its base URL's
 /// host:port (read from the first line it prints).
 fn lab(args: &[&str]) -> (Child, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
-        .arg("lab")
-        .args(args)
-        .args(["--port", "0"])
-        .current_dir(repo(""))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("runs");
-    let mut first = String::new();
-    BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut first).unwrap();
+    let (child, first) =
+        start(Command::new(env!("CARGO_BIN_EXE_servolab")).arg("lab").args(args).args(["--port", "0"]));
     let url = first.trim().strip_prefix("servolab lab: http://").unwrap_or_else(|| panic!("printed {first:?}"));
     (child, url.trim_end_matches('/').to_string())
+}
+
+/// `cmd` (a `servolab lab …`) started in the repository, its output piped: the child and the
+/// first line it prints.
+fn start(cmd: &mut Command) -> (Child, String) {
+    let mut child = cmd.current_dir(repo("")).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("runs");
+    let mut first = String::new();
+    BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut first).unwrap();
+    (child, first)
 }
 
 /// One HTTP/1.1 request (Connection: close): the status and the body.
@@ -47,12 +47,21 @@ fn request(host: &str, method: &str, path: &str, body: &str) -> (u16, String) {
 fn interrupt(child: &mut Child) -> std::process::ExitStatus {
     let pid = child.id().to_string();
     assert!(Command::new("kill").args(["-INT", &pid]).status().unwrap().success());
+    stopped(child)
+}
+
+/// The child's exit status once it has ended after a Ctrl-C, within 10 s (killed, and the
+/// test failed, if not).
+fn stopped(child: &mut Child) -> std::process::ExitStatus {
     let start = Instant::now();
     loop {
         if let Some(s) = child.try_wait().unwrap() {
             return s;
         }
-        assert!(start.elapsed() < Duration::from_secs(10), "still running 10 s after Ctrl-C");
+        if start.elapsed() > Duration::from_secs(10) {
+            child.kill().unwrap();
+            panic!("still running 10 s after Ctrl-C");
+        }
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -82,46 +91,22 @@ fn lab_prints_its_url_serves_the_folder_and_stops_on_ctrl_c() {
 #[test]
 fn ctrl_c_right_after_the_url_stops_the_lab() {
     for _ in 0..10 {
-        let mut child = Command::new("bash")
-            .args(["-c", &format!("trap '' INT; exec {} lab --port 0", env!("CARGO_BIN_EXE_servolab"))])
-            .current_dir(repo(""))
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut first = String::new();
-        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut first).unwrap();
+        let shell = format!("trap '' INT; exec {} lab --port 0", env!("CARGO_BIN_EXE_servolab"));
+        let (mut child, first) = start(Command::new("bash").args(["-c", &shell]));
         assert!(first.starts_with("servolab lab: http://127.0.0.1:"), "{first}");
         // at once (`kill` as a process takes a millisecond to start, longer than the window)
         let pid = libc::pid_t::try_from(child.id()).unwrap();
         // SAFETY: a signal to the child this test started and has not yet waited for
         assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
-        let start = Instant::now();
-        let status = loop {
-            if let Some(s) = child.try_wait().unwrap() {
-                break s;
-            }
-            if start.elapsed() > Duration::from_secs(10) {
-                child.kill().unwrap();
-                panic!("still running 10 s after a Ctrl-C right after its URL");
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        };
+        let status = stopped(&mut child);
         assert!(status.success(), "{status}");
     }
 }
 
 #[test]
 fn lab_on_another_host_warns() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servolab"))
-        .args(["lab", "--host", "0.0.0.0", "--port", "0"])
-        .current_dir(repo(""))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut first = String::new();
-    BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut first).unwrap();
+    let (mut child, first) =
+        start(Command::new(env!("CARGO_BIN_EXE_servolab")).args(["lab", "--host", "0.0.0.0", "--port", "0"]));
     assert!(first.starts_with("servolab lab: http://0.0.0.0:"), "{first}");
     interrupt(&mut child);
     let mut err = String::new();
