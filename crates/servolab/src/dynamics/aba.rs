@@ -89,11 +89,11 @@ unsafe fn aba_avx2(
 /// The three sweeps of [`aba_impl`], lengths checked.
 #[inline(always)]
 fn aba_run(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], tau: &[f64], drives: bool, locked: Option<&[bool]>) {
-    let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     let n = model.nv();
     fits(data, n);
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
     let locked = locked.map(|l| &l[..n]);
+    let is_locked = |i: usize| locked.is_some_and(|l| l[i]);
     // forward: (q, q̇) => velocities, velocity-product accelerations c_i, body inertias
     // (by columns, [`Sym6`]) and bias forces, all in world coordinates
     let joints = Joints::of(model);
@@ -201,10 +201,10 @@ fn residual<T: Real>(uu: T, u: &V6<T>, at: &V6<T>, sp: &V6<T>, qdd_p: T) -> (V6<
 /// intrinsics, one register a vector, the step ran 15 % fewer instructions and took 5 %
 /// longer: a lane permute for each broadcast and cross product.)
 #[inline(always)]
-fn forward_body(model: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
-    let x = &model.placements[i];
+fn forward_body(joints: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
+    let x = &joints.placements[i];
     let pc = [p3(&x.rot.column(0)), p3(&x.rot.column(1)), p3(&x.rot.column(2))];
-    let (lrot, ltrans) = match model.kinds[i] {
+    let (lrot, ltrans) = match joints.kinds[i] {
         JointKind::Revolute => {
             // X = P · Rz(q): mix the first two columns of P's rotation
             let (sn, cs) = super::sincos::sin_cos(qi);
@@ -212,7 +212,7 @@ fn forward_body(model: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
         }
         JointKind::Prismatic => (pc, add4(p3(&x.trans), mul4(pc[2], qi))),
     };
-    let p = model.parents[i];
+    let p = joints.parents[i];
     let (rot, trans) = if p == NO_PARENT {
         (lrot, ltrans)
     } else {
@@ -222,7 +222,7 @@ fn forward_body(model: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
         (rot, add4(mat_vec4(&rp, ltrans), p3(&xp.trans)))
     };
     let axis = rot[2];
-    let (s_ang, s_lin) = match model.kinds[i] {
+    let (s_ang, s_lin) = match joints.kinds[i] {
         JointKind::Revolute => (axis, cross4(trans, axis)),
         JointKind::Prismatic => ([0.0; 4], axis),
     };
@@ -238,7 +238,7 @@ fn forward_body(model: &Joints, data: &mut Data, i: usize, qi: f64, qdi: f64) {
     };
     // Y_i in the world: c' = R c + p, h = m c', I_O = R I_C Rᵀ + m (|c'|² 1 − c' c'ᵀ), its
     // rows e_r − h_r c' (e_r: row r of R I_C Rᵀ) and the diagonal plus h·c'
-    let b = &model.inertias[i];
+    let b = &joints.inertias[i];
     let com = add4(mat_vec4(&rot, p3(&b.com)), trans);
     let h = mul4(com, b.mass);
     let a = [
